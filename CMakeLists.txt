@@ -1,0 +1,55 @@
+# Riemann SPH: a LAMMPS plugin for the contact-Riemann SPH of
+# Parshikov & Medin, J. Comput. Phys. 180 (2002) 358-382.
+#
+#   cmake -S . -B build -D LAMMPS_SOURCE_DIR=/path/to/lammps/src
+#   cmake --build build
+#
+# LAMMPS itself must be built with PKG_PLUGIN=on and shared libraries.
+cmake_minimum_required(VERSION 3.16)
+project(riemann_sph VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "The src/ folder of the LAMMPS source tree the plugin is loaded into")
+set(LAMMPS_SIZES "smallbig" CACHE STRING "LAMMPS integer sizes of the host build: smallbig, bigbig or smallsmall")
+option(RIEMANN_SPH_TESTS "Build the unit tests" ON)
+
+# ---- physics core: no LAMMPS dependency ------------------------------------
+add_library(riemann_sph_core STATIC src/core/material_file.cpp)
+target_include_directories(riemann_sph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(riemann_sph_core PRIVATE -Wall -Wextra)
+
+# ---- the LAMMPS plugin -------------------------------------------------------
+if(LAMMPS_SOURCE_DIR)
+  if(NOT EXISTS ${LAMMPS_SOURCE_DIR}/lammpsplugin.h)
+    message(FATAL_ERROR "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} has no lammpsplugin.h: give the src/ folder of a LAMMPS source tree")
+  endif()
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  string(TOUPPER ${LAMMPS_SIZES} sizes)
+  add_library(riemannsphplugin MODULE
+    src/riemann_sph_plugin.cpp
+    src/atom_vec_sph_riemann.cpp
+    src/pair_sph_riemann.cpp
+    src/fix_sph_riemann.cpp)
+  target_include_directories(riemannsphplugin PRIVATE ${LAMMPS_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_definitions(riemannsphplugin PRIVATE LAMMPS_${sizes})
+  target_link_libraries(riemannsphplugin PRIVATE riemann_sph_core MPI::MPI_CXX)
+  target_compile_options(riemannsphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  # The plugin is closed on 'clear' before the atom style is deleted: keep it mapped.
+  target_link_options(riemannsphplugin PRIVATE -Wl,-z,nodelete)
+  set_target_properties(riemannsphplugin PROPERTIES PREFIX "" SUFFIX ".so")
+else()
+  message(STATUS "LAMMPS_SOURCE_DIR not set: building only the physics core and its tests")
+endif()
+
+# ---- tests -------------------------------------------------------------------
+if(RIEMANN_SPH_TESTS)
+  enable_testing()
+  add_subdirectory(unittest)
+endif()

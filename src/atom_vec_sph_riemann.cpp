@@ -1,0 +1,174 @@
+/* ----------------------------------------------------------------------
+   Riemann SPH plugin for LAMMPS.
+   atom_style sph/riemann.
+------------------------------------------------------------------------- */
+
+#include "atom_vec_sph_riemann.h"
+
+#include "atom.h"
+#include "error.h"
+#include "lammps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+// names of the per-atom values for compute property/atom, in index order
+const char *const property_names[] = {"rho",  "drho", "esph",  "desph", "sxx",   "syy",
+                                      "szz",  "sxy",  "sxz",   "syz",   "fsphx", "fsphy",
+                                      "fsphz", "vestx", "vesty", "vestz"};
+constexpr int nproperties = sizeof(property_names) / sizeof(property_names[0]);
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) : AtomVec(lmp), sdev(nullptr), fsph(nullptr)
+{
+  molecular = Atom::ATOMIC;
+  mass_type = PER_ATOM;
+  forceclearflag = 1;
+
+  atom->rmass_flag = 1;
+  atom->rho_flag = 1;
+  atom->esph_flag = 1;
+  atom->vest_flag = 1;
+  atom->temperature_flag = 1;
+
+  add_field("sdev", &sdev, 6);
+  add_field("fsph", &fsph, 3);
+
+  // Forward communication carries what the pair loop reads of ghosts
+  // (density, energy, velocity estimate); reverse communication carries
+  // the pair rates.  sdev is carried with the atom (exchange, restart) but
+  // not yet communicated: no fluid scene needs it.
+  fields_grow = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph"};
+  fields_copy = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph"};
+  fields_comm = {"rho", "esph", "vest"};
+  fields_comm_vel = {"rho", "esph", "vest"};
+  fields_reverse = {"drho", "desph", "fsph"};
+  fields_border = {"rmass", "rho", "esph", "vest"};
+  fields_border_vel = {"rmass", "rho", "esph", "vest"};
+  fields_exchange = {"rmass", "rho", "esph", "temperature", "vest", "sdev"};
+  fields_restart = {"rmass", "rho", "esph", "temperature", "vest", "sdev"};
+  fields_create = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph"};
+  fields_data_atom = {"id", "type", "rho", "esph", "rmass", "x"};
+  fields_data_vel = {"id", "v"};
+
+  setup_fields();
+}
+
+/* ----------------------------------------------------------------------
+   register a per-atom array with Atom; a second atom_style command would
+   otherwise leave a stale entry pointing into the deleted AtomVec
+------------------------------------------------------------------------- */
+
+void AtomVecSPHRiemann::add_field(const std::string &name, double ***address, int cols)
+{
+  auto match = std::find_if(atom->peratom.begin(), atom->peratom.end(),
+                            [&name](const Atom::PerAtom &p) { return p.name == name; });
+  if (match != atom->peratom.end()) {
+    match->address = address;
+    match->cols = cols;
+  } else {
+    atom->add_peratom(name, address, Atom::DOUBLE, cols);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecSPHRiemann *AtomVecSPHRiemann::instance(LAMMPS *lmp)
+{
+  if (!lmp->atom->avec || !lmp->atom->atom_style) return nullptr;
+  if (strcmp(lmp->atom->atom_style, style_name) != 0) return nullptr;
+  return dynamic_cast<AtomVecSPHRiemann *>(lmp->atom->avec);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSPHRiemann::grow_pointers()
+{
+  rmass = atom->rmass;
+  rho = atom->rho;
+  drho = atom->drho;
+  esph = atom->esph;
+  desph = atom->desph;
+  temperature = atom->temperature;
+  vest = atom->vest;
+}
+
+/* ----------------------------------------------------------------------
+   clear the pair rates starting at atom N; nbytes is for one double each
+------------------------------------------------------------------------- */
+
+void AtomVecSPHRiemann::force_clear(int n, size_t nbytes)
+{
+  memset(&drho[n], 0, nbytes);
+  memset(&desph[n], 0, nbytes);
+  memset(&fsph[n][0], 0, 3 * nbytes);
+}
+
+/* ----------------------------------------------------------------------
+   create_atoms: mass and density are left at zero on purpose, so that a
+   run without 'set ... mass' and 'set ... sph/rho' stops with an error
+------------------------------------------------------------------------- */
+
+void AtomVecSPHRiemann::create_atom_post(int ilocal)
+{
+  rmass[ilocal] = 0.0;
+  rho[ilocal] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSPHRiemann::data_atom_post(int ilocal)
+{
+  if (!(rmass[ilocal] > 0.0) || !std::isfinite(rmass[ilocal]))
+    error->one(FLERR, "Atoms section of data file: atom {} has mass {}; atom_style {} needs mass > 0",
+               atom->tag[ilocal], rmass[ilocal], style_name);
+  if (!(rho[ilocal] > 0.0) || !std::isfinite(rho[ilocal]))
+    error->one(FLERR,
+               "Atoms section of data file: atom {} has density {}; atom_style {} needs rho > 0",
+               atom->tag[ilocal], rho[ilocal], style_name);
+  if (!std::isfinite(esph[ilocal]))
+    error->one(FLERR, "Atoms section of data file: atom {} has internal energy {}",
+               atom->tag[ilocal], esph[ilocal]);
+  vest[ilocal][0] = vest[ilocal][1] = vest[ilocal][2] = 0.0;
+  drho[ilocal] = desph[ilocal] = 0.0;
+  for (int k = 0; k < 6; k++) sdev[ilocal][k] = 0.0;
+  for (int k = 0; k < 3; k++) fsph[ilocal][k] = 0.0;
+  temperature[ilocal] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int AtomVecSPHRiemann::property_atom(const std::string &name)
+{
+  for (int k = 0; k < nproperties; k++)
+    if (name == property_names[k]) return k;
+  return -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSPHRiemann::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
+{
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  auto value = [&](int i) -> double {
+    switch (index) {
+      case 0: return rho[i];
+      case 1: return drho[i];
+      case 2: return esph[i];
+      case 3: return desph[i];
+      case 4: case 5: case 6: case 7: case 8: case 9: return sdev[i][index - 4];
+      case 10: case 11: case 12: return fsph[i][index - 10];
+      case 13: case 14: case 15: return vest[i][index - 13];
+      default: return 0.0;
+    }
+  };
+  for (int i = 0, n = 0; i < nlocal; i++, n += nvalues)
+    buf[n] = (mask[i] & groupbit) ? value(i) : 0.0;
+}

@@ -1,0 +1,43 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   Riemann SPH plugin for LAMMPS.
+
+   atom_style sph/riemann: particles of the contact-Riemann SPH method of
+   Parshikov & Medin (2002).  See doc/atom_style_sph_riemann.md.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_ATOM_VEC_SPH_RIEMANN_H
+#define LMP_ATOM_VEC_SPH_RIEMANN_H
+
+#include "atom_vec.h"
+
+namespace LAMMPS_NS {
+
+class AtomVecSPHRiemann : public AtomVec {
+ public:
+  static constexpr const char *style_name = "sph/riemann";
+
+  AtomVecSPHRiemann(class LAMMPS *);
+
+  void grow_pointers() override;
+  void force_clear(int, size_t) override;
+  void create_atom_post(int) override;
+  void data_atom_post(int) override;
+  int property_atom(const std::string &) override;
+  void pack_property_atom(int, double *, int, int) override;
+
+  // per-atom fields that LAMMPS's Atom class does not have
+  double **sdev;    // deviatoric stress S: xx, yy, zz, xy, xz, yz (tension positive)
+  double **fsph;    // force of pair sph/riemann alone (for the energy-consistent update)
+
+  // the atom style of this LAMMPS instance, or nullptr when it is another one
+  static AtomVecSPHRiemann *instance(class LAMMPS *);
+
+ private:
+  double *rmass, *rho, *drho, *esph, *desph, *temperature;
+  double **vest;
+  void add_field(const std::string &name, double ***address, int cols);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,421 @@
+/* ----------------------------------------------------------------------
+   Riemann SPH plugin for LAMMPS.
+
+   fix sph/riemann.  The rates (f, drho, desph, fsph) come from pair
+   sph/riemann.  Schemes:
+
+   euler (default, the paper's Appendix B):
+     U^{n+1} = U^n + dt F^n / m                                  (B.11)
+     E^{n+1} = E^n + dt dE/dt^n                                   (B.11)
+     rho^{n+1} = rho^n (2 + eps dt) / (2 - eps dt),
+                 eps = (1/rho) drho/dt of (14)                     (B.12)*
+     r^{n+1} = r^n + dt (U^n + U^{n+1}) / 2                       (B.16)
+   * (B.12) as printed has the inverse factor with eps of (B.13); that
+     lowers the density under compression.  Since (14) and (B.13) give
+     eps = (1/rho) drho/dt > 0 under compression, the consistent update of
+     d ln rho / dt = eps is the one above (see doc/theory.md).
+
+   kdk: kick-drift-kick on (U, E, rho) with predicted values of U, E, rho
+     at the end of the step used in the force call (second order).
+
+   Energy: the pair's dE/dt uses the velocity at the force call; the
+   default 'energy conservative' replaces it by the mean velocity of the
+   kick, so kinetic plus internal energy of a closed system is conserved
+   to round-off.  The two differ by O(dt^2) per step, the order of the
+   scheme's own truncation error.
+
+   Time step (B.17): dt = min_i beta D_i / sqrt(C_i^2 + (4 D_i eps_i)^2).
+------------------------------------------------------------------------- */
+
+#include "fix_sph_riemann.h"
+
+#include "atom.h"
+#include "atom_vec_sph_riemann.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "output.h"
+#include "pair.h"
+#include "pair_sph_riemann.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static constexpr double BIG = 1.0e300;
+
+/* ----------------------------------------------------------------------
+   fix ID group sph/riemann [scheme euler|kdk] [beta B] [adapt yes|no]
+                            [energy conservative|paper] [dtmax DT]
+------------------------------------------------------------------------- */
+
+FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), scheme(EULER), beta(0.8), adapt(1), energy_paper(0), dtmax(0.0),
+    have_prediction(0), stored(nullptr), pair(nullptr)
+{
+  if (!AtomVecSPHRiemann::instance(lmp))
+    error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/riemann " + key, error);
+    const std::string value = arg[iarg + 1];
+    if (key == "scheme") {
+      if (value == "euler") scheme = EULER;
+      else if (value == "kdk") scheme = KDK;
+      else error->all(FLERR, "Fix sph/riemann: scheme must be euler or kdk, not '{}'", value);
+    } else if (key == "beta") {
+      beta = utils::numeric(FLERR, value, false, lmp);
+      if (!(beta > 0.0 && beta <= 1.0))
+        error->all(FLERR, "Fix sph/riemann: beta must be in (0, 1], not {}", value);
+    } else if (key == "adapt") {
+      adapt = utils::logical(FLERR, value, false, lmp);
+    } else if (key == "energy") {
+      if (value == "conservative") energy_paper = 0;
+      else if (value == "paper") energy_paper = 1;
+      else error->all(FLERR, "Fix sph/riemann: energy must be conservative or paper, not '{}'", value);
+    } else if (key == "dtmax") {
+      dtmax = utils::numeric(FLERR, value, false, lmp);
+      if (!(dtmax > 0.0)) error->all(FLERR, "Fix sph/riemann: dtmax must be > 0, not {}", value);
+    } else {
+      error->all(FLERR, "Fix sph/riemann: unknown keyword '{}'", key);
+    }
+    iarg += 2;
+  }
+
+  time_integrate = 1;
+  dynamic_group_allow = 0;
+  scalar_flag = 1;    // the stable time step of (B.17)
+  global_freq = 1;
+  extscalar = 0;
+  restart_global = 1;
+  restart_peratom = 1;
+
+  FixSPHRiemann::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHRiemann::~FixSPHRiemann()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(stored);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHRiemann::setmask()
+{
+  int mask = INITIAL_INTEGRATE | PRE_FORCE | END_OF_STEP;
+  if (scheme == KDK) mask |= FINAL_INTEGRATE;
+  return mask;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHRiemann::init()
+{
+  pair = dynamic_cast<PairSPHRiemann *>(force->pair_match("^sph/riemann", 0));
+  if (!pair) error->all(FLERR, "Fix sph/riemann requires pair_style sph/riemann");
+  if (!force->newton_pair && comm->me == 0)
+    error->warning(FLERR, "Fix sph/riemann: with newton off the pair rates are computed twice "
+                   "across processor boundaries; newton on is faster and conserves momentum "
+                   "to round-off");
+}
+
+/* ----------------------------------------------------------------------
+   before the setup force call: make the velocity (and for kdk the density
+   and energy) seen by the pair those of the uninterrupted run
+------------------------------------------------------------------------- */
+
+void FixSPHRiemann::setup_pre_force(int /*vflag*/)
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **v = atom->v;
+  double **vest = atom->vest;
+  if (scheme == EULER || !have_prediction) {
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit)
+        for (int k = 0; k < 3; k++) vest[i][k] = v[i][k];
+  }
+  if (scheme == KDK && have_prediction) swap_stored();    // predicted rho, E into the atoms
+  comm->forward_comm();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHRiemann::setup(int /*vflag*/)
+{
+  if (scheme == KDK) {
+    if (have_prediction) swap_stored();    // actual rho, E back; prediction kept
+    else {
+      const int nlocal = atom->nlocal;
+      for (int i = 0; i < nlocal; i++) {
+        stored[i][0] = atom->rho[i];
+        stored[i][1] = atom->esph[i];
+      }
+      have_prediction = 1;
+    }
+  }
+  if (adapt) stable_timestep_set();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHRiemann::swap_stored()
+{
+  const int nlocal = atom->nlocal;
+  double *rho = atom->rho;
+  double *esph = atom->esph;
+  for (int i = 0; i < nlocal; i++) {
+    std::swap(rho[i], stored[i][0]);
+    std::swap(esph[i], stored[i][1]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   one kick of length dt for the atoms of the group:
+   U += dt F/m; E += dt dE/dt; rho *= (2 + eps dt)/(2 - eps dt)
+------------------------------------------------------------------------- */
+
+void FixSPHRiemann::kick(int i, double dt)
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  double **vest = atom->vest;
+  double **fsph = AtomVecSPHRiemann::instance(lmp)->fsph;
+  const double m = atom->rmass[i];
+  const double dtm = dt / m;
+  double work_correction = 0.0;    // fsph . (vest - mean velocity) / m
+  for (int k = 0; k < 3; k++) {
+    const double vold = v[i][k];
+    v[i][k] += dtm * f[i][k];
+    work_correction += fsph[i][k] * (vest[i][k] - 0.5 * (vold + v[i][k]));
+  }
+  double de = atom->desph[i];
+  if (!energy_paper) de += work_correction / m;
+  atom->esph[i] += dt * de;
+  const double eps_dt = atom->drho[i] / atom->rho[i] * dt;
+  atom->rho[i] *= (2.0 + eps_dt) / (2.0 - eps_dt);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHRiemann::check_state(int i)
+{
+  const double rho = atom->rho[i];
+  const double e = atom->esph[i];
+  const double *v = atom->v[i];
+  if (!(rho > 0.0) || !std::isfinite(rho) || !std::isfinite(e) || !std::isfinite(v[0]) ||
+      !std::isfinite(v[1]) || !std::isfinite(v[2]))
+    error->one(FLERR,
+               "Fix sph/riemann: atom {} has density {}, energy {}, velocity ({} {} {}) at step {}: "
+               "the integration is unstable (lower beta or the time step)",
+               atom->tag[i], rho, e, v[0], v[1], v[2], update->ntimestep);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHRiemann::initial_integrate(int /*vflag*/)
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **vest = atom->vest;
+  const double dt = update->dt;
+
+  if (scheme == EULER) {
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      double vold[3] = {v[i][0], v[i][1], v[i][2]};
+      kick(i, dt);
+      check_state(i);
+      for (int k = 0; k < 3; k++) {
+        x[i][k] += 0.5 * dt * (vold[k] + v[i][k]);    // (B.16)
+        vest[i][k] = v[i][k];
+      }
+    }
+  } else {
+    const double dth = 0.5 * dt;
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      kick(i, dth);    // half kick: U, E, rho at n+1/2
+      check_state(i);
+      const double dtm = dth / atom->rmass[i];
+      for (int k = 0; k < 3; k++) {
+        x[i][k] += dt * v[i][k];
+        vest[i][k] = v[i][k] + dtm * f[i][k];    // predicted U^{n+1}
+      }
+      // keep the half-step values, predict E and rho at n+1 for the force call
+      stored[i][0] = atom->rho[i];
+      stored[i][1] = atom->esph[i];
+      atom->esph[i] += dth * atom->desph[i];
+      const double eps_dt = atom->drho[i] / atom->rho[i] * dth;
+      atom->rho[i] *= (2.0 + eps_dt) / (2.0 - eps_dt);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHRiemann::final_integrate()
+{
+  if (scheme != KDK) return;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const double dth = 0.5 * update->dt;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    // back to the half-step state, keeping the prediction for restarts
+    std::swap(atom->rho[i], stored[i][0]);
+    std::swap(atom->esph[i], stored[i][1]);
+    kick(i, dth);
+    check_state(i);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHRiemann::end_of_step()
+{
+  if (adapt) stable_timestep_set();
+}
+
+/* ----------------------------------------------------------------------
+   (B.17) over the atoms of the group
+------------------------------------------------------------------------- */
+
+double FixSPHRiemann::stable_timestep()
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double dtmin = BIG;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double d = pair->particle_diameter(i);
+    const double c = pair->sound_speed(i);
+    const double eps = atom->drho[i] / atom->rho[i];
+    const double speed = std::sqrt(c * c + 16.0 * d * d * eps * eps);
+    if (speed > 0.0) dtmin = std::min(dtmin, beta * d / speed);
+  }
+  double dtall;
+  MPI_Allreduce(&dtmin, &dtall, 1, MPI_DOUBLE, MPI_MIN, world);
+  return dtall;
+}
+
+void FixSPHRiemann::stable_timestep_set()
+{
+  double dt = stable_timestep();
+  if (dtmax > 0.0) dt = std::min(dt, dtmax);
+  if (dt >= BIG) {
+    if (dtmax > 0.0) dt = dtmax;
+    else error->all(FLERR, "Fix sph/riemann: no signal speed anywhere (all sound speeds and "
+                    "strain rates are zero): set dtmax or use adapt no");
+  }
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
+}
+
+void FixSPHRiemann::reset_dt() {}
+
+double FixSPHRiemann::compute_scalar()
+{
+  return stable_timestep();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHRiemann::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    double list[2] = {static_cast<double>(scheme), static_cast<double>(have_prediction)};
+    int size = sizeof(list);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 2, fp);
+  }
+}
+
+void FixSPHRiemann::restart(char *buf)
+{
+  auto list = reinterpret_cast<double *>(buf);
+  const int saved_scheme = static_cast<int>(list[0]);
+  have_prediction = (saved_scheme == scheme) ? static_cast<int>(list[1]) : 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHRiemann::memory_usage()
+{
+  return 2.0 * atom->nmax * sizeof(double);
+}
+
+void FixSPHRiemann::grow_arrays(int nmax)
+{
+  memory->grow(stored, nmax, 2, "fix_sph_riemann:stored");
+}
+
+void FixSPHRiemann::copy_arrays(int i, int j, int /*delflag*/)
+{
+  stored[j][0] = stored[i][0];
+  stored[j][1] = stored[i][1];
+}
+
+int FixSPHRiemann::pack_exchange(int i, double *buf)
+{
+  buf[0] = stored[i][0];
+  buf[1] = stored[i][1];
+  return 2;
+}
+
+int FixSPHRiemann::unpack_exchange(int nlocal, double *buf)
+{
+  stored[nlocal][0] = buf[0];
+  stored[nlocal][1] = buf[1];
+  return 2;
+}
+
+int FixSPHRiemann::pack_restart(int i, double *buf)
+{
+  buf[0] = 3;    // number of values including this count
+  buf[1] = stored[i][0];
+  buf[2] = stored[i][1];
+  return 3;
+}
+
+void FixSPHRiemann::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  stored[nlocal][0] = extra[nlocal][m++];
+  stored[nlocal][1] = extra[nlocal][m++];
+}
+
+int FixSPHRiemann::size_restart(int /*nlocal*/)
+{
+  return 3;
+}
+
+int FixSPHRiemann::maxsize_restart()
+{
+  return 3;
+}

@@ -1,0 +1,67 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   Riemann SPH plugin for LAMMPS.
+
+   fix sph/riemann: time integration of the contact-Riemann SPH equations
+   with the paper's explicit scheme (B.11)-(B.17) or kick-drift-kick.
+   See doc/fix_sph_riemann.md.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_FIX_SPH_RIEMANN_H
+#define LMP_FIX_SPH_RIEMANN_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixSPHRiemann : public Fix {
+ public:
+  FixSPHRiemann(class LAMMPS *, int, char **);
+  ~FixSPHRiemann() override;
+
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void pre_force(int) override {}
+  void final_integrate() override;
+  void end_of_step() override;
+  void reset_dt() override;
+  double compute_scalar() override;
+
+  // global restart: the scheme and whether a KDK prediction is stored
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  // per-atom state of the KDK scheme (migrates with the atoms, restarts)
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+ protected:
+  enum Scheme { EULER = 0, KDK = 1 };
+  int scheme;
+  double beta;           // Courant factor of (B.17)
+  int adapt;             // set the time step by (B.17) every step
+  int energy_paper;      // 1: E += dt dE/dt as printed; 0: energy-consistent update
+  double dtmax;          // upper bound on the adaptive time step (0 = none)
+  int have_prediction;   // KDK: 'stored' holds the predicted rho, E of the last force call
+  double **stored;       // KDK: [0] density, [1] energy (half step or prediction)
+  class PairSPHRiemann *pair;
+
+  void kick(int, double);
+  void stable_timestep_set();
+  double stable_timestep();
+  void swap_stored();
+  void check_state(int i);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

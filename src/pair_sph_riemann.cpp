@@ -1,0 +1,384 @@
+/* ----------------------------------------------------------------------
+   Riemann SPH plugin for LAMMPS.
+
+   pair_style sph/riemann: for every neighbour pair the acoustic solution
+   of the discontinuity breakup at the contact point, eqs. (10)-(11), is
+   used in the continuity, momentum and energy equations (14)-(16) instead
+   of pair means.  Kernel (47), smoothing length (48)/(B.2).
+------------------------------------------------------------------------- */
+
+#include "pair_sph_riemann.h"
+
+#include "atom_vec_sph_riemann.h"
+#include "core/gas_pair_terms.h"
+#include "core/kernel.h"
+#include "core/material_file.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace RiemannSPH;
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
+    Pair(lmp), kernel_dim(0), growth(1.25), continuity_factor(2.0), cut_global(0.0), nmax(0),
+    pressure(nullptr), impedance(nullptr), diameter(nullptr)
+{
+  restartinfo = 0;    // like eam: pair_style and pair_coeff are given again after read_restart
+  single_enable = 0;
+  one_coeff = 1;
+  manybody_flag = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHRiemann::~PairSPHRiemann()
+{
+  memory->destroy(pressure);
+  memory->destroy(impedance);
+  memory->destroy(diameter);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHRiemann::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) setflag[i][j] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sph/riemann [kernel 1d|2d|3d] [solver acoustic] [growth G]
+                          [continuity C]
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::settings(int narg, char **arg)
+{
+  kernel_dim = 0;
+  growth = 1.25;
+  continuity_factor = 2.0;
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/riemann " + key, error);
+    const std::string value = arg[iarg + 1];
+    if (key == "kernel") {
+      if (value == "1d") kernel_dim = 1;
+      else if (value == "2d") kernel_dim = 2;
+      else if (value == "3d") kernel_dim = 3;
+      else error->all(FLERR, "Pair style sph/riemann: kernel must be 1d, 2d or 3d, not '{}'", value);
+    } else if (key == "solver") {
+      if (value != "acoustic")
+        error->all(FLERR, "Pair style sph/riemann: unknown solver '{}' (available: acoustic)", value);
+    } else if (key == "growth") {
+      growth = utils::numeric(FLERR, value, false, lmp);
+      if (!(growth >= 1.0))
+        error->all(FLERR, "Pair style sph/riemann: growth must be >= 1, not {}", value);
+    } else if (key == "continuity") {
+      continuity_factor = utils::numeric(FLERR, value, false, lmp);
+      if (!(continuity_factor > 0.0))
+        error->all(FLERR, "Pair style sph/riemann: continuity factor must be > 0, not {}", value);
+    } else {
+      error->all(FLERR, "Pair style sph/riemann: unknown keyword '{}'", key);
+    }
+    iarg += 2;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff * * FILE material_1 ... material_ntypes
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::coeff(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  const int ntypes = atom->ntypes;
+  if (narg != 3 + ntypes)
+    error->all(FLERR,
+               "Pair coeff sph/riemann: expected '* * FILE' and {} material names (one per atom "
+               "type), got {} arguments",
+               ntypes, narg);
+  if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+    error->all(FLERR, "Pair coeff sph/riemann: the first two arguments must be '* *'");
+
+  read_materials(arg[2]);
+
+  type_material.assign(ntypes + 1, -1);
+  for (int itype = 1; itype <= ntypes; itype++) {
+    const int m = find_material(materials, arg[2 + itype]);
+    if (m < 0) {
+      std::string known;
+      for (const auto &mat : materials) known += " " + mat.name;
+      error->all(FLERR, "Pair coeff sph/riemann: material '{}' for atom type {} is not in file {} "
+                 "(it defines:{})", arg[2 + itype], itype, materials_file, known);
+    }
+    type_material[itype] = m;
+  }
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) setflag[i][j] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   read a materials file on rank 0 (searched like LAMMPS potential files,
+   with its UNITS: tag checked), broadcast and parse it on every rank
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::read_materials(const std::string &file)
+{
+  materials_file = file;
+  std::string text;
+  if (comm->me == 0) {
+    FILE *fp = utils::open_potential(file, lmp, nullptr);
+    if (!fp)
+      error->one(FLERR, "Pair coeff sph/riemann: cannot open materials file {}: {}", file,
+                 utils::getsyserror());
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
+    fclose(fp);
+  }
+  int len = text.size();
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  text.resize(len);
+  MPI_Bcast(text.data(), len, MPI_CHAR, 0, world);
+  try {
+    materials = parse_materials(text);
+  } catch (MaterialFileError &e) {
+    if (e.line_number > 0)
+      error->all(FLERR, "Pair coeff sph/riemann: materials file {} line {}: {}", file,
+                 e.line_number, e.what());
+    error->all(FLERR, "Pair coeff sph/riemann: materials file {}: {}", file, e.what());
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHRiemann::init_style()
+{
+  if (!AtomVecSPHRiemann::instance(lmp))
+    error->all(FLERR, "Pair style sph/riemann requires atom_style sph/riemann");
+  if (modify->get_fix_by_style("^sph/riemann").empty())
+    error->all(FLERR, "Pair style sph/riemann requires fix sph/riemann to integrate the particles");
+
+  if (kernel_dim == 0) kernel_dim = domain->dimension;
+  if (kernel_dim > domain->dimension)
+    error->all(FLERR, "Pair style sph/riemann: kernel {}d in a {}d simulation", kernel_dim,
+               domain->dimension);
+
+  neighbor->add_request(this);
+
+  // the neighbour cutoff follows from the largest particle: 2 h <= 2 D_max,
+  // with room for the largest particle to grow by 'growth' during the run
+  double dmax_local = 0.0;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(atom->rmass[i] > 0.0) || !std::isfinite(atom->rmass[i]))
+      error->one(FLERR, "Pair style sph/riemann: atom {} has mass {}; set a positive mass",
+                 atom->tag[i], atom->rmass[i]);
+    if (!(atom->rho[i] > 0.0) || !std::isfinite(atom->rho[i]))
+      error->one(FLERR, "Pair style sph/riemann: atom {} has density {}; set a positive density",
+                 atom->tag[i], atom->rho[i]);
+    dmax_local = std::max(dmax_local, particle_diameter(i));
+  }
+  double dmax = 0.0;
+  MPI_Allreduce(&dmax_local, &dmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (!(dmax > 0.0)) error->all(FLERR, "Pair style sph/riemann: no particles to size the cutoff");
+  cut_global = kernel_support * growth * dmax;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHRiemann::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0 && setflag[j][i] == 0)
+    error->all(FLERR, "Pair style sph/riemann: pair_coeff not set for atom types {} {}", i, j);
+  return cut_global;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHRiemann::particle_diameter(int i) const
+{
+  return RiemannSPH::particle_diameter(kernel_dim, atom->rmass[i], atom->rho[i]);
+}
+
+double PairSPHRiemann::sound_speed(int i) const
+{
+  return eos_state(material_of_type(atom->type[i]), atom->rho[i], atom->esph[i]).sound_speed;
+}
+
+/* ----------------------------------------------------------------------
+   pressure, impedance and diameter of all owned and ghost particles
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::compute_particle_states(int nall)
+{
+  const double *rho = atom->rho;
+  const double *esph = atom->esph;
+  const int *type = atom->type;
+  for (int i = 0; i < nall; i++) {
+    if (!(rho[i] > 0.0) || !std::isfinite(esph[i]))
+      error->one(FLERR, "Pair style sph/riemann: atom {} has density {} and energy {} at step {}",
+                 atom->tag[i], rho[i], esph[i], update->ntimestep);
+    const EosState s = eos_state(material_of_type(type[i]), rho[i], esph[i]);
+    pressure[i] = s.pressure;
+    impedance[i] = rho[i] * s.sound_speed;
+  }
+}
+
+template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
+{
+  const double *rmass = atom->rmass;
+  const double *rho = atom->rho;
+  const double dlimit = cut_global / kernel_support;
+  for (int i = 0; i < nall; i++) {
+    diameter[i] = RiemannSPH::particle_diameter<DIM>(rmass[i], rho[i]);
+    if (diameter[i] > dlimit)
+      error->one(FLERR,
+                 "Pair style sph/riemann: atom {} has diameter {} at step {}, more than the {} the "
+                 "neighbour cutoff was sized for at the start of this run (growth {}): split the "
+                 "run into shorter runs or raise pair_style growth",
+                 atom->tag[i], diameter[i], update->ntimestep, dlimit, growth);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHRiemann::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(pressure);
+    memory->destroy(impedance);
+    memory->destroy(diameter);
+    memory->create(pressure, nmax, "pair:pressure");
+    memory->create(impedance, nmax, "pair:impedance");
+    memory->create(diameter, nmax, "pair:diameter");
+  }
+  const int nall = atom->nlocal + atom->nghost;
+  compute_particle_states(nall);
+
+  const int newton = force->newton_pair;
+  switch (kernel_dim) {
+    case 1:
+      compute_diameters<1>(nall);
+      newton ? eval<1, 1>() : eval<1, 0>();
+      break;
+    case 2:
+      compute_diameters<2>(nall);
+      newton ? eval<2, 1>() : eval<2, 0>();
+      break;
+    default:
+      compute_diameters<3>(nall);
+      newton ? eval<3, 1>() : eval<3, 0>();
+      break;
+  }
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   the pair loop: one pass over the half neighbour list
+------------------------------------------------------------------------- */
+
+template <int DIM, int NEWTON_PAIR> void PairSPHRiemann::eval()
+{
+  auto avec = AtomVecSPHRiemann::instance(lmp);
+  const double *const *const x = atom->x;
+  const double *const *const vest = atom->vest;
+  double *const *const f = atom->f;
+  double *const *const fsph = avec->fsph;
+  const double *rmass = atom->rmass;
+  const double *rho = atom->rho;
+  double *drho = atom->drho;
+  double *desph = atom->desph;
+  const int nlocal = atom->nlocal;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int *const *firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = vest[i][0], vyi = vest[i][1], vzi = vest[i][2];
+    const double di = diameter[i];
+    GasParticle pi{rmass[i], rho[i], pressure[i], impedance[i], 0.0};
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
+
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - xi;    // r_j - r_i: the R axis points from i to j
+      const double dy = x[j][1] - yi;
+      const double dz = x[j][2] - zi;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double h = pair_smoothing_length(di, diameter[j]);
+      const double support = kernel_support * h;
+      if (rsq >= support * support) continue;
+      if (rsq < 1.0e-20 * h * h)
+        error->one(FLERR, "Pair style sph/riemann: atoms {} and {} are at the same position {} {} {}",
+                   atom->tag[i], atom->tag[j], xi, yi, zi);
+
+      const double r = std::sqrt(rsq);
+      const double inv_r = 1.0 / r;
+      const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
+      pi.velocity_r = vxi * ex + vyi * ey + vzi * ez;
+      const GasParticle pj{rmass[j], rho[j], pressure[j], impedance[j],
+                           vest[j][0] * ex + vest[j][1] * ey + vest[j][2] * ez};
+      const GasPairTerms t =
+          gas_pair_terms(pi, pj, h, kernel_derivative<DIM>(r, h), continuity_factor);
+
+      const double fx = t.force_r * ex, fy = t.force_r * ey, fz = t.force_r * ez;
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      drhoi += t.drho_i;
+      desphi += t.de_i;
+      if (NEWTON_PAIR || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        fsph[j][0] -= fx;
+        fsph[j][1] -= fy;
+        fsph[j][2] -= fz;
+        drho[j] += t.drho_j;
+        desph[j] += t.de_j;
+      }
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    fsph[i][0] += fxi;
+    fsph[i][1] += fyi;
+    fsph[i][2] += fzi;
+    drho[i] += drhoi;
+    desph[i] += desphi;
+  }
+}

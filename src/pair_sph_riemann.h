@@ -1,0 +1,62 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   Riemann SPH plugin for LAMMPS.
+
+   pair_style sph/riemann: contact-Riemann SPH of Parshikov & Medin (2002).
+   See doc/pair_sph_riemann.md.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_SPH_RIEMANN_H
+#define LMP_PAIR_SPH_RIEMANN_H
+
+#include "pair.h"
+
+#include "core/eos.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairSPHRiemann : public Pair {
+ public:
+  PairSPHRiemann(class LAMMPS *);
+  ~PairSPHRiemann() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+
+  // interface used by fix sph/riemann and the computes
+  int kernel_dimension() const { return kernel_dim; }
+  const RiemannSPH::Material &material_of_type(int itype) const
+  {
+    return materials[type_material[itype]];
+  }
+  double particle_diameter(int i) const;
+  double sound_speed(int i) const;
+
+ protected:
+  int kernel_dim;              // 1, 2 or 3; 0 = domain dimension
+  double growth;               // allowed diameter growth within one run
+  double continuity_factor;    // the factor 2 of eq. (14)
+  double cut_global;
+
+  std::vector<RiemannSPH::Material> materials;
+  std::vector<int> type_material;    // material index for each atom type (1-based)
+  std::string materials_file;
+
+  int nmax;
+  double *pressure, *impedance, *diameter;
+
+  void allocate();
+  void read_materials(const std::string &file);
+  void compute_particle_states(int nall);
+  template <int DIM> void compute_diameters(int nall);
+  template <int DIM, int NEWTON_PAIR> void eval();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

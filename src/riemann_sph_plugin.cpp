@@ -1,0 +1,57 @@
+/* ----------------------------------------------------------------------
+   Riemann SPH plugin for LAMMPS: plugin registration.
+
+   PLUGIN registers pair, fix and compute styles; atom styles it does not
+   know, so the atom style is inserted into Atom::avec_map directly.
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+
+#include "atom.h"
+#include "lammps.h"
+#include "version.h"
+
+#include "atom_vec_sph_riemann.h"
+#include "fix_sph_riemann.h"
+#include "pair_sph_riemann.h"
+
+using namespace LAMMPS_NS;
+
+static Pair *pair_sph_riemann_creator(LAMMPS *lmp)
+{
+  return new PairSPHRiemann(lmp);
+}
+
+static Fix *fix_sph_riemann_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixSPHRiemann(lmp, argc, argv);
+}
+
+static AtomVec *atom_vec_sph_riemann_creator(LAMMPS *lmp)
+{
+  return new AtomVecSPHRiemann(lmp);
+}
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  auto lammps = static_cast<LAMMPS *>(lmp);
+  auto register_style = (lammpsplugin_regfunc) regfunc;
+  lammpsplugin_t plugin;
+
+  (*lammps->atom->avec_map)[AtomVecSPHRiemann::style_name] = &atom_vec_sph_riemann_creator;
+
+  plugin.version = LAMMPS_VERSION;
+  plugin.style = "pair";
+  plugin.name = "sph/riemann";
+  plugin.info = "contact-Riemann SPH pair style (Parshikov & Medin 2002)";
+  plugin.author = "riemann-sph developers";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_sph_riemann_creator;
+  plugin.handle = handle;
+  (*register_style)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "sph/riemann";
+  plugin.info = "contact-Riemann SPH integrator (Parshikov & Medin 2002)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_sph_riemann_creator;
+  (*register_style)(&plugin, lmp);
+}

@@ -1,0 +1,23 @@
+# GoogleTest unit tests of the physics core, and the pytest suite that
+# drives LAMMPS with the plugin loaded.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(test_core
+  core/test_kernel.cpp
+  core/test_eos.cpp
+  core/test_riemann_acoustic.cpp
+  core/test_gas_pair_terms.cpp
+  core/test_material_file.cpp)
+target_link_libraries(test_core PRIVATE riemann_sph_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_core)
+
+set(LAMMPS_BINARY_DIR "" CACHE PATH "Build folder of the host LAMMPS (lmp, liblammps.so)")
+if(LAMMPS_SOURCE_DIR AND LAMMPS_BINARY_DIR)
+  find_program(PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  add_test(NAME pytest
+    COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(pytest PROPERTIES
+    TIMEOUT 3000
+    ENVIRONMENT "RIEMANN_SPH_PLUGIN_DIR=${CMAKE_BINARY_DIR};LAMMPS_BINARY_DIR=${LAMMPS_BINARY_DIR};LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR};OMP_NUM_THREADS=1")
+endif()
