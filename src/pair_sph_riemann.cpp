@@ -35,7 +35,7 @@ using namespace RiemannSPH;
 /* ---------------------------------------------------------------------- */
 
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
-    Pair(lmp), kernel_dim(0), growth(1.25), continuity_factor(2.0), cut_global(0.0), nmax(0),
+    Pair(lmp), kernel_dim(0), growth(1.25), continuity_factor(2.0), continuity_mean(0), cut_global(0.0), nmax(0),
     pressure(nullptr), impedance(nullptr), diameter(nullptr)
 {
   restartinfo = 0;    // like eam: pair_style and pair_coeff are given again after read_restart
@@ -71,7 +71,7 @@ void PairSPHRiemann::allocate()
 
 /* ----------------------------------------------------------------------
    pair_style sph/riemann [kernel 1d|2d|3d] [solver acoustic] [growth G]
-                          [continuity C]
+                          [continuity contact|mean] [continuity_factor C]
 ------------------------------------------------------------------------- */
 
 void PairSPHRiemann::settings(int narg, char **arg)
@@ -79,6 +79,7 @@ void PairSPHRiemann::settings(int narg, char **arg)
   kernel_dim = 0;
   growth = 1.25;
   continuity_factor = 2.0;
+  continuity_mean = 0;
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -97,6 +98,11 @@ void PairSPHRiemann::settings(int narg, char **arg)
       if (!(growth >= 1.0))
         error->all(FLERR, "Pair style sph/riemann: growth must be >= 1, not {}", value);
     } else if (key == "continuity") {
+      if (value == "contact") continuity_mean = 0;
+      else if (value == "mean") continuity_mean = 1;
+      else error->all(FLERR, "Pair style sph/riemann: continuity must be contact or mean, not '{}'",
+                      value);
+    } else if (key == "continuity_factor") {
       continuity_factor = utils::numeric(FLERR, value, false, lmp);
       if (!(continuity_factor > 0.0))
         error->all(FLERR, "Pair style sph/riemann: continuity factor must be > 0, not {}", value);
@@ -282,19 +288,18 @@ void PairSPHRiemann::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   compute_particle_states(nall);
 
-  const int newton = force->newton_pair;
   switch (kernel_dim) {
     case 1:
       compute_diameters<1>(nall);
-      newton ? eval<1, 1>() : eval<1, 0>();
+      eval_dispatch<1>();
       break;
     case 2:
       compute_diameters<2>(nall);
-      newton ? eval<2, 1>() : eval<2, 0>();
+      eval_dispatch<2>();
       break;
     default:
       compute_diameters<3>(nall);
-      newton ? eval<3, 1>() : eval<3, 0>();
+      eval_dispatch<3>();
       break;
   }
 
@@ -302,11 +307,21 @@ void PairSPHRiemann::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the pair loop: one pass over the half neighbour list
+   the pair loop, specialised at compile time on what the scene uses
 ------------------------------------------------------------------------- */
 
-template <int DIM, int NEWTON_PAIR> void PairSPHRiemann::eval()
+template <int DIM> void PairSPHRiemann::eval_dispatch()
 {
+  if (force->newton_pair) {
+    continuity_mean ? eval<DIM, 1, 1>() : eval<DIM, 1, 0>();
+  } else {
+    continuity_mean ? eval<DIM, 0, 1>() : eval<DIM, 0, 0>();
+  }
+}
+
+template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY> void PairSPHRiemann::eval()
+{
+  constexpr ContinuityForm form = MEAN_CONTINUITY ? ContinuityForm::MEAN : ContinuityForm::CONTACT;
   auto avec = AtomVecSPHRiemann::instance(lmp);
   const double *const *const x = atom->x;
   const double *const *const vest = atom->vest;
@@ -353,7 +368,7 @@ template <int DIM, int NEWTON_PAIR> void PairSPHRiemann::eval()
       const GasParticle pj{rmass[j], rho[j], pressure[j], impedance[j],
                            vest[j][0] * ex + vest[j][1] * ey + vest[j][2] * ez};
       const GasPairTerms t =
-          gas_pair_terms(pi, pj, h, kernel_derivative<DIM>(r, h), continuity_factor);
+          gas_pair_terms<form>(pi, pj, h, kernel_derivative<DIM>(r, h), continuity_factor);
 
       const double fx = t.force_r * ex, fy = t.force_r * ey, fz = t.force_r * ez;
       fxi += fx;

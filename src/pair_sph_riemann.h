@@ -41,6 +41,7 @@ class PairSPHRiemann : public Pair {
   int kernel_dim;              // 1, 2 or 3; 0 = domain dimension
   double growth;               // allowed diameter growth within one run
   double continuity_factor;    // the factor 2 of eq. (14)
+  int continuity_mean;         // 1: standard continuity (6) with pair-mean velocities
   double cut_global;
 
   std::vector<RiemannSPH::Material> materials;
@@ -54,7 +55,8 @@ class PairSPHRiemann : public Pair {
   void read_materials(const std::string &file);
   void compute_particle_states(int nall);
   template <int DIM> void compute_diameters(int nall);
-  template <int DIM, int NEWTON_PAIR> void eval();
+  template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY> void eval();
+  template <int DIM> void eval_dispatch();
 };
 
 }    // namespace LAMMPS_NS

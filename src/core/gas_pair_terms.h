@@ -12,6 +12,11 @@
    contact solution.  For the neighbour j the axis is reversed (e_R -> -e_R,
    U^R -> -U^R, U*^R -> -U*^R), which gives the j terms below.  The factor 2
    of (14) is a parameter (the paper uses 1.75 for the blast wave).
+
+   ContinuityForm::MEAN replaces (14) by the standard SPH continuity
+   equation (6), d rho_i/dt = -sum_j m_j rho_i/(rho_j h) W' (U_i^R - U_j^R),
+   which keeps the density consistent with the particle spacing through a
+   shock (see doc/theory.md); momentum and energy keep the contact solution.
 ------------------------------------------------------------------------- */
 
 #ifndef RIEMANN_SPH_CORE_GAS_PAIR_TERMS_H
@@ -20,6 +25,8 @@
 #include "riemann_acoustic.h"
 
 namespace RiemannSPH {
+
+enum class ContinuityForm { CONTACT, MEAN };
 
 struct GasParticle {
   double mass;
@@ -39,6 +46,7 @@ struct GasPairTerms {
 };
 
 // dw = W'(r/h) including the normalisation, h = pair smoothing length.
+template <ContinuityForm FORM = ContinuityForm::CONTACT>
 inline GasPairTerms gas_pair_terms(const GasParticle &pi, const GasParticle &pj, double h,
                                    double dw, double continuity_factor = 2.0)
 {
@@ -53,8 +61,15 @@ inline GasPairTerms gas_pair_terms(const GasParticle &pi, const GasParticle &pj,
   GasPairTerms t;
   t.contact = star;
   t.force_r = 2.0 * pi.mass * pj.mass * star.pressure * inv_rho_i * inv_rho_j * dw_h;
-  t.drho_i = -continuity_factor * pj.mass * pi.rho * inv_rho_j * dw_h * rel_i;
-  t.drho_j = continuity_factor * pi.mass * pj.rho * inv_rho_i * dw_h * rel_j;
+  if constexpr (FORM == ContinuityForm::CONTACT) {
+    t.drho_i = -continuity_factor * pj.mass * pi.rho * inv_rho_j * dw_h * rel_i;
+    t.drho_j = continuity_factor * pi.mass * pj.rho * inv_rho_i * dw_h * rel_j;
+  } else {
+    const double half_factor = 0.5 * continuity_factor;    // (6) is (14) with U* -> mean U
+    const double du = pi.velocity_r - pj.velocity_r;
+    t.drho_i = -half_factor * pj.mass * pi.rho * inv_rho_j * dw_h * du;
+    t.drho_j = -half_factor * pi.mass * pj.rho * inv_rho_i * dw_h * du;
+  }
   t.de_i = -t.force_r * rel_i / pi.mass;
   t.de_j = t.force_r * rel_j / pj.mass;
   return t;

@@ -71,3 +71,27 @@ TEST(GasPairTerms, ContinuityFactorScalesDensityRateOnly)
   EXPECT_DOUBLE_EQ(a.force_r, b.force_r);
   EXPECT_DOUBLE_EQ(a.de_i, b.de_i);
 }
+
+// The mean form is the standard SPH continuity equation (6).
+TEST(GasPairTerms, MeanContinuityIsStandardSPH)
+{
+  const GasParticle i = particle(0.7, 1.3, 2.0, 1.1, 0.2);
+  const GasParticle j = particle(0.9, 0.8, 1.0, 1.4, -0.1);
+  const double h = 0.9, dw = -0.4;
+  const GasPairTerms t = gas_pair_terms<ContinuityForm::MEAN>(i, j, h, dw);
+  EXPECT_NEAR(t.drho_i, -j.mass * i.rho / (j.rho * h) * dw * (0.2 - -0.1), 1e-15);
+  EXPECT_NEAR(t.drho_j, -i.mass * j.rho / (i.rho * h) * dw * (0.2 - -0.1), 1e-15);
+  // momentum and energy terms are those of the contact form
+  const GasPairTerms c = gas_pair_terms(i, j, h, dw);
+  EXPECT_DOUBLE_EQ(t.force_r, c.force_r);
+  EXPECT_DOUBLE_EQ(t.de_i, c.de_i);
+}
+
+// A uniform translation changes no density in either form.
+TEST(GasPairTerms, GalileanInvariantDensityRate)
+{
+  const GasParticle i = particle(1.0, 1.0, 1.0, 1.0, 3.0);
+  const GasParticle j = particle(2.0, 1.5, 1.0, 0.5, 3.0);
+  EXPECT_NEAR(gas_pair_terms(i, j, 1.0, -0.5).drho_i, 0.0, 1e-15);
+  EXPECT_NEAR(gas_pair_terms<ContinuityForm::MEAN>(i, j, 1.0, -0.5).drho_j, 0.0, 1e-15);
+}
