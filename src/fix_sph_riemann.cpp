@@ -32,6 +32,7 @@
 #include "atom.h"
 #include "atom_vec_sph_riemann.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -56,7 +57,7 @@ static constexpr double BIG = 1.0e300;
 ------------------------------------------------------------------------- */
 
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), scheme(EULER), beta(0.8), adapt(1), energy_paper(0), dtmax(0.0),
+    Fix(lmp, narg, arg), scheme(EULER), beta(0.0), adapt(1), energy_paper(0), dtmax(0.0),
     have_prediction(0), stored(nullptr), pair(nullptr)
 {
   if (!AtomVecSPHRiemann::instance(lmp))
@@ -90,6 +91,7 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
   }
 
+  beta_given = beta > 0.0;
   time_integrate = 1;
   dynamic_group_allow = 0;
   scalar_flag = 1;    // the stable time step of (B.17)
@@ -127,6 +129,14 @@ void FixSPHRiemann::init()
 {
   pair = dynamic_cast<PairSPHRiemann *>(force->pair_match("^sph/riemann", 0));
   if (!pair) error->all(FLERR, "Fix sph/riemann requires pair_style sph/riemann");
+
+  // default Courant factor: the paper's 0.8 is stable for the euler scheme
+  // with the 1D kernel; with 2D/3D kernels and for kdk the measured limit is
+  // lower (doc/fix_sph_riemann.md, doc/validation.md)
+  if (!beta_given) {
+    const int kdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
+    beta = (scheme == EULER && kdim == 1) ? 0.8 : 0.4;
+  }
   if (!force->newton_pair && comm->me == 0)
     error->warning(FLERR, "Fix sph/riemann: with newton off the pair rates are computed twice "
                    "across processor boundaries; newton on is faster and conserves momentum "

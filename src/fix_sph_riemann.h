@@ -48,6 +48,7 @@ class FixSPHRiemann : public Fix {
   enum Scheme { EULER = 0, KDK = 1 };
   int scheme;
   double beta;           // Courant factor of (B.17)
+  int beta_given;        // beta set by keyword (else the default of the scheme)
   int adapt;             // set the time step by (B.17) every step
   int energy_paper;      // 1: E += dt dE/dt as printed; 0: energy-consistent update
   double dtmax;          // upper bound on the adaptive time step (0 = none)

@@ -35,7 +35,7 @@ using namespace RiemannSPH;
 /* ---------------------------------------------------------------------- */
 
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
-    Pair(lmp), kernel_dim(0), growth(1.25), continuity_factor(2.0), continuity_mean(0), cut_global(0.0), nmax(0),
+    Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0), continuity_mean(0), cut_global(0.0), nmax(0),
     pressure(nullptr), impedance(nullptr), diameter(nullptr)
 {
   restartinfo = 0;    // like eam: pair_style and pair_coeff are given again after read_restart
@@ -80,6 +80,7 @@ void PairSPHRiemann::settings(int narg, char **arg)
   growth = 1.25;
   continuity_factor = 2.0;
   continuity_mean = 0;
+  smoothing = 1.0;
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -97,6 +98,10 @@ void PairSPHRiemann::settings(int narg, char **arg)
       growth = utils::numeric(FLERR, value, false, lmp);
       if (!(growth >= 1.0))
         error->all(FLERR, "Pair style sph/riemann: growth must be >= 1, not {}", value);
+    } else if (key == "smoothing") {
+      smoothing = utils::numeric(FLERR, value, false, lmp);
+      if (!(smoothing >= 0.5 && smoothing <= 3.0))
+        error->all(FLERR, "Pair style sph/riemann: smoothing must be in [0.5, 3], not {}", value);
     } else if (key == "continuity") {
       if (value == "contact") continuity_mean = 0;
       else if (value == "mean") continuity_mean = 1;
@@ -211,7 +216,7 @@ void PairSPHRiemann::init_style()
   double dmax = 0.0;
   MPI_Allreduce(&dmax_local, &dmax, 1, MPI_DOUBLE, MPI_MAX, world);
   if (!(dmax > 0.0)) error->all(FLERR, "Pair style sph/riemann: no particles to size the cutoff");
-  cut_global = kernel_support * growth * dmax;
+  cut_global = kernel_support * smoothing * growth * dmax;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -258,7 +263,7 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
 {
   const double *rmass = atom->rmass;
   const double *rho = atom->rho;
-  const double dlimit = cut_global / kernel_support;
+  const double dlimit = cut_global / (kernel_support * smoothing);
   for (int i = 0; i < nall; i++) {
     diameter[i] = RiemannSPH::particle_diameter<DIM>(rmass[i], rho[i]);
     if (diameter[i] > dlimit)
@@ -354,7 +359,7 @@ template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY> void PairSPHRiemann::ev
       const double dy = x[j][1] - yi;
       const double dz = x[j][2] - zi;
       const double rsq = dx * dx + dy * dy + dz * dz;
-      const double h = pair_smoothing_length(di, diameter[j]);
+      const double h = smoothing * pair_smoothing_length(di, diameter[j]);
       const double support = kernel_support * h;
       if (rsq >= support * support) continue;
       if (rsq < 1.0e-20 * h * h)

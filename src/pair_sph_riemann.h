@@ -40,6 +40,7 @@ class PairSPHRiemann : public Pair {
  protected:
   int kernel_dim;              // 1, 2 or 3; 0 = domain dimension
   double growth;               // allowed diameter growth within one run
+  double smoothing;            // h = smoothing * (D_i + D_j) / 2; 1 in the paper (48)
   double continuity_factor;    // the factor 2 of eq. (14)
   int continuity_mean;         // 1: standard continuity (6) with pair-mean velocities
   double cut_global;

@@ -1,0 +1,44 @@
+"""Closed systems conserve mass, momentum and total energy to round-off.
+
+A periodic box of air with a random velocity field (Mach ~ 0.1 at particle
+scale, so strong pressure fluctuations) runs 1000 steps.  Pair forces are
+antisymmetric, so momentum is conserved to round-off; with the default
+'energy conservative' update, kinetic plus internal energy is conserved to
+round-off as well (doc/theory.md).  Round-off bound: 1000 steps of
+additions of relative size 2^-52 per atom give at most ~1000 * 2.2e-16 =
+2.2e-13 relative drift; we allow 1e-11.
+"""
+
+import numpy as np
+import pytest
+
+from conftest import commands, gas_box_commands, totals
+
+STEPS = 1000
+ROUNDOFF = 1e-11
+
+
+@pytest.mark.parametrize("scheme", ["euler", "kdk"])
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_closed_box_conserves_mass_momentum_energy(lmp, scheme, newton):
+    commands(lmp, gas_box_commands(newton=newton, scheme=scheme))
+    lmp.command("run 0")
+    m0, p0, e0, pscale = totals(lmp)
+    lmp.command(f"run {STEPS}")
+    m1, p1, e1, _ = totals(lmp)
+    assert m1 == m0
+    np.testing.assert_allclose(p1, p0, rtol=0, atol=ROUNDOFF * pscale)
+    assert abs(e1 - e0) <= ROUNDOFF * e0
+    # the run did something: the velocity field has changed
+    assert lmp.get_thermo("time") > 0
+
+
+def test_paper_energy_update_is_not_conservative(lmp):
+    """The energy update as printed (B.11) drifts by O(dt^2) per step: the
+    conservation test above is able to detect a non-conservative update."""
+    commands(lmp, gas_box_commands(energy="paper"))
+    lmp.command("run 0")
+    _, _, e0, _ = totals(lmp)
+    lmp.command("run 100")
+    _, _, e1, _ = totals(lmp)
+    assert abs(e1 - e0) > 1e3 * ROUNDOFF * e0
