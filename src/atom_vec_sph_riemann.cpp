@@ -8,6 +8,7 @@
 #include "atom.h"
 #include "error.h"
 #include "lammps.h"
+#include "utils.h"
 
 #include <algorithm>
 #include <cmath>
@@ -171,4 +172,21 @@ void AtomVecSPHRiemann::pack_property_atom(int index, double *buf, int nvalues, 
   };
   for (int i = 0, n = 0; i < nlocal; i++, n += nvalues)
     buf[n] = (mask[i] & groupbit) ? value(i) : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   Atoms section of write_data: like AtomVec::write_data, but every double
+   in the shortest form that reads back exactly (AtomVec prints 16 digits),
+   so that write_data -> read_data round-trips bit for bit.  The fields are
+   fields_data_atom: id type rho esph mass x y z, then the image flags.
+------------------------------------------------------------------------- */
+
+void AtomVecSPHRiemann::write_data(FILE *fp, int n, double **buf)
+{
+  for (int i = 0; i < n; i++) {
+    utils::print(fp, "{} {}", ubuf(buf[i][0]).i, ubuf(buf[i][1]).i);
+    utils::print(fp, " {} {} {} {} {} {}", buf[i][2], buf[i][3], buf[i][4], buf[i][5], buf[i][6],
+                 buf[i][7]);
+    utils::print(fp, " {} {} {}\n", ubuf(buf[i][8]).i, ubuf(buf[i][9]).i, ubuf(buf[i][10]).i);
+  }
 }

@@ -24,6 +24,7 @@ class AtomVecSPHRiemann : public AtomVec {
   void data_atom_post(int) override;
   int property_atom(const std::string &) override;
   void pack_property_atom(int, double *, int, int) override;
+  void write_data(FILE *, int, double **) override;
 
   // per-atom fields that LAMMPS's Atom class does not have
   double **sdev;    // deviatoric stress S: xx, yy, zz, xy, xz, yz (tension positive)

@@ -135,7 +135,8 @@ void FixSPHRiemann::init()
   // lower (doc/fix_sph_riemann.md, doc/validation.md)
   if (!beta_given) {
     const int kdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
-    beta = (scheme == EULER && kdim == 1) ? 0.8 : 0.4;
+    if (scheme == KDK) beta = 0.3;
+    else beta = (kdim == 1) ? 0.8 : 0.4;
   }
   if (!force->newton_pair && comm->me == 0)
     error->warning(FLERR, "Fix sph/riemann: with newton off the pair rates are computed twice "

@@ -57,7 +57,11 @@ AIR_E = 1.0e5 / (0.4 * AIR_RHO)
 
 def gas_box_commands(n=6, dx=0.01, speed=20.0, seed=4928, jitter=0.1, newton="on",
                      scheme="euler", energy="conservative", extra_pair=""):
-    """A closed periodic 3D box of n^3 air particles with a random velocity field."""
+    """A closed periodic 3D box of n^3 air particles with a random velocity field.
+
+    The velocities are a deterministic function of the (randomly displaced)
+    positions, so that the initial state does not depend on the number of ranks.
+    """
     L = n * dx
     return f"""
 units si
@@ -73,9 +77,9 @@ displace_atoms all random {jitter * dx} {jitter * dx} {jitter * dx} {seed} units
 set type 1 sph/rho {AIR_RHO}
 set type 1 sph/e {AIR_E}
 set type 1 mass {AIR_RHO * dx ** 3}
-variable vx atom normal(0.0,{speed},{seed + 1})
-variable vy atom normal(0.0,{speed},{seed + 2})
-variable vz atom normal(0.0,{speed},{seed + 3})
+variable vx atom {speed}*sin({1e3 / dx}*(12.9898*x+78.233*y+37.719*z))
+variable vy atom {speed}*sin({1e3 / dx}*(39.346*x+11.135*y+83.155*z))
+variable vz atom {speed}*sin({1e3 / dx}*(73.156*x+52.235*y+9.151*z))
 velocity all set v_vx v_vy v_vz
 pair_style sph/riemann {extra_pair}
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
