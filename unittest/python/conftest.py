@@ -37,6 +37,14 @@ def lmp():
     instance.close()
 
 
+def clean_environment():
+    """The environment for a child lmp or mpirun: without the variables that
+    this (MPI-initialised, through liblammps) Python process got from Open MPI,
+    which would make a child mpirun fail."""
+    prefixes = ("OMPI_", "PMIX_", "OPAL_", "PRTE_", "HYDRA_", "PMI_")
+    return {k: v for k, v in os.environ.items() if not k.startswith(prefixes)}
+
+
 def run_lmp(input_text, tmp_path, nprocs=1, args=(), name="in.test"):
     """Runs the lmp binary on an input; returns its stdout (raises on failure)."""
     path = tmp_path / name
@@ -44,7 +52,8 @@ def run_lmp(input_text, tmp_path, nprocs=1, args=(), name="in.test"):
     cmd = [LMP, "-in", str(path), "-log", "none", "-nocite", *args]
     if nprocs > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)] + cmd
-    done = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600)
+    done = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600,
+                          env=clean_environment())
     if done.returncode != 0:
         raise RuntimeError(f"lmp failed ({done.returncode}):\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}")
     return done.stdout

@@ -1,0 +1,61 @@
+"""Forces go into atom->f, so other LAMMPS fixes compose with the scheme."""
+
+import numpy as np
+
+from conftest import commands, gas_box_commands, per_atom
+
+G = 9.81
+
+
+def test_gravity_accelerates_the_centre_of_mass_at_g(lmp):
+    """Pair forces sum to zero, so the centre of mass of a closed periodic box
+    under fix gravity moves with U_cm(t) = U_cm(0) - g t (to round-off)."""
+    commands(lmp, gas_box_commands())
+    lmp.command(f"fix down all gravity {G} vector 0 0 -1")
+    lmp.command("run 0")
+    m = per_atom(lmp, "rmass")
+    u0 = (m[:, None] * per_atom(lmp, "v")).sum(axis=0) / m.sum()
+    lmp.command("run 500")
+    t = lmp.get_thermo("time")
+    u1 = (m[:, None] * per_atom(lmp, "v")).sum(axis=0) / m.sum()
+    expected = u0 + np.array([0.0, 0.0, -G * t])
+    # round-off: 500 steps of sums of O(20 m/s) velocities, 2.2e-16 each
+    np.testing.assert_allclose(u1, expected, rtol=0, atol=1e-10)
+    assert t > 0.005    # g t is well above the tolerance
+
+
+def test_gravity_work_does_not_enter_internal_energy(lmp):
+    """The energy-consistent update uses the pair force alone: with gravity,
+    kinetic + internal energy changes by the work of gravity only,
+    sum m g . dz (to round-off), not by any gravity-induced heating."""
+    commands(lmp, gas_box_commands())
+    lmp.command(f"fix down all gravity {G} vector 0 0 -1")
+    lmp.command("run 0")
+    m = per_atom(lmp, "rmass")
+
+    def energy():
+        v = per_atom(lmp, "v")
+        return 0.5 * (m * (v * v).sum(axis=1)).sum() + (m * per_atom(lmp, "esph")).sum()
+
+
+    e0 = energy()
+    lmp.command("compute dsp all displace/atom")
+    lmp.command("run 300")
+    dz = np.array(lmp.numpy.extract_compute("dsp", 1, 2))[:, 2]
+    ids = np.array(lmp.numpy.extract_atom("id")[:lmp.extract_global("nlocal")])
+    dz = dz[np.argsort(ids)]
+    gravity_work = -(m * G * dz).sum()
+    e1 = energy()
+    assert abs((e1 - e0) - gravity_work) <= 1e-11 * e0
+
+
+def test_setforce_holds_a_quasi_1d_line(lmp):
+    """fix setforce NULL 0 0 keeps a line of particles exactly on its line."""
+    text = open(__import__("conftest").REPO / "examples/sod/in.sod").read()
+    text = text.split("fix             stop")[0]
+    commands(lmp, text)
+    y0 = per_atom(lmp, "x")[:, 1:].copy()
+    lmp.command("run 40")
+    assert np.all(per_atom(lmp, "v")[:, 1:] == 0.0)
+    assert np.all(per_atom(lmp, "x")[:, 1:] == y0)
+    assert np.abs(per_atom(lmp, "v")[:, 0]).max() > 0.5    # the shock tube did run

@@ -1,0 +1,215 @@
+"""Bad input gives a clear LAMMPS error that names the command and the value.
+
+Each case runs the lmp binary (the Python module truncates error messages
+to 100 characters) and checks that it exits with a LAMMPS ERROR line that
+contains the expected pieces, not a crash or a hang.
+"""
+
+import subprocess
+
+import pytest
+
+from conftest import LMP, REPO, clean_environment, gas_box_commands
+
+BOX = """
+units si
+atom_style sph/riemann
+atom_modify map array
+region box block 0 0.04 0 0.04 0 0.04 units box
+create_box 1 box
+lattice sc 0.01 origin 0.5 0.5 0.5
+create_atoms 1 box
+set type 1 sph/rho 1.2
+set type 1 sph/e 2e5
+set type 1 mass 1.2e-6
+"""
+
+
+def expect_error(text, *fragments):
+    done = subprocess.run([LMP, "-log", "none", "-nocite"], input=text + "\n", cwd=REPO,
+                          capture_output=True, text=True, timeout=300,
+                          env=clean_environment())
+    output = done.stdout + done.stderr
+    assert done.returncode == 1, f"exit code {done.returncode}:\n{output[-2000:]}"
+    errors = [line for line in output.splitlines() if line.startswith("ERROR")]
+    assert errors, output[-2000:]
+    for fragment in fragments:
+        assert fragment in errors[0], errors[0]
+
+
+def test_pair_needs_atom_style():
+    expect_error("""
+units si
+atom_style atomic
+region box block 0 1 0 1 0 1
+create_box 1 box
+pair_style sph/riemann
+""" + "pair_coeff * * parshikov-medin.materials gas-gamma1.4\nmass 1 1\ncreate_atoms 1 single 0.5 0.5 0.5\nrun 0",
+                 "requires atom_style sph/riemann")
+
+
+def test_fix_needs_atom_style():
+    expect_error("""
+units si
+atom_style atomic
+region box block 0 1 0 1 0 1
+create_box 1 box
+fix integrate all sph/riemann
+""", "Fix sph/riemann requires atom_style sph/riemann")
+
+
+def test_unknown_material():
+    expect_error(BOX + "pair_style sph/riemann\npair_coeff * * parshikov-medin.materials unobtainium",
+                 "material 'unobtainium'", "atom type 1", "gas-gamma3")
+
+
+def test_missing_materials_file():
+    expect_error(BOX + "pair_style sph/riemann\npair_coeff * * no-such-file.materials gas",
+                 "cannot open materials file no-such-file.materials")
+
+
+def test_malformed_materials_file_names_the_line(tmp_path):
+    """The error names the file and the line."""
+    bad = tmp_path / "bad.materials"
+    bad.write_text("# UNITS: si\ngas ideal_gas gamma 1.4\nsteel linear rho0 7900\n")
+    expect_error(BOX + f"pair_style sph/riemann\npair_coeff * * {bad} gas",
+                 "line 3", "lacks required key 'K'")
+
+
+def test_units_of_materials_file_must_match(tmp_path):
+    expect_error(BOX + "pair_style sph/riemann\npair_coeff * * lammps-shock2d.materials shock2d-gas",
+                 "units")
+
+
+def test_wrong_number_of_material_names():
+    expect_error(BOX + "pair_style sph/riemann\npair_coeff * * parshikov-medin.materials gas-gamma3 rubber",
+                 "1 material names")
+
+
+@pytest.mark.parametrize("what,value,message", [
+    ("mass", "0.0", "mass 0"),
+    ("mass", "-1.0", "mass -1"),
+    ("rho", "0.0", "density 0"),
+    ("rho", "-2.0", "density -2"),
+])
+def test_bad_mass_or_density_in_data_file(tmp_path, what, value, message):
+    mass, rho = ("1.0", "1.2")
+    if what == "mass":
+        mass = value
+    else:
+        rho = value
+    data = tmp_path / "bad.data"
+    data.write_text(f"""test
+
+2 atoms
+1 atom types
+
+0 1 xlo xhi
+0 1 ylo yhi
+0 1 zlo zhi
+
+Atoms # sph/riemann
+
+1 1 1.2 2e5 1.0 0.25 0.5 0.5
+2 1 {rho} 2e5 {mass} 0.75 0.5 0.5
+""")
+    expect_error(f"units si\natom_style sph/riemann\nread_data {data}", "Atoms section", "atom 2", message)
+
+
+def test_created_atoms_without_mass():
+    expect_error("""
+units si
+atom_style sph/riemann
+region box block 0 0.04 0 0.04 0 0.04 units box
+create_box 1 box
+lattice sc 0.01 origin 0.5 0.5 0.5
+create_atoms 1 box
+set type 1 sph/rho 1.2
+pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann
+run 0
+""", "has mass 0")
+
+
+def test_missing_pair_coeff():
+    expect_error(BOX + "pair_style sph/riemann\nfix integrate all sph/riemann\nrun 0",
+                 "pair coeffs are not set")
+
+
+@pytest.mark.parametrize("style,message", [
+    ("sph/riemann kernel 4d", "kernel must be 1d, 2d or 3d, not '4d'"),
+    ("sph/riemann solver hllc", "unknown solver 'hllc'"),
+    ("sph/riemann growth 0.5", "growth must be >= 1, not 0.5"),
+    ("sph/riemann continuity sideways", "continuity must be contact or mean, not 'sideways'"),
+    ("sph/riemann continuity_factor -1", "continuity factor must be > 0, not -1"),
+    ("sph/riemann smoothing 9", "smoothing must be in [0.5, 3], not 9"),
+    ("sph/riemann bogus 1", "unknown keyword 'bogus'"),
+    ("sph/riemann kernel", "pair_style sph/riemann kernel"),
+])
+def test_bad_pair_style_arguments(style, message):
+    expect_error(BOX + f"pair_style {style}", message)
+
+
+@pytest.mark.parametrize("args,message", [
+    ("beta 0", "beta must be in (0, 1], not 0"),
+    ("beta 1.5", "beta must be in (0, 1], not 1.5"),
+    ("beta -0.1", "beta must be in (0, 1], not -0.1"),
+    ("scheme rk4", "scheme must be euler or kdk, not 'rk4'"),
+    ("energy total", "energy must be conservative or paper, not 'total'"),
+    ("dtmax 0", "dtmax must be > 0, not 0"),
+    ("adapt maybe", "'maybe'"),
+    ("colour red", "unknown keyword 'colour'"),
+])
+def test_bad_fix_arguments(args, message):
+    expect_error(BOX + f"fix integrate all sph/riemann {args}", message)
+
+
+def test_pair_requires_the_fix():
+    expect_error(BOX + "pair_style sph/riemann\npair_coeff * * parshikov-medin.materials gas-gamma1.4\nrun 0",
+                 "requires fix sph/riemann")
+
+
+def test_two_particles_at_the_same_position():
+    expect_error(BOX + """
+create_atoms 1 single 0.005 0.005 0.005 units box
+set atom 65 sph/rho 1.2
+set atom 65 sph/e 2e5
+set atom 65 mass 1.2e-6
+pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann
+run 0
+""", "atoms", "65", "same position")
+
+
+def test_blow_up_is_reported_with_atom_and_step():
+    """A time step far beyond (B.17) compresses a particle to negative density:
+    the run stops with the atom ID and the step instead of carrying NaNs."""
+    expect_error(gas_box_commands(speed=50.0) + """
+unfix integrate
+fix integrate all sph/riemann adapt no
+timestep 1.0e-3
+run 10
+""", "Fix sph/riemann: atom", "at step", "unstable")
+
+
+def test_particle_outgrowing_the_cutoff_is_reported():
+    """Free expansion into vacuum: the edge particles' density falls until
+    they are larger than the neighbour cutoff was sized for."""
+    expect_error("""
+units si
+atom_style sph/riemann
+boundary s p p
+region box block 0 0.05 -0.0005 0.0005 -0.0005 0.0005 units box
+create_box 1 box
+lattice sc 0.001 origin 0.5 0.5 0.5
+create_atoms 1 box
+set type 1 sph/rho 1.2
+set type 1 sph/e 2e5
+set type 1 mass 1.2e-3
+pair_style sph/riemann kernel 1d
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann
+run 2000
+""", "diameter", "growth")

@@ -1,0 +1,119 @@
+"""The paper's Fig. 3 shock tube against the exact solution (tools/exact_riemann.py).
+
+Bounds and why:
+- L1 errors (normalised by each jump, tools/sod_report.py) at N = 200 below
+  0.05: a first-order scheme smears each of the three waves over a few
+  particles; three waves of ~6 particles at half the jump on average give
+  3 * 6 * 0.5 / 200 = 0.045.
+- The errors fall monotonically from N = 200 to 400 to 800.
+- Plateaus: the pressure between rarefaction tail and contact within 0.5 %
+  of the exact p* (a plateau far from the waves carries only round-off and
+  the start-up error, which is a shrinking fraction of the particles), and
+  the shock within 3 particle spacings of its exact position.
+- Known limitation of eq. (14) (doc/validation.md): behind the shock the
+  density from (14) departs from m/spacing and the post-shock pressure is
+  ~1.5 % low at every resolution.  With the standard continuity equation
+  (`continuity mean`) the Rankine-Hugoniot state is recovered: post-shock
+  density within 0.5 % of the exact value.
+"""
+
+import json
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+import exact_riemann
+import sod_report
+from conftest import LMP, REPO, clean_environment
+
+LEFT = (1500.0, 0.0, 3.0e4, 3.0)
+RIGHT = (1200.0, 0.0, 1.0e4, 3.0)
+X0 = 0.05
+
+
+def run_sod(tmp_path, n, continuity="contact", scheme="euler"):
+    done = subprocess.run([LMP, "-in", "examples/sod/in.sod", "-log", "none", "-nocite",
+                           "-var", "N", str(n), "-var", "out", str(tmp_path),
+                           "-var", "continuity", continuity, "-var", "scheme", scheme],
+                          cwd=REPO, capture_output=True, text=True, timeout=600,
+                          env=clean_environment())
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    printed = dict(re.findall(r"^L1 (\w+) (\S+)$", done.stdout, re.M))
+    stem = tmp_path / f"sod_N{n}_{scheme}_{continuity}"
+    errors = json.loads(stem.with_suffix(".json").read_text())
+    assert set(printed) == {"rho", "u", "p", "e"}
+    for q in printed:
+        assert float(printed[q]) == pytest.approx(errors[q], rel=1e-3)
+    assert stem.with_suffix(".png").stat().st_size > 10000
+    _, _, columns = sod_report.read_last_snapshot(stem.with_suffix(".dump"))
+    return errors, columns
+
+
+def plateau_values(columns, t, xa, xb):
+    x = columns["x"]
+    inside = (x > xa) & (x < xb)
+    rho = columns["c_state[1]"][inside]
+    e = columns["c_state[2]"][inside]
+    return rho.mean(), ((3.0 - 1.0) * rho * e).mean()
+
+
+@pytest.fixture(scope="module")
+def sod_runs(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("sod")
+    return {n: run_sod(tmp, n) for n in (200, 400, 800)}
+
+
+def test_sod_error_bound_at_paper_resolution(sod_runs):
+    errors, _ = sod_runs[200]
+    for q in ("rho", "u", "p", "e"):
+        assert errors[q] < 0.05, (q, errors[q])
+
+
+def test_sod_errors_fall_with_resolution(sod_runs):
+    for q in ("rho", "u", "p", "e"):
+        e200, e400, e800 = (sod_runs[n][0][q] for n in (200, 400, 800))
+        assert e200 > e400 > e800, (q, e200, e400, e800)
+
+
+def test_sod_waves_and_plateaus(sod_runs):
+    errors, columns = sod_runs[800]
+    t = errors["t"]
+    wave = exact_riemann.wave_pattern(LEFT, RIGHT)
+    p_star, u_star = wave["p_star"], wave["u_star"]
+    contact = X0 + u_star * t
+    rarefaction_tail = X0 + wave["left"][2] * t
+    shock = X0 + wave["right"][1] * t
+    dx = 0.1 / 800
+    # between rarefaction tail and contact: pressure = p*
+    _, p_left = plateau_values(columns, t, rarefaction_tail + 10 * dx, contact - 10 * dx)
+    assert p_left == pytest.approx(p_star, rel=5e-3)
+    # shock position: where the velocity crosses u*/2
+    x, u = columns["x"], columns["vx"]
+    order = np.argsort(x)
+    x, u = x[order], u[order]
+    right = x > contact + 10 * dx
+    crossing = x[right][np.argmax(u[right] < 0.5 * u_star)]
+    assert abs(crossing - shock) < 3 * dx
+    # documented limitation of (14): post-shock pressure low by 1-2 %
+    _, p_shocked = plateau_values(columns, t, contact + 10 * dx, shock - 10 * dx)
+    assert 0.0 < (p_star - p_shocked) / p_star < 0.03
+
+
+def test_mean_continuity_recovers_the_shocked_state(tmp_path):
+    errors, columns = run_sod(tmp_path, 800, continuity="mean")
+    t = errors["t"]
+    wave = exact_riemann.wave_pattern(LEFT, RIGHT)
+    contact = X0 + wave["u_star"] * t
+    shock = X0 + wave["right"][1] * t
+    dx = 0.1 / 800
+    rho_shocked, p_shocked = plateau_values(columns, t, contact + 20 * dx, shock - 10 * dx)
+    assert rho_shocked == pytest.approx(wave["rho_star_r"], rel=5e-3)
+    assert p_shocked == pytest.approx(wave["p_star"], rel=5e-3)
+
+
+def test_kdk_scheme_runs_the_shock_tube(tmp_path):
+    errors, _ = run_sod(tmp_path, 200, scheme="kdk")
+    for q in ("rho", "u", "p", "e"):
+        assert errors[q] < 0.05, (q, errors[q])
