@@ -98,19 +98,24 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extscalar = 0;
   restart_global = 1;
-  restart_peratom = 1;
 
-  FixSPHRiemann::grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
+  // only kdk keeps per-atom state between the two halves of a step
+  if (scheme == KDK) {
+    restart_peratom = 1;
+    FixSPHRiemann::grow_arrays(atom->nmax);
+    atom->add_callback(Atom::GROW);
+    atom->add_callback(Atom::RESTART);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
 FixSPHRiemann::~FixSPHRiemann()
 {
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
+  if (scheme == KDK) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+  }
   memory->destroy(stored);
 }
 
@@ -375,7 +380,7 @@ void FixSPHRiemann::restart(char *buf)
 
 double FixSPHRiemann::memory_usage()
 {
-  return 2.0 * atom->nmax * sizeof(double);
+  return scheme == KDK ? 2.0 * atom->nmax * sizeof(double) : 0.0;
 }
 
 void FixSPHRiemann::grow_arrays(int nmax)
