@@ -53,11 +53,11 @@ static constexpr double BIG = 1.0e300;
 
 /* ----------------------------------------------------------------------
    fix ID group sph/riemann [scheme euler|kdk] [beta B] [adapt yes|no]
-                            [energy conservative|paper] [dtmax DT]
+                            [energy conservative|paper] [dtmax DT] [tstop T]
 ------------------------------------------------------------------------- */
 
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), scheme(EULER), beta(0.0), adapt(1), energy_paper(0), dtmax(0.0),
+    Fix(lmp, narg, arg), scheme(EULER), beta(0.0), adapt(1), energy_paper(0), dtmax(0.0), tstop(0.0),
     have_prediction(0), stored(nullptr), pair(nullptr)
 {
   if (!AtomVecSPHRiemann::instance(lmp))
@@ -82,6 +82,9 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
       if (value == "conservative") energy_paper = 0;
       else if (value == "paper") energy_paper = 1;
       else error->all(FLERR, "Fix sph/riemann: energy must be conservative or paper, not '{}'", value);
+    } else if (key == "tstop") {
+      tstop = utils::numeric(FLERR, value, false, lmp);
+      if (!(tstop > 0.0)) error->all(FLERR, "Fix sph/riemann: tstop must be > 0, not {}", value);
     } else if (key == "dtmax") {
       dtmax = utils::numeric(FLERR, value, false, lmp);
       if (!(dtmax > 0.0)) error->all(FLERR, "Fix sph/riemann: dtmax must be > 0, not {}", value);
@@ -340,6 +343,12 @@ void FixSPHRiemann::stable_timestep_set()
     if (dtmax > 0.0) dt = dtmax;
     else error->all(FLERR, "Fix sph/riemann: no signal speed anywhere (all sound speeds and "
                     "strain rates are zero): set dtmax or use adapt no");
+  }
+  if (tstop > 0.0) {
+    // land exactly on tstop: the time after this step is atime + (steps since atimestep + 1) dt
+    const double now = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    const double remaining = tstop - now;
+    if (remaining > 1.0e-12 * tstop && dt > remaining) dt = remaining;
   }
   if (dt == update->dt) return;
   update->update_time();
