@@ -36,7 +36,8 @@ if(LAMMPS_SOURCE_DIR)
     src/riemann_sph_plugin.cpp
     src/atom_vec_sph_riemann.cpp
     src/pair_sph_riemann.cpp
-    src/fix_sph_riemann.cpp)
+    src/fix_sph_riemann.cpp
+    src/compute_sph_riemann_atom.cpp)
   target_include_directories(riemannsphplugin PRIVATE ${LAMMPS_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(riemannsphplugin PRIVATE LAMMPS_${sizes})
   target_link_libraries(riemannsphplugin PRIVATE riemann_sph_core MPI::MPI_CXX)

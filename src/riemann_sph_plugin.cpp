@@ -12,6 +12,7 @@
 #include "version.h"
 
 #include "atom_vec_sph_riemann.h"
+#include "compute_sph_riemann_atom.h"
 #include "fix_sph_riemann.h"
 #include "pair_sph_riemann.h"
 
@@ -25,6 +26,11 @@ static Pair *pair_sph_riemann_creator(LAMMPS *lmp)
 static Fix *fix_sph_riemann_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixSPHRiemann(lmp, argc, argv);
+}
+
+static Compute *compute_sph_riemann_atom_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeSPHRiemannAtom(lmp, argc, argv);
 }
 
 static AtomVec *atom_vec_sph_riemann_creator(LAMMPS *lmp)
@@ -53,5 +59,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/riemann";
   plugin.info = "contact-Riemann SPH integrator (Parshikov & Medin 2002)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_sph_riemann_creator;
+  (*register_style)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "sph/riemann/atom";
+  plugin.info = "per-particle pressure, sound speed and diameter of sph/riemann particles";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_sph_riemann_atom_creator;
   (*register_style)(&plugin, lmp);
 }

@@ -59,3 +59,17 @@ def test_setforce_holds_a_quasi_1d_line(lmp):
     assert np.all(per_atom(lmp, "v")[:, 1:] == 0.0)
     assert np.all(per_atom(lmp, "x")[:, 1:] == y0)
     assert np.abs(per_atom(lmp, "v")[:, 0]).max() > 0.5    # the shock tube did run
+
+
+def test_compute_pressure_sound_speed_diameter(lmp):
+    """compute sph/riemann/atom gives the equation of state (49) of each particle."""
+    commands(lmp, gas_box_commands())
+    lmp.command("compute eos all sph/riemann/atom")
+    lmp.command("run 20")
+    values = np.array(lmp.numpy.extract_compute("eos", 1, 2))
+    ids = np.array(lmp.numpy.extract_atom("id")[:lmp.extract_global("nlocal")])
+    values = values[np.argsort(ids)]
+    rho, e, m = per_atom(lmp, "rho"), per_atom(lmp, "esph"), per_atom(lmp, "rmass")
+    np.testing.assert_allclose(values[:, 0], 0.4 * rho * e, rtol=1e-14)
+    np.testing.assert_allclose(values[:, 1], np.sqrt(1.4 * 0.4 * e), rtol=1e-14)
+    np.testing.assert_allclose(values[:, 2], np.cbrt(m / rho), rtol=1e-14)
