@@ -18,8 +18,8 @@ using namespace LAMMPS_NS;
 
 namespace {
 // names of the per-atom values for compute property/atom, in index order
-const char *const property_names[] = {"rho",  "drho", "esph",  "desph", "sxx",   "syy",
-                                      "szz",  "sxy",  "sxz",   "syz",   "fsphx", "fsphy",
+const char *const property_names[] = {"rho",   "drho",  "esph",  "desph", "sxx",   "syy",
+                                      "szz",   "sxy",   "sxz",   "syz",   "fsphx", "fsphy",
                                       "fsphz", "vestx", "vesty", "vestz"};
 constexpr int nproperties = sizeof(property_names) / sizeof(property_names[0]);
 }    // namespace
@@ -68,8 +68,10 @@ AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) : AtomVec(lmp), sdev(nullptr),
 
 void AtomVecSPHRiemann::add_field(const std::string &name, double ***address, int cols)
 {
-  auto match = std::find_if(atom->peratom.begin(), atom->peratom.end(),
-                            [&name](const Atom::PerAtom &p) { return p.name == name; });
+  auto match =
+      std::find_if(atom->peratom.begin(), atom->peratom.end(), [&name](const Atom::PerAtom &p) {
+        return p.name == name;
+      });
   if (match != atom->peratom.end()) {
     match->address = address;
     match->cols = cols;
@@ -127,7 +129,8 @@ void AtomVecSPHRiemann::create_atom_post(int ilocal)
 void AtomVecSPHRiemann::data_atom_post(int ilocal)
 {
   if (!(rmass[ilocal] > 0.0) || !std::isfinite(rmass[ilocal]))
-    error->one(FLERR, "Atoms section of data file: atom {} has mass {}; atom_style {} needs mass > 0",
+    error->one(FLERR,
+               "Atoms section of data file: atom {} has mass {}; atom_style {} needs mass > 0",
                atom->tag[ilocal], rmass[ilocal], style_name);
   if (!(rho[ilocal] > 0.0) || !std::isfinite(rho[ilocal]))
     error->one(FLERR,
@@ -160,14 +163,31 @@ void AtomVecSPHRiemann::pack_property_atom(int index, double *buf, int nvalues, 
   const int nlocal = atom->nlocal;
   auto value = [&](int i) -> double {
     switch (index) {
-      case 0: return rho[i];
-      case 1: return drho[i];
-      case 2: return esph[i];
-      case 3: return desph[i];
-      case 4: case 5: case 6: case 7: case 8: case 9: return sdev[i][index - 4];
-      case 10: case 11: case 12: return fsph[i][index - 10];
-      case 13: case 14: case 15: return vest[i][index - 13];
-      default: return 0.0;
+      case 0:
+        return rho[i];
+      case 1:
+        return drho[i];
+      case 2:
+        return esph[i];
+      case 3:
+        return desph[i];
+      case 4:
+      case 5:
+      case 6:
+      case 7:
+      case 8:
+      case 9:
+        return sdev[i][index - 4];
+      case 10:
+      case 11:
+      case 12:
+        return fsph[i][index - 10];
+      case 13:
+      case 14:
+      case 15:
+        return vest[i][index - 13];
+      default:
+        return 0.0;
     }
   };
   for (int i = 0, n = 0; i < nlocal; i++, n += nvalues)

@@ -57,8 +57,8 @@ static constexpr double BIG = 1.0e300;
 ------------------------------------------------------------------------- */
 
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), scheme(EULER), beta(0.0), adapt(1), energy_paper(0), dtmax(0.0), tstop(0.0),
-    have_prediction(0), stored(nullptr), pair(nullptr)
+    Fix(lmp, narg, arg), scheme(EULER), beta(0.0), adapt(1), energy_paper(0), dtmax(0.0),
+    tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr)
 {
   if (!AtomVecSPHRiemann::instance(lmp))
     error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
@@ -69,9 +69,12 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/riemann " + key, error);
     const std::string value = arg[iarg + 1];
     if (key == "scheme") {
-      if (value == "euler") scheme = EULER;
-      else if (value == "kdk") scheme = KDK;
-      else error->all(FLERR, "Fix sph/riemann: scheme must be euler or kdk, not '{}'", value);
+      if (value == "euler")
+        scheme = EULER;
+      else if (value == "kdk")
+        scheme = KDK;
+      else
+        error->all(FLERR, "Fix sph/riemann: scheme must be euler or kdk, not '{}'", value);
     } else if (key == "beta") {
       beta = utils::numeric(FLERR, value, false, lmp);
       if (!(beta > 0.0 && beta <= 1.0))
@@ -79,9 +82,12 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "adapt") {
       adapt = utils::logical(FLERR, value, false, lmp);
     } else if (key == "energy") {
-      if (value == "conservative") energy_paper = 0;
-      else if (value == "paper") energy_paper = 1;
-      else error->all(FLERR, "Fix sph/riemann: energy must be conservative or paper, not '{}'", value);
+      if (value == "conservative")
+        energy_paper = 0;
+      else if (value == "paper")
+        energy_paper = 1;
+      else
+        error->all(FLERR, "Fix sph/riemann: energy must be conservative or paper, not '{}'", value);
     } else if (key == "tstop") {
       tstop = utils::numeric(FLERR, value, false, lmp);
       if (!(tstop > 0.0)) error->all(FLERR, "Fix sph/riemann: tstop must be > 0, not {}", value);
@@ -143,11 +149,14 @@ void FixSPHRiemann::init()
   // lower (doc/fix_sph_riemann.md, doc/validation.md)
   if (!beta_given) {
     const int kdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
-    if (scheme == KDK) beta = 0.3;
-    else beta = (kdim == 1) ? 0.8 : 0.4;
+    if (scheme == KDK)
+      beta = 0.3;
+    else
+      beta = (kdim == 1) ? 0.8 : 0.4;
   }
   if (!force->newton_pair && comm->me == 0)
-    error->warning(FLERR, "Fix sph/riemann: with newton off the pair rates are computed twice "
+    error->warning(FLERR,
+                   "Fix sph/riemann: with newton off the pair rates are computed twice "
                    "across processor boundaries; newton on is faster and conserves momentum "
                    "to round-off");
 }
@@ -177,7 +186,8 @@ void FixSPHRiemann::setup_pre_force(int /*vflag*/)
 void FixSPHRiemann::setup(int /*vflag*/)
 {
   if (scheme == KDK) {
-    if (have_prediction) swap_stored();    // actual rho, E back; prediction kept
+    if (have_prediction)
+      swap_stored();    // actual rho, E back; prediction kept
     else {
       const int nlocal = atom->nlocal;
       for (int i = 0; i < nlocal; i++) {
@@ -238,10 +248,11 @@ void FixSPHRiemann::check_state(int i)
   const double *v = atom->v[i];
   if (!(rho > 0.0) || !std::isfinite(rho) || !std::isfinite(e) || !std::isfinite(v[0]) ||
       !std::isfinite(v[1]) || !std::isfinite(v[2]))
-    error->one(FLERR,
-               "Fix sph/riemann: atom {} has density {}, energy {}, velocity ({} {} {}) at step {}: "
-               "the integration is unstable (lower beta or the time step)",
-               atom->tag[i], rho, e, v[0], v[1], v[2], update->ntimestep);
+    error->one(
+        FLERR,
+        "Fix sph/riemann: atom {} has density {}, energy {}, velocity ({} {} {}) at step {}: "
+        "the integration is unstable (lower beta or the time step)",
+        atom->tag[i], rho, e, v[0], v[1], v[2], update->ntimestep);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -340,9 +351,12 @@ void FixSPHRiemann::stable_timestep_set()
   double dt = stable_timestep();
   if (dtmax > 0.0) dt = std::min(dt, dtmax);
   if (dt >= BIG) {
-    if (dtmax > 0.0) dt = dtmax;
-    else error->all(FLERR, "Fix sph/riemann: no signal speed anywhere (all sound speeds and "
-                    "strain rates are zero): set dtmax or use adapt no");
+    if (dtmax > 0.0)
+      dt = dtmax;
+    else
+      error->all(FLERR,
+                 "Fix sph/riemann: no signal speed anywhere (all sound speeds and "
+                 "strain rates are zero): set dtmax or use adapt no");
   }
   if (tstop > 0.0) {
     // land exactly on tstop: the time after this step is atime + (steps since atimestep + 1) dt

@@ -35,8 +35,9 @@ using namespace RiemannSPH;
 /* ---------------------------------------------------------------------- */
 
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
-    Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0), continuity_mean(0), cut_global(0.0), nmax(0),
-    pressure(nullptr), impedance(nullptr), diameter(nullptr)
+    Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0),
+    continuity_mean(0), cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr),
+    diameter(nullptr)
 {
   restartinfo = 0;    // like eam: pair_style and pair_coeff are given again after read_restart
   single_enable = 0;
@@ -87,13 +88,18 @@ void PairSPHRiemann::settings(int narg, char **arg)
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/riemann " + key, error);
     const std::string value = arg[iarg + 1];
     if (key == "kernel") {
-      if (value == "1d") kernel_dim = 1;
-      else if (value == "2d") kernel_dim = 2;
-      else if (value == "3d") kernel_dim = 3;
-      else error->all(FLERR, "Pair style sph/riemann: kernel must be 1d, 2d or 3d, not '{}'", value);
+      if (value == "1d")
+        kernel_dim = 1;
+      else if (value == "2d")
+        kernel_dim = 2;
+      else if (value == "3d")
+        kernel_dim = 3;
+      else
+        error->all(FLERR, "Pair style sph/riemann: kernel must be 1d, 2d or 3d, not '{}'", value);
     } else if (key == "solver") {
       if (value != "acoustic")
-        error->all(FLERR, "Pair style sph/riemann: unknown solver '{}' (available: acoustic)", value);
+        error->all(FLERR, "Pair style sph/riemann: unknown solver '{}' (available: acoustic)",
+                   value);
     } else if (key == "growth") {
       growth = utils::numeric(FLERR, value, false, lmp);
       if (!(growth >= 1.0))
@@ -103,10 +109,13 @@ void PairSPHRiemann::settings(int narg, char **arg)
       if (!(smoothing >= 0.5 && smoothing <= 3.0))
         error->all(FLERR, "Pair style sph/riemann: smoothing must be in [0.5, 3], not {}", value);
     } else if (key == "continuity") {
-      if (value == "contact") continuity_mean = 0;
-      else if (value == "mean") continuity_mean = 1;
-      else error->all(FLERR, "Pair style sph/riemann: continuity must be contact or mean, not '{}'",
-                      value);
+      if (value == "contact")
+        continuity_mean = 0;
+      else if (value == "mean")
+        continuity_mean = 1;
+      else
+        error->all(FLERR, "Pair style sph/riemann: continuity must be contact or mean, not '{}'",
+                   value);
     } else if (key == "continuity_factor") {
       continuity_factor = utils::numeric(FLERR, value, false, lmp);
       if (!(continuity_factor > 0.0))
@@ -142,8 +151,10 @@ void PairSPHRiemann::coeff(int narg, char **arg)
     if (m < 0) {
       std::string known;
       for (const auto &mat : materials) known += " " + mat.name;
-      error->all(FLERR, "Pair coeff sph/riemann: material '{}' for atom type {} is not in file {} "
-                 "(it defines:{})", arg[2 + itype], itype, materials_file, known);
+      error->all(FLERR,
+                 "Pair coeff sph/riemann: material '{}' for atom type {} is not in file {} "
+                 "(it defines:{})",
+                 arg[2 + itype], itype, materials_file, known);
     }
     type_material[itype] = m;
   }
@@ -363,7 +374,8 @@ template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY> void PairSPHRiemann::ev
       const double support = kernel_support * h;
       if (rsq >= support * support) continue;
       if (rsq < 1.0e-20 * h * h)
-        error->one(FLERR, "Pair style sph/riemann: atoms {} and {} are at the same position {} {} {}",
+        error->one(FLERR,
+                   "Pair style sph/riemann: atoms {} and {} are at the same position {} {} {}",
                    atom->tag[i], atom->tag[j], xi, yi, zi);
 
       const double r = std::sqrt(rsq);

@@ -25,6 +25,7 @@ import datetime
 import os
 import platform
 import re
+import resource
 import shlex
 import shutil
 import subprocess
@@ -95,7 +96,9 @@ class Run:
     cutoff: float        # master list distance cutoff
     timestep: float      # the timestep at the start of the run
     final_time: float    # "final time X" if the input prints it, else None
+    cpu_use: float       # LAMMPS's "X% CPU use": below 100 when the ranks had to wait
     wall_s: float
+    background: float = 0.0  # CPU cores busy with other processes during the run
     loop_times: list = dataclasses.field(default_factory=list)  # all repeats
 
     @property
@@ -174,6 +177,7 @@ def parse_output(text, command, cwd, wall_s):
         cutoff=float(_float(r"master list distance cutoff = (\S+)", text, "master list distance cutoff")),
         timestep=float(_float(r"^\s*Time step\s*:\s*(\S+)", text, "Time step")),
         final_time=float(final_time) if final_time is not None else None,
+        cpu_use=float(_float(r"^(\S+)% CPU use with", text, "% CPU use")),
         wall_s=wall_s,
     )
 
@@ -200,8 +204,10 @@ class Runner:
         log = logdir / ("%s.log" % stem)
         cmd = self.command(nprocs, list(args) + ["-log", log])
         start = time.monotonic()
+        busy0, ours0 = machine_cpu_seconds(), children_cpu_seconds()
         proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                               text=True, errors="replace")
+        busy1, ours1 = machine_cpu_seconds(), children_cpu_seconds()
         wall = time.monotonic() - start
         (logdir / ("%s.screen" % stem)).write_text(proc.stdout)
         if proc.returncode != 0 or re.search(r"^ERROR", proc.stdout, re.MULTILINE):
@@ -214,20 +220,31 @@ class Runner:
             raise BenchError("%s: %s\n  %s\n--- last output lines ---\n%s"
                              % (label, err, shlex.join(cmd),
                                 "\n".join(proc.stdout.splitlines()[-40:]))) from None
+        if busy0 is not None and busy1 is not None and wall > 0:
+            result.background = max(0.0, (busy1 - busy0) - (ours1 - ours0)) / wall
         if self.verbose:
-            print("  %-28s %2d rank(s) %6d steps %8d atoms  loop %8.4f s  wall %6.2f s"
-                  % (label, nprocs, result.steps, result.atoms, result.loop_time, wall),
-                  flush=True)
+            print("  %-26s %d rank(s) %6d steps %7d atoms  loop %8.4f s  wall %6.2f s  "
+                  "CPU use %5.1f%%  other load %.2f cores"
+                  % (label, nprocs, result.steps, result.atoms, result.loop_time, wall,
+                     result.cpu_use, result.background), flush=True)
         return result
 
-    def best_of(self, repeats, label, nprocs, args, cwd):
-        """Run `repeats` times; the run with the smallest loop time, all loop times attached."""
-        runs = [self.run("%s_r%d" % (label, k), nprocs, args, cwd) for k in range(repeats)]
-        steps = {(r.steps, r.atoms) for r in runs}
-        if len(steps) != 1:
-            raise BenchError("%s: repeats disagree on steps/atoms: %s" % (label, sorted(steps)))
-        best = min(runs, key=lambda r: r.loop_time)
-        best.loop_times = [r.loop_time for r in runs]
+    def best_of(self, repeats, cases):
+        """Run each case `repeats` times, the cases interleaved within each round so that a
+        passing disturbance hits them alike.  cases: key -> (label, nprocs, args, cwd).
+        Returns key -> the run with the smallest loop time, all loop times attached."""
+        runs = {key: [] for key in cases}
+        for k in range(repeats):
+            for key, (label, nprocs, args, cwd) in cases.items():
+                runs[key].append(self.run("%s_r%d" % (label, k), nprocs, args, cwd))
+        best = {}
+        for key, rs in runs.items():
+            steps = {(r.steps, r.atoms) for r in rs}
+            if len(steps) != 1:
+                raise BenchError("%s: repeats disagree on steps/atoms: %s"
+                                 % (cases[key][0], sorted(steps)))
+            best[key] = min(rs, key=lambda r: r.loop_time)
+            best[key].loop_times = [r.loop_time for r in rs]
         return best
 
 
@@ -244,11 +261,9 @@ def bench_gasbox(runner, mode, skipped):
             skipped.append("gas box N = %d (%d particles): needs about %.1f GB, %.1f GB available"
                            % (n, n ** 3, need / 1e9, avail / 1e9))
             continue
-        steps = gas_steps(n, mode.gas_work)
-        for nprocs in RANKS:
-            args = ["-in", GASBOX_INPUT, "-var", "n", n, "-var", "steps", steps]
-            results[(n, nprocs)] = runner.best_of(mode.repeats, "gasbox_n%d_np%d" % (n, nprocs),
-                                                  nprocs, args, REPO)
+        args = ["-in", GASBOX_INPUT, "-var", "n", n, "-var", "steps", gas_steps(n, mode.gas_work)]
+        cases = {(n, p): ("gasbox_n%d_np%d" % (n, p), p, args, REPO) for p in RANKS}
+        results.update(runner.best_of(mode.repeats, cases))
     return results
 
 
@@ -258,7 +273,8 @@ def bench_sod(runner, mode):
         out = runner.workdir / ("sod_%d" % n)
         out.mkdir(parents=True, exist_ok=True)
         args = ["-in", SOD_INPUT, "-var", "N", n, "-var", "out", out]
-        results[n] = runner.best_of(mode.repeats, "sod_n%d" % n, 1, args, REPO)
+        cases = {n: ("sod_n%d" % n, 1, args, REPO)}
+        results.update(runner.best_of(mode.repeats, cases))
     return results
 
 
@@ -268,12 +284,13 @@ def bench_shock(runner, mode, lammps_source):
         raise BenchError("LAMMPS's shock-tube input %s is missing" % lammps_input)
     cwd = runner.workdir / "shock_idealgas"
     cwd.mkdir(parents=True, exist_ok=True)        # shock2d.lmp writes log.2d and dump.2d here
-    idealgas = runner.best_of(mode.shock_repeats, "shock_idealgas", 1,
-                              ["-in", lammps_input.resolve()], cwd)
     out = runner.workdir / "shock_riemann"
     out.mkdir(parents=True, exist_ok=True)
-    riemann = runner.best_of(mode.shock_repeats, "shock_riemann", 1,
-                             ["-in", RIEMANN_SHOCK_INPUT, "-var", "out", out], REPO)
+    best = runner.best_of(mode.shock_repeats, {
+        "idealgas": ("shock_idealgas", 1, ["-in", lammps_input.resolve()], cwd),
+        "riemann": ("shock_riemann", 1, ["-in", RIEMANN_SHOCK_INPUT, "-var", "out", out], REPO),
+    })
+    idealgas, riemann = best["idealgas"], best["riemann"]
     if idealgas.atoms != riemann.atoms:
         raise BenchError("the shock tubes differ in atom count: %d (sph/idealgas) vs %d"
                          % (idealgas.atoms, riemann.atoms))
@@ -291,6 +308,22 @@ def cpu_model():
     except OSError:
         pass
     return platform.processor() or "unknown CPU"
+
+
+def machine_cpu_seconds():
+    """CPU seconds the whole machine has spent busy (including steal), from /proc/stat."""
+    try:
+        fields = Path("/proc/stat").read_text().splitlines()[0].split()
+        user, nice, system, _idle, _iowait, irq, softirq, steal = (int(f) for f in fields[1:9])
+    except (OSError, ValueError, IndexError):
+        return None
+    return (user + nice + system + irq + softirq + steal) / os.sysconf("SC_CLK_TCK")
+
+
+def children_cpu_seconds():
+    """CPU seconds of this program's finished child processes (mpirun, lmp and theirs)."""
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def mem_available_bytes():

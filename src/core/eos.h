@@ -21,10 +21,10 @@ enum class EosKind { IDEAL_GAS, LINEAR, LINEAR_C0 };
 struct Material {
   std::string name;
   EosKind eos = EosKind::IDEAL_GAS;
-  double gamma = 0.0;            // ideal_gas: ratio of specific heats
-  double rho0 = 0.0;             // linear, linear_c0: reference density
-  double bulk_modulus = 0.0;     // linear: K
-  double sound_speed0 = 0.0;     // linear_c0: C0
+  double gamma = 0.0;           // ideal_gas: ratio of specific heats
+  double rho0 = 0.0;            // linear, linear_c0: reference density
+  double bulk_modulus = 0.0;    // linear: K
+  double sound_speed0 = 0.0;    // linear_c0: C0
 };
 
 struct EosState {

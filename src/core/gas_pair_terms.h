@@ -32,8 +32,8 @@ struct GasParticle {
   double mass;
   double rho;
   double pressure;
-  double impedance;    // rho C
-  double velocity_r;   // U . e_R with e_R from i to j
+  double impedance;     // rho C
+  double velocity_r;    // U . e_R with e_R from i to j
 };
 
 struct GasPairTerms {

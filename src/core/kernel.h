@@ -17,9 +17,12 @@ template <int DIM> inline double kernel_inverse_norm(double h)
 {
   static_assert(DIM >= 1 && DIM <= 3, "kernel dimension must be 1, 2 or 3");
   constexpr double pi = 3.14159265358979323846;
-  if constexpr (DIM == 1) return 1.0 / (1.5 * h);
-  else if constexpr (DIM == 2) return 1.0 / (0.7 * pi * h * h);
-  else return 1.0 / (pi * h * h * h);
+  if constexpr (DIM == 1)
+    return 1.0 / (1.5 * h);
+  else if constexpr (DIM == 2)
+    return 1.0 / (0.7 * pi * h * h);
+  else
+    return 1.0 / (pi * h * h * h);
 }
 
 // Shape of eq. (47) without the normalisation: N * W(phi), phi = r/h.
@@ -64,9 +67,12 @@ constexpr double kernel_support = 2.0;
 template <int DIM> inline double particle_diameter(double mass, double rho)
 {
   const double volume = mass / rho;
-  if constexpr (DIM == 1) return volume;
-  else if constexpr (DIM == 2) return std::sqrt(volume);
-  else return std::cbrt(volume);
+  if constexpr (DIM == 1)
+    return volume;
+  else if constexpr (DIM == 2)
+    return std::sqrt(volume);
+  else
+    return std::cbrt(volume);
 }
 
 inline double particle_diameter(int dim, double mass, double rho)

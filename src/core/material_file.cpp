@@ -53,8 +53,8 @@ namespace {
                                   mat.name + "' (known: ideal_gas, linear, linear_c0)");
     mat.eos = spec->second.kind;
     if ((words.size() - 2) % 2 != 0)
-      throw MaterialFileError(line, "key '" + words.back() + "' of material '" + mat.name +
-                                  "' has no value");
+      throw MaterialFileError(
+          line, "key '" + words.back() + "' of material '" + mat.name + "' has no value");
 
     std::set<std::string> given;
     for (std::size_t k = 2; k < words.size(); k += 2) {
@@ -62,28 +62,34 @@ namespace {
       const bool allowed = std::find(spec->second.required.begin(), spec->second.required.end(),
                                      key) != spec->second.required.end();
       if (!allowed)
-        throw MaterialFileError(line, "key '" + key + "' is not a parameter of equation of state '" +
+        throw MaterialFileError(line,
+                                "key '" + key + "' is not a parameter of equation of state '" +
                                     words[1] + "' (material '" + mat.name + "')");
       if (!given.insert(key).second)
-        throw MaterialFileError(line, "key '" + key + "' given twice for material '" + mat.name + "'");
+        throw MaterialFileError(line,
+                                "key '" + key + "' given twice for material '" + mat.name + "'");
       const double value = parse_number(words[k + 1], line, key);
       if (key == "gamma") {
         if (!(value > 1.0))
-          throw MaterialFileError(line, "gamma = " + words[k + 1] + " of material '" + mat.name +
-                                      "' must be > 1");
+          throw MaterialFileError(
+              line, "gamma = " + words[k + 1] + " of material '" + mat.name + "' must be > 1");
         mat.gamma = value;
       } else {
         if (!(value > 0.0))
-          throw MaterialFileError(line, key + " = " + words[k + 1] + " of material '" + mat.name +
-                                      "' must be > 0");
-        if (key == "rho0") mat.rho0 = value;
-        else if (key == "K") mat.bulk_modulus = value;
-        else if (key == "C0") mat.sound_speed0 = value;
+          throw MaterialFileError(
+              line, key + " = " + words[k + 1] + " of material '" + mat.name + "' must be > 0");
+        if (key == "rho0")
+          mat.rho0 = value;
+        else if (key == "K")
+          mat.bulk_modulus = value;
+        else if (key == "C0")
+          mat.sound_speed0 = value;
       }
     }
     for (const auto &key : spec->second.required)
       if (!given.count(key))
-        throw MaterialFileError(line, "material '" + mat.name + "' (" + words[1] +
+        throw MaterialFileError(line,
+                                "material '" + mat.name + "' (" + words[1] +
                                     ") lacks required key '" + key + "'");
     return mat;
   }

@@ -20,8 +20,7 @@ namespace RiemannSPH {
 
 class MaterialFileError : public std::runtime_error {
  public:
-  MaterialFileError(int line, const std::string &msg) :
-      std::runtime_error(msg), line_number(line)
+  MaterialFileError(int line, const std::string &msg) : std::runtime_error(msg), line_number(line)
   {
   }
   int line_number;    // 1-based; 0 when the error is not tied to a line

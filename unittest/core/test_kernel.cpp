@@ -18,7 +18,7 @@ template <int DIM> double kernel_integral(double h, int n)
   double sum = 0.0;
   for (int k = 0; k < n; k++) {
     const double r = (k + 0.5) * dr;
-    double measure = 2.0;                                   // 1D: both sides
+    double measure = 2.0;    // 1D: both sides
     if (DIM == 2) measure = 2.0 * pi * r;
     if (DIM == 3) measure = 4.0 * pi * r * r;
     sum += kernel_value<DIM>(r, h) * measure * dr;
@@ -41,8 +41,7 @@ TEST(Kernel, DerivativeMatchesFiniteDifference)
 {
   const double eps = 1e-6;
   for (double phi = 0.05; phi < 2.0; phi += 0.0731) {
-    const double fd =
-        (cubic_spline_shape(phi + eps) - cubic_spline_shape(phi - eps)) / (2.0 * eps);
+    const double fd = (cubic_spline_shape(phi + eps) - cubic_spline_shape(phi - eps)) / (2.0 * eps);
     // central difference error ~ eps^2 * W''' ~ 1e-12
     EXPECT_NEAR(cubic_spline_shape_derivative(phi), fd, 1e-9) << "phi = " << phi;
   }
