@@ -28,6 +28,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <map>
 
 using namespace LAMMPS_NS;
 using namespace RiemannSPH;
@@ -228,6 +229,31 @@ void PairSPHRiemann::init_style()
   MPI_Allreduce(&dmax_local, &dmax, 1, MPI_DOUBLE, MPI_MAX, world);
   if (!(dmax > 0.0)) error->all(FLERR, "Pair style sph/riemann: no particles to size the cutoff");
   cut_global = kernel_support * smoothing * growth * dmax;
+  choose_skin(dmax);
+}
+
+/* ----------------------------------------------------------------------
+   LAMMPS's default skin is a fixed length per unit style (0.001 m in SI),
+   unrelated to the particle size: while the user has not chosen one with
+   the neighbor command (the skin is still that default), use 0.3 D_max.
+   The skin never affects results (neigh_modify check yes), only speed.
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::choose_skin(double dmax)
+{
+  static const std::map<std::string, double> unit_default_skin = {
+      {"lj", 0.3},  {"real", 2.0}, {"metal", 2.0}, {"si", 0.001},
+      {"cgs", 0.1}, {"electron", 2.0}, {"micro", 0.1}, {"nano", 0.1}};
+  const auto it = unit_default_skin.find(update->unit_style);
+  if (it == unit_default_skin.end() || neighbor->skin != it->second) return;
+  const double skin = 0.3 * dmax;
+  if (skin == neighbor->skin) return;
+  neighbor->skin = skin;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "Pair sph/riemann: neighbor skin set to {:.6g} (0.3 particle diameters) in place "
+                   "of the {} units default {}; the neighbor command overrides this\n",
+                   skin, update->unit_style, it->second);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -54,6 +54,7 @@ class PairSPHRiemann : public Pair {
 
   void allocate();
   void read_materials(const std::string &file);
+  void choose_skin(double dmax);
   void compute_particle_states(int nall);
   template <int DIM> void compute_diameters(int nall);
   template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY> void eval();

@@ -54,6 +54,8 @@ SPEEDUP_PARTICLES = 1.0e5         # ... at (about) this many particles
 RANKS = (1, 2)
 GAS_MIN_STEPS = 20
 BYTES_PER_PARTICLE_GUESS = 2500   # to skip gas boxes that would not fit in memory
+BACKGROUND_LIMIT = 0.25           # other processes' load (cores) that marks a run as shared
+CPU_USE_LIMIT = 95.0              # LAMMPS's "% CPU use" below which a run had to wait
 
 
 @dataclasses.dataclass(frozen=True)
@@ -490,6 +492,13 @@ def fmt_rate(x):
     return "%.3g" % x
 
 
+LOAD_HEADER = ["CPU use %", "other load (cores)"]
+
+
+def load_cells(run):
+    return ["%.1f" % run.cpu_use, "%.2f" % run.background]
+
+
 def md_table(header, rows):
     lines = ["| " + " | ".join(header) + " |",
              "|" + "|".join("---" for _ in header) + "|"]
@@ -510,6 +519,22 @@ def main_sections(run):
     """The profile sections of a run, largest first, as 'Name x%'."""
     ordered = sorted(PROFILE, key=lambda s: -run.pct(s))
     return ", ".join("%s %.1f%%" % (s, run.pct(s)) for s in ordered)
+
+
+def contention_note(runs):
+    """A sentence on other processes that shared the CPUs during the reported runs."""
+    busy = [r for r in runs if r.background > BACKGROUND_LIMIT or r.cpu_use < CPU_USE_LIMIT]
+    text = (" The 'other load' columns give the CPU cores that processes other than the "
+            "benchmark kept busy during each reported run (from /proc/stat), and 'CPU use' is "
+            "LAMMPS's own figure.")
+    if busy:
+        text += (" %d of the %d reported runs shared the machine (other load above %.2f cores "
+                 "or CPU use below %.0f%%), so their numbers are on the pessimistic side; the "
+                 "2-rank runs suffer most." % (len(busy), len(runs), BACKGROUND_LIMIT,
+                                               CPU_USE_LIMIT))
+    else:
+        text += " No reported run shared the machine noticeably."
+    return text
 
 
 def verdict(met):
@@ -612,11 +637,7 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
     out.append("")
     out.append("## Setup")
     out.append("")
-    load_note = ""
-    if max(prov.load_before[0], prov.load_after[0]) > 0.5:
-        load_note = (" The load average was above 0.5 around the runs: other work shared the "
-                     "cores, so these numbers are on the pessimistic side and the 2-rank runs "
-                     "suffer most.")
+    load_note = contention_note(list(gas.values()) + list(sod.values()) + [idealgas, riemann])
     out.append(md_table(["item", "value"], [
         ["machine", "%s, %d cores, %.0f GB memory" % (prov.cpu, prov.cores, prov.mem_gb)],
         ["LAMMPS", "%s (`$LAMMPS_BINARY_DIR/lmp`, plugin from `$LAMMPS_PLUGIN_PATH`)" % prov.version],
@@ -652,10 +673,10 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
         rows.append([n ** 3, p, r.steps, "%.4g" % r.loop_time, fmt_rate(r.particle_steps_per_s),
                      "%.1f" % r.pairs_per_atom, "%.1f" % r.ns_per_pair,
                      "%.0f" % r.bytes_per_particle]
-                    + ["%.1f" % r.pct(s) for s in PROFILE])
+                    + ["%.1f" % r.pct(s) for s in PROFILE] + load_cells(r))
     out.append(md_table(["particles", "ranks", "steps", "loop time (s)", "particle-steps/s",
                          "pairs/atom", "ns/pair", "bytes/particle"]
-                        + ["%% %s" % s for s in PROFILE], rows))
+                        + ["%% %s" % s for s in PROFILE] + LOAD_HEADER, rows))
     out.append("")
     out.append("pairs/atom is LAMMPS's `Ave neighs/atom` of the half neighbour list (each pair "
                "once, neighbour cutoff %s plus skin); ns/pair is the Pair time summed over ranks "
@@ -696,9 +717,10 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
         r = sod[n]
         rows.append([n, r.atoms, r.steps, "%.4g" % r.loop_time, fmt_rate(r.particle_steps_per_s),
                      "%.2f" % r.pairs_per_atom, r.neigh_builds]
-                    + ["%.1f" % r.pct(s) for s in PROFILE])
+                    + ["%.1f" % r.pct(s) for s in PROFILE] + load_cells(r))
     out.append(md_table(["n", "particles", "steps", "loop time (s)", "particle-steps/s",
-                         "pairs/atom", "list builds"] + ["%% %s" % s for s in PROFILE], rows))
+                         "pairs/atom", "list builds"] + ["%% %s" % s for s in PROFILE]
+                        + LOAD_HEADER, rows))
     out.append("")
     out.append("*%s*" % stamp_md)
     out.append("")
@@ -730,10 +752,10 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
                      fmt_rate(r.particle_steps_per_s), "%.3g" % r.cutoff,
                      "%.1f%s" % (r.ave_neighs, " (full)" if r.full_list else ""),
                      "%.1f" % r.pairs_per_atom, r.neigh_builds]
-                    + ["%.1f" % r.pct(s) for s in PROFILE])
+                    + ["%.1f" % r.pct(s) for s in PROFILE] + load_cells(r))
     out.append(md_table(["pair style", "steps", "t reached", "loop times (s)", "min loop time (s)",
                          "particle-steps/s", "list cutoff", "Ave neighs/atom", "pairs/atom",
-                         "list builds"] + ["%% %s" % s for s in PROFILE], rows))
+                         "list builds"] + ["%% %s" % s for s in PROFILE] + LOAD_HEADER, rows))
     out.append("")
     out.append(md_table(["ratio riemann / idealgas", "value"], [
         ["particle-steps/s (per-step throughput)", "%.2fx" % a_ratio],

@@ -73,3 +73,14 @@ def test_compute_pressure_sound_speed_diameter(lmp):
     np.testing.assert_allclose(values[:, 0], 0.4 * rho * e, rtol=1e-14)
     np.testing.assert_allclose(values[:, 1], np.sqrt(1.4 * 0.4 * e), rtol=1e-14)
     np.testing.assert_allclose(values[:, 2], np.cbrt(m / rho), rtol=1e-14)
+
+
+def test_default_skin_follows_particle_size(tmp_path):
+    """LAMMPS's unit-default skin (0.001 m in SI) is replaced by 0.3 D; a
+    skin chosen with the neighbor command is kept."""
+    from conftest import run_lmp
+    base = gas_box_commands(n=4).replace("neighbor 0.003 bin\n", "")
+    out = run_lmp(base + "run 0\n", tmp_path)
+    assert "neighbor skin set to 0.003 (0.3 particle diameters)" in out
+    out = run_lmp(base + "neighbor 0.002 bin\nrun 0\n", tmp_path)
+    assert "neighbor skin set" not in out
