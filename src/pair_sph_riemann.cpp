@@ -13,6 +13,7 @@
 #include "core/gas_pair_terms.h"
 #include "core/kernel.h"
 #include "core/material_file.h"
+#include "core/riemann_exact.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -37,9 +38,12 @@ using namespace RiemannSPH;
 
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0),
-    continuity_mean(0), cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr),
-    diameter(nullptr)
+    continuity_mean(0), solver(ACOUSTIC), viscosity_quadratic(20.0), viscosity_linear(0.5),
+    cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr), diameter(nullptr),
+    strain_rate(nullptr)
 {
+  comm_forward = 1;    // the artificial viscosity of solver mean
+  comm_reverse = 1;
   restartinfo = 0;    // like eam: pair_style and pair_coeff are given again after read_restart
   single_enable = 0;
   one_coeff = 1;
@@ -53,6 +57,7 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(pressure);
   memory->destroy(impedance);
   memory->destroy(diameter);
+  memory->destroy(strain_rate);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -72,7 +77,8 @@ void PairSPHRiemann::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style sph/riemann [kernel 1d|2d|3d] [solver acoustic] [growth G]
+   pair_style sph/riemann [kernel 1d|2d|3d] [solver acoustic|exact|mean]
+                          [viscosity A B] [growth G] [smoothing ETA]
                           [continuity contact|mean] [continuity_factor C]
 ------------------------------------------------------------------------- */
 
@@ -83,6 +89,10 @@ void PairSPHRiemann::settings(int narg, char **arg)
   continuity_factor = 2.0;
   continuity_mean = 0;
   smoothing = 1.0;
+  solver = ACOUSTIC;
+  viscosity_quadratic = 20.0;
+  viscosity_linear = 0.5;
+  bool viscosity_given = false;
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -98,9 +108,26 @@ void PairSPHRiemann::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style sph/riemann: kernel must be 1d, 2d or 3d, not '{}'", value);
     } else if (key == "solver") {
-      if (value != "acoustic")
-        error->all(FLERR, "Pair style sph/riemann: unknown solver '{}' (available: acoustic)",
+      if (value == "acoustic")
+        solver = ACOUSTIC;
+      else if (value == "exact")
+        solver = EXACT;
+      else if (value == "mean")
+        solver = MEAN;
+      else
+        error->all(FLERR,
+                   "Pair style sph/riemann: unknown solver '{}' (available: acoustic, exact, mean)",
                    value);
+    } else if (key == "viscosity") {
+      if (iarg + 3 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/riemann viscosity", error);
+      viscosity_given = true;
+      viscosity_quadratic = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      viscosity_linear = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(viscosity_quadratic >= 0.0) || !(viscosity_linear >= 0.0))
+        error->all(FLERR, "Pair style sph/riemann: viscosity coefficients must be >= 0, not {} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      iarg += 1;    // three words in all
     } else if (key == "growth") {
       growth = utils::numeric(FLERR, value, false, lmp);
       if (!(growth >= 1.0))
@@ -126,6 +153,10 @@ void PairSPHRiemann::settings(int narg, char **arg)
     }
     iarg += 2;
   }
+  if (viscosity_given && solver != MEAN)
+    error->all(FLERR,
+               "Pair style sph/riemann: viscosity applies to solver mean only (the contact "
+               "solvers need no artificial viscosity)");
 }
 
 /* ----------------------------------------------------------------------
@@ -212,6 +243,17 @@ void PairSPHRiemann::init_style()
 
   neighbor->add_request(this);
 
+  type_gamma.assign(atom->ntypes + 1, 0.0);
+  for (int itype = 1; itype <= atom->ntypes; itype++) {
+    const Material &mat = material_of_type(itype);
+    if (solver == EXACT && mat.eos != EosKind::IDEAL_GAS)
+      error->all(FLERR,
+                 "Pair style sph/riemann: solver exact needs ideal_gas materials; atom type {} is "
+                 "material '{}'",
+                 itype, mat.name);
+    type_gamma[itype] = mat.gamma;
+  }
+
   // the neighbour cutoff follows from the largest particle: 2 h <= 2 D_max,
   // with room for the largest particle to grow by 'growth' during the run
   double dmax_local = 0.0;
@@ -242,7 +284,7 @@ void PairSPHRiemann::init_style()
 void PairSPHRiemann::choose_skin(double dmax)
 {
   static const std::map<std::string, double> unit_default_skin = {
-      {"lj", 0.3},  {"real", 2.0}, {"metal", 2.0}, {"si", 0.001},
+      {"lj", 0.3},  {"real", 2.0},     {"metal", 2.0}, {"si", 0.001},
       {"cgs", 0.1}, {"electron", 2.0}, {"micro", 0.1}, {"nano", 0.1}};
   const auto it = unit_default_skin.find(update->unit_style);
   if (it == unit_default_skin.end() || neighbor->skin != it->second) return;
@@ -250,10 +292,11 @@ void PairSPHRiemann::choose_skin(double dmax)
   if (skin == neighbor->skin) return;
   neighbor->skin = skin;
   if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "Pair sph/riemann: neighbor skin set to {:.6g} (0.3 particle diameters) in place "
-                   "of the {} units default {}; the neighbor command overrides this\n",
-                   skin, update->unit_style, it->second);
+    utils::logmesg(
+        lmp,
+        "Pair sph/riemann: neighbor skin set to {:.6g} (0.3 particle diameters) in place "
+        "of the {} units default {}; the neighbor command overrides this\n",
+        skin, update->unit_style, it->second);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -323,6 +366,8 @@ void PairSPHRiemann::compute(int eflag, int vflag)
     memory->destroy(pressure);
     memory->destroy(impedance);
     memory->destroy(diameter);
+    memory->destroy(strain_rate);
+    memory->create(strain_rate, nmax, "pair:strain_rate");
     memory->create(pressure, nmax, "pair:pressure");
     memory->create(impedance, nmax, "pair:impedance");
     memory->create(diameter, nmax, "pair:diameter");
@@ -330,17 +375,21 @@ void PairSPHRiemann::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   compute_particle_states(nall);
 
+  const bool viscous = solver == MEAN && (viscosity_quadratic > 0.0 || viscosity_linear > 0.0);
   switch (kernel_dim) {
     case 1:
       compute_diameters<1>(nall);
+      if (viscous) add_artificial_viscosity<1>();
       eval_dispatch<1>();
       break;
     case 2:
       compute_diameters<2>(nall);
+      if (viscous) add_artificial_viscosity<2>();
       eval_dispatch<2>();
       break;
     default:
       compute_diameters<3>(nall);
+      if (viscous) add_artificial_viscosity<3>();
       eval_dispatch<3>();
       break;
   }
@@ -354,14 +403,113 @@ void PairSPHRiemann::compute(int eflag, int vflag)
 
 template <int DIM> void PairSPHRiemann::eval_dispatch()
 {
-  if (force->newton_pair) {
-    continuity_mean ? eval<DIM, 1, 1>() : eval<DIM, 1, 0>();
+  const int newton = force->newton_pair;
+  // solver mean is standard SPH: the continuity form makes no difference there
+  if (solver == MEAN) {
+    newton ? eval<DIM, 1, 0, MEAN>() : eval<DIM, 0, 0, MEAN>();
+  } else if (solver == EXACT) {
+    if (newton)
+      continuity_mean ? eval<DIM, 1, 1, EXACT>() : eval<DIM, 1, 0, EXACT>();
+    else
+      continuity_mean ? eval<DIM, 0, 1, EXACT>() : eval<DIM, 0, 0, EXACT>();
   } else {
-    continuity_mean ? eval<DIM, 0, 1>() : eval<DIM, 0, 0>();
+    if (newton)
+      continuity_mean ? eval<DIM, 1, 1, ACOUSTIC>() : eval<DIM, 1, 0, ACOUSTIC>();
+    else
+      continuity_mean ? eval<DIM, 0, 1, ACOUSTIC>() : eval<DIM, 0, 0, ACOUSTIC>();
   }
 }
 
-template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY> void PairSPHRiemann::eval()
+/* ----------------------------------------------------------------------
+   solver mean: the artificial viscosity (53) of standard SPH,
+     pi_i = A rho_i D_i^2 eps_i |eps_i| + B rho_i D_i C_i eps_i,
+   with eps_i = (1/rho_i) d rho_i/dt of the standard continuity equation
+   (6) at the current state (a first pass over the pairs), added to the
+   pressure of each particle as a "friction momentum flux density"
+------------------------------------------------------------------------- */
+
+template <int DIM> void PairSPHRiemann::add_artificial_viscosity()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) strain_rate[i] = 0.0;
+  if (force->newton_pair) {
+    strain_rate_pass<DIM, 1>();
+    comm->reverse_comm(this);
+  } else {
+    strain_rate_pass<DIM, 0>();
+  }
+  const double *rho = atom->rho;
+  for (int i = 0; i < nlocal; i++) {
+    // compression only (eps > 0): (53) as printed keeps the sign of eps, and
+    // in expansion it lowers the pressure until the run blows up (measured:
+    // doc/validation.md); like von Neumann-Richtmyer viscosity, it acts in
+    // compression
+    const double eps = std::max(strain_rate[i], 0.0);
+    const double d = diameter[i];
+    const double c = impedance[i] / rho[i];
+    // the viscous pressure replaces the strain rate, for the ghosts' copy
+    strain_rate[i] =
+        viscosity_quadratic * rho[i] * d * d * eps * eps + viscosity_linear * rho[i] * d * c * eps;
+  }
+  comm->forward_comm(this);
+  for (int i = 0; i < nall; i++) pressure[i] += strain_rate[i];
+}
+
+template <int DIM, int NEWTON_PAIR> void PairSPHRiemann::strain_rate_pass()
+{
+  const double *const *const x = atom->x;
+  const double *const *const vest = atom->vest;
+  const double *rmass = atom->rmass;
+  const double *rho = atom->rho;
+  const int nlocal = atom->nlocal;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    double epsi = 0.0;
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
+      if (rsq >= kernel_support * kernel_support * h * h || rsq == 0.0) continue;
+      const double r = std::sqrt(rsq);
+      // eq. (6) divided by rho_i: -m_j/(rho_j h) W' (U_i^R - U_j^R), e_R from i to j
+      const double du_r = ((vest[i][0] - vest[j][0]) * dx + (vest[i][1] - vest[j][1]) * dy +
+                           (vest[i][2] - vest[j][2]) * dz) /
+          r;
+      const double g = -kernel_derivative<DIM>(r, h) / h * du_r;
+      epsi += rmass[j] / rho[j] * g;
+      if (NEWTON_PAIR || j < nlocal) strain_rate[j] += rmass[i] / rho[i] * g;
+    }
+    strain_rate[i] += epsi;
+  }
+}
+
+int PairSPHRiemann::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
+                                      int * /*pbc*/)
+{
+  for (int k = 0; k < n; k++) buf[k] = strain_rate[list_[k]];
+  return n;
+}
+
+void PairSPHRiemann::unpack_forward_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) strain_rate[first + k] = buf[k];
+}
+
+int PairSPHRiemann::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) buf[k] = strain_rate[first + k];
+  return n;
+}
+
+void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  for (int k = 0; k < n; k++) strain_rate[list_[k]] += buf[k];
+}
+
+template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER> void PairSPHRiemann::eval()
 {
   constexpr ContinuityForm form = MEAN_CONTINUITY ? ContinuityForm::MEAN : ContinuityForm::CONTACT;
   auto avec = AtomVecSPHRiemann::instance(lmp);
@@ -371,6 +519,7 @@ template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY> void PairSPHRiemann::ev
   double *const *const fsph = avec->fsph;
   const double *rmass = atom->rmass;
   const double *rho = atom->rho;
+  const int *type = atom->type;
   double *drho = atom->drho;
   double *desph = atom->desph;
   const int nlocal = atom->nlocal;
@@ -386,6 +535,7 @@ template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY> void PairSPHRiemann::ev
     const double vxi = vest[i][0], vyi = vest[i][1], vzi = vest[i][2];
     const double di = diameter[i];
     GasParticle pi{rmass[i], rho[i], pressure[i], impedance[i], 0.0};
+    [[maybe_unused]] const double gammai = type_gamma[type[i]];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
 
     const int *jlist = firstneigh[i];
@@ -410,8 +560,22 @@ template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY> void PairSPHRiemann::ev
       pi.velocity_r = vxi * ex + vyi * ey + vzi * ez;
       const GasParticle pj{rmass[j], rho[j], pressure[j], impedance[j],
                            vest[j][0] * ex + vest[j][1] * ey + vest[j][2] * ez};
+      ContactState star;
+      if constexpr (SOLVER == MEAN) {
+        star = mean_contact(pi, pj);
+      } else if constexpr (SOLVER == EXACT) {
+        if (pi.pressure > 0.0 && pj.pressure > 0.0)
+          star = exact_contact_state({pi.rho, pi.velocity_r, pi.pressure, gammai},
+                                     {pj.rho, pj.velocity_r, pj.pressure, type_gamma[type[j]]});
+        else    // no ideal-gas Riemann solution without positive pressures
+          star = acoustic_contact({pi.velocity_r, pi.pressure, pi.impedance},
+                                  {pj.velocity_r, pj.pressure, pj.impedance});
+      } else {
+        star = acoustic_contact({pi.velocity_r, pi.pressure, pi.impedance},
+                                {pj.velocity_r, pj.pressure, pj.impedance});
+      }
       const GasPairTerms t =
-          gas_pair_terms<form>(pi, pj, h, kernel_derivative<DIM>(r, h), continuity_factor);
+          gas_pair_terms<form>(pi, pj, star, h, kernel_derivative<DIM>(r, h), continuity_factor);
 
       const double fx = t.force_r * ex, fy = t.force_r * ey, fz = t.force_r * ez;
       fxi += fx;

@@ -37,12 +37,22 @@ class PairSPHRiemann : public Pair {
   double particle_diameter(int i) const;
   double sound_speed(int i) const;
 
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+
+  enum Solver { ACOUSTIC = 0, EXACT = 1, MEAN = 2 };
+
  protected:
-  int kernel_dim;              // 1, 2 or 3; 0 = domain dimension
-  double growth;               // allowed diameter growth within one run
-  double smoothing;            // h = smoothing * (D_i + D_j) / 2; 1 in the paper (48)
-  double continuity_factor;    // the factor 2 of eq. (14)
-  int continuity_mean;         // 1: standard continuity (6) with pair-mean velocities
+  int kernel_dim;                // 1, 2 or 3; 0 = domain dimension
+  double growth;                 // allowed diameter growth within one run
+  double smoothing;              // h = smoothing * (D_i + D_j) / 2; 1 in the paper (48)
+  double continuity_factor;      // the factor 2 of eq. (14)
+  int continuity_mean;           // 1: standard continuity (6) with pair-mean velocities
+  int solver;                    // contact solution: acoustic (10)-(11), exact, or pair means
+  double viscosity_quadratic;    // artificial viscosity (53) of solver mean: 20 in the paper
+  double viscosity_linear;       //   and 0.5
   double cut_global;
 
   std::vector<RiemannSPH::Material> materials;
@@ -51,14 +61,18 @@ class PairSPHRiemann : public Pair {
 
   int nmax;
   double *pressure, *impedance, *diameter;
+  double *strain_rate;               // solver mean: (1/rho) d rho/dt of (6), for the viscosity (53)
+  std::vector<double> type_gamma;    // solver exact: gamma of each atom type
 
   void allocate();
   void read_materials(const std::string &file);
   void choose_skin(double dmax);
   void compute_particle_states(int nall);
   template <int DIM> void compute_diameters(int nall);
-  template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY> void eval();
+  template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER> void eval();
   template <int DIM> void eval_dispatch();
+  template <int DIM, int NEWTON_PAIR> void strain_rate_pass();
+  template <int DIM> void add_artificial_viscosity();
 };
 
 }    // namespace LAMMPS_NS

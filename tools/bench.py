@@ -22,6 +22,7 @@ Run it through the wrapper, which sets up the environment (tools/env.sh):
 import argparse
 import dataclasses
 import datetime
+import hashlib
 import os
 import platform
 import re
@@ -53,9 +54,11 @@ TARGET_SPEEDUP = 1.8              # 2 ranks vs 1 rank on the gas box
 SPEEDUP_PARTICLES = 1.0e5         # ... at (about) this many particles
 RANKS = (1, 2)
 GAS_MIN_STEPS = 20
+# in.gasbox at N = 10 stops after about 3500 steps ("atom ... has diameter ... more than the
+# ... neighbour cutoff was sized for ... (growth 1.25)"): stay well below
+GAS_MAX_STEPS = 2000
 BYTES_PER_PARTICLE_GUESS = 2500   # to skip gas boxes that would not fit in memory
 BACKGROUND_LIMIT = 0.25           # other processes' load (cores) that marks a run as shared
-CPU_USE_LIMIT = 95.0              # LAMMPS's "% CPU use" below which a run had to wait
 
 
 @dataclasses.dataclass(frozen=True)
@@ -67,12 +70,13 @@ class Mode:
     sod_sizes: tuple     # particles in the paper's [0, L]
     repeats: int         # runs per gas-box / Sod case (the minimum loop time is kept)
     shock_repeats: int   # runs per shock-tube case
+    retries: int         # extra runs of a case whose best run shared the machine
 
 
 MODES = {
-    "quick": Mode("quick", "--quick", (10, 22, 46), 1.0e6, (200, 800, 3200), 1, 3),
-    "default": Mode("default", "", (10, 22, 46), 6.0e6, (200, 800, 3200), 3, 3),
-    "full": Mode("full", "--full", (10, 22, 46, 100), 6.0e6, (200, 800, 3200, 12800), 3, 3),
+    "quick": Mode("quick", "--quick", (10, 22, 46), 1.0e6, (200, 800, 3200), 1, 3, 1),
+    "default": Mode("default", "", (10, 22, 46), 6.0e6, (200, 800, 3200), 3, 3, 3),
+    "full": Mode("full", "--full", (10, 22, 46, 100), 6.0e6, (200, 800, 3200, 12800), 3, 3, 3),
 }
 
 
@@ -99,6 +103,7 @@ class Run:
     timestep: float      # the timestep at the start of the run
     final_time: float    # "final time X" if the input prints it, else None
     cpu_use: float       # LAMMPS's "X% CPU use": below 100 when the ranks had to wait
+    pair_lines: list     # the pair_style / pair_coeff commands as LAMMPS echoed them
     wall_s: float
     background: float = 0.0  # CPU cores busy with other processes during the run
     loop_times: list = dataclasses.field(default_factory=list)  # all repeats
@@ -158,15 +163,21 @@ def parse_sections(text):
     return sections
 
 
-def parse_output(text, command, cwd, wall_s):
+def parse_pair_lines(log_text):
+    """pair_style and pair_coeff commands from a LAMMPS log (which echoes the input)."""
+    return [" ".join(line.split()) for line in log_text.splitlines()
+            if re.match(r"^(pair_style|pair_coeff)\s", line) and "$" not in line]
+
+
+def parse_output(text, command, cwd, wall_s, log_text=""):
     version = _float(r"^LAMMPS \((.+?)\)", text, "LAMMPS (version)")
     loop = re.findall(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms",
                       text, re.MULTILINE)
     if not loop:
         raise BenchError("no 'Loop time of' line in the LAMMPS output")
     loop_time, nprocs, steps, atoms = loop[-1]
-    memory = _float(r"^Per MPI rank memory allocation \(min/avg/max\) = (\S+) \| (\S+) \| (\S+) Mbytes",
-                    text, "Per MPI rank memory allocation")
+    memory = _float(r"^Per MPI rank memory allocation \(min/avg/max\) = "
+                    r"(\S+) \| (\S+) \| (\S+) Mbytes", text, "Per MPI rank memory allocation")
     final_time = _float(r"^final time (\S+)", text, "final time", default=None)
     return Run(
         command=command, cwd=str(cwd), nprocs=int(nprocs), version=version,
@@ -176,10 +187,12 @@ def parse_output(text, command, cwd, wall_s):
         full_list=bool(re.search(r"^FullNghs:", text, re.MULTILINE)),
         neigh_builds=int(_float(r"^Neighbor list builds = (\d+)", text, "Neighbor list builds")),
         memory_mb=tuple(float(m) for m in memory),
-        cutoff=float(_float(r"master list distance cutoff = (\S+)", text, "master list distance cutoff")),
+        cutoff=float(_float(r"master list distance cutoff = (\S+)", text,
+                            "master list distance cutoff")),
         timestep=float(_float(r"^\s*Time step\s*:\s*(\S+)", text, "Time step")),
         final_time=float(final_time) if final_time is not None else None,
         cpu_use=float(_float(r"^(\S+)% CPU use with", text, "% CPU use")),
+        pair_lines=parse_pair_lines(log_text),
         wall_s=wall_s,
     )
 
@@ -192,6 +205,7 @@ class Runner:
     lmp: str
     mpirun: str
     workdir: Path
+    plugin_dir: Path     # LAMMPS_PLUGIN_PATH of the runs
     verbose: bool
 
     def command(self, nprocs, args):
@@ -207,17 +221,20 @@ class Runner:
         cmd = self.command(nprocs, list(args) + ["-log", log])
         start = time.monotonic()
         busy0, ours0 = machine_cpu_seconds(), children_cpu_seconds()
-        proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                              text=True, errors="replace")
+        env = dict(os.environ, LAMMPS_PLUGIN_PATH=str(self.plugin_dir))
+        proc = subprocess.run(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True, errors="replace")
         busy1, ours1 = machine_cpu_seconds(), children_cpu_seconds()
         wall = time.monotonic() - start
         (logdir / ("%s.screen" % stem)).write_text(proc.stdout)
         if proc.returncode != 0 or re.search(r"^ERROR", proc.stdout, re.MULTILINE):
-            raise BenchError("%s failed (exit status %d) in %s:\n  %s\n--- last output lines ---\n%s"
+            raise BenchError("%s failed (exit status %d) in %s:\n  %s\n"
+                             "--- last output lines ---\n%s"
                              % (label, proc.returncode, cwd, shlex.join(cmd),
                                 "\n".join(proc.stdout.splitlines()[-40:])))
         try:
-            result = parse_output(proc.stdout, cmd, cwd, wall)
+            log_text = log.read_text(errors="replace") if log.is_file() else ""
+            result = parse_output(proc.stdout, cmd, cwd, wall, log_text)
         except BenchError as err:
             raise BenchError("%s: %s\n  %s\n--- last output lines ---\n%s"
                              % (label, err, shlex.join(cmd),
@@ -231,13 +248,19 @@ class Runner:
                      result.cpu_use, result.background), flush=True)
         return result
 
-    def best_of(self, repeats, cases):
+    def best_of(self, repeats, retries, cases):
         """Run each case `repeats` times, the cases interleaved within each round so that a
-        passing disturbance hits them alike.  cases: key -> (label, nprocs, args, cwd).
+        passing disturbance hits them alike, then up to `retries` more times while the fastest
+        run of a case shared the machine with other processes.
+        cases: key -> (label, nprocs, args, cwd).
         Returns key -> the run with the smallest loop time, all loop times attached."""
         runs = {key: [] for key in cases}
-        for k in range(repeats):
-            for key, (label, nprocs, args, cwd) in cases.items():
+        for k in range(repeats + retries):
+            todo = [key for key in cases
+                    if k < repeats or min(runs[key], key=lambda r: r.loop_time).background
+                    > BACKGROUND_LIMIT]
+            for key in todo:
+                label, nprocs, args, cwd = cases[key]
                 runs[key].append(self.run("%s_r%d" % (label, k), nprocs, args, cwd))
         best = {}
         for key, rs in runs.items():
@@ -251,7 +274,7 @@ class Runner:
 
 
 def gas_steps(n, work):
-    return max(GAS_MIN_STEPS, int(round(work / n ** 3)))
+    return min(GAS_MAX_STEPS, max(GAS_MIN_STEPS, int(round(work / n ** 3))))
 
 
 def bench_gasbox(runner, mode, skipped):
@@ -265,7 +288,7 @@ def bench_gasbox(runner, mode, skipped):
             continue
         args = ["-in", GASBOX_INPUT, "-var", "n", n, "-var", "steps", gas_steps(n, mode.gas_work)]
         cases = {(n, p): ("gasbox_n%d_np%d" % (n, p), p, args, REPO) for p in RANKS}
-        results.update(runner.best_of(mode.repeats, cases))
+        results.update(runner.best_of(mode.repeats, mode.retries, cases))
     return results
 
 
@@ -276,7 +299,7 @@ def bench_sod(runner, mode):
         out.mkdir(parents=True, exist_ok=True)
         args = ["-in", SOD_INPUT, "-var", "N", n, "-var", "out", out]
         cases = {n: ("sod_n%d" % n, 1, args, REPO)}
-        results.update(runner.best_of(mode.repeats, cases))
+        results.update(runner.best_of(mode.repeats, mode.retries, cases))
     return results
 
 
@@ -288,7 +311,7 @@ def bench_shock(runner, mode, lammps_source):
     cwd.mkdir(parents=True, exist_ok=True)        # shock2d.lmp writes log.2d and dump.2d here
     out = runner.workdir / "shock_riemann"
     out.mkdir(parents=True, exist_ok=True)
-    best = runner.best_of(mode.shock_repeats, {
+    best = runner.best_of(mode.shock_repeats, mode.retries, {
         "idealgas": ("shock_idealgas", 1, ["-in", lammps_input.resolve()], cwd),
         "riemann": ("shock_riemann", 1, ["-in", RIEMANN_SHOCK_INPUT, "-var", "out", out], REPO),
     })
@@ -303,13 +326,21 @@ def bench_shock(runner, mode, lammps_source):
 # machine and provenance
 
 def cpu_model():
+    """'model name' of /proc/cpuinfo, with vendor family/model when the name is generic."""
+    fields = {}
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
+            key, _, value = line.partition(":")
+            fields.setdefault(key.strip(), value.strip())
     except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
+        return platform.processor() or "unknown CPU"
+    name = fields.get("model name", platform.processor() or "unknown CPU")
+    extra = []
+    if "cpu family" in fields and "model" in fields:
+        extra.append("family %s model %s" % (fields["cpu family"], fields["model"]))
+    if "hypervisor" in fields.get("flags", "").split():
+        extra.append("virtual machine")
+    return "%s (%s)" % (name, ", ".join(extra)) if extra else name
 
 
 def machine_cpu_seconds():
@@ -348,6 +379,21 @@ def mem_total_gb():
     return float("nan")
 
 
+def snapshot_plugin(dest):
+    """Copy the freshly built plugin libraries to dest, so that a rebuild by someone else
+    during the benchmark does not change what the runs load; the SHA-256 of the copies."""
+    build = Path(os.environ.get("RIEMANN_SPH_BUILD", REPO / "build"))
+    libraries = sorted(build.glob("*plugin.so"))
+    if not libraries:
+        raise BenchError("no *plugin.so in %s after tools/build" % build)
+    dest.mkdir(parents=True, exist_ok=True)
+    digest = hashlib.sha256()
+    for lib in libraries:
+        shutil.copy2(lib, dest / lib.name)
+        digest.update((dest / lib.name).read_bytes())
+    return digest.hexdigest()
+
+
 def git_state():
     """Commit of the checkout and whether the plugin sources differ from it (read-only git)."""
     def git(*args):
@@ -373,6 +419,7 @@ class Provenance:
     load_before: tuple
     load_after: tuple
     wall_s: float
+    plugin_sha: str
 
     def stamp(self):
         return ("%s, %d cores | LAMMPS %s | %s | %s"
@@ -398,7 +445,7 @@ def plot_gasbox(gas, prov, path):
         ax.plot([n ** 3 for n in ns], [gas[(n, nprocs)].particle_steps_per_s for n in ns],
                 marker=marker, label="%d MPI rank%s" % (nprocs, "" if nprocs == 1 else "s"))
     ax.set_xscale("log")
-    ax.set_yscale("log")
+    ax.set_ylim(bottom=0)
     ax.set_xlabel("particles")
     ax.set_ylabel("particle-steps / s")
     ax.set_title("3D gas box throughput (in.gasbox)")
@@ -489,7 +536,9 @@ def plot_shock(idealgas, riemann, prov, path):
 # the document
 
 def fmt_rate(x):
-    return "%.3g" % x
+    """3 significant digits, exponent without padding: 1.23e6."""
+    mantissa, _, exponent = ("%.2e" % x).partition("e")
+    return "%se%d" % (mantissa, int(exponent))
 
 
 LOAD_HEADER = ["CPU use %", "other load (cores)"]
@@ -523,18 +572,26 @@ def main_sections(run):
 
 def contention_note(runs):
     """A sentence on other processes that shared the CPUs during the reported runs."""
-    busy = [r for r in runs if r.background > BACKGROUND_LIMIT or r.cpu_use < CPU_USE_LIMIT]
+    busy = [r for r in runs if r.background > BACKGROUND_LIMIT]
     text = (" The 'other load' columns give the CPU cores that processes other than the "
-            "benchmark kept busy during each reported run (from /proc/stat), and 'CPU use' is "
-            "LAMMPS's own figure.")
+            "benchmark kept busy during each reported run (from /proc/stat, steal time "
+            "included), and 'CPU use' is LAMMPS's own figure (below 100%% when a rank waited). "
+            "A case whose fastest run had other load above %.2f cores is run up to %s more "
+            "times." % (BACKGROUND_LIMIT, "{retries}"))
     if busy:
-        text += (" %d of the %d reported runs shared the machine (other load above %.2f cores "
-                 "or CPU use below %.0f%%), so their numbers are on the pessimistic side; the "
-                 "2-rank runs suffer most." % (len(busy), len(runs), BACKGROUND_LIMIT,
-                                               CPU_USE_LIMIT))
+        text += (" %d of the %d reported runs still shared the machine, so their numbers are on "
+                 "the pessimistic side; the 2-rank runs suffer most." % (len(busy), len(runs)))
     else:
         text += " No reported run shared the machine noticeably."
     return text
+
+
+def pair_note(runs):
+    """' Pair commands: `...`.' from the first run of a set that logged them."""
+    for key in sorted(runs):
+        if runs[key].pair_lines:
+            return " Pair commands: %s." % "; ".join("`%s`" % l for l in runs[key].pair_lines)
+    return ""
 
 
 def verdict(met):
@@ -545,12 +602,11 @@ def shock_analysis(idealgas, riemann):
     ratio = riemann.particle_steps_per_s / idealgas.particle_steps_per_s
     tts = idealgas.loop_time / riemann.loop_time
     met = ratio >= TARGET_IDEALGAS_RATIO
-    text = ("sph/riemann runs at %.3g particle-steps/s against %.3g for sph/idealgas: "
-            "%.2fx (target %.1fx, %s)."
-            % (riemann.particle_steps_per_s, idealgas.particle_steps_per_s, ratio,
-               TARGET_IDEALGAS_RATIO, verdict(met).replace("*", "")))
+    text = ("sph/riemann runs at %s particle-steps/s against %s for sph/idealgas."
+            % (fmt_rate(riemann.particle_steps_per_s), fmt_rate(idealgas.particle_steps_per_s)))
     if not met:
-        text += (" It falls short by a factor %.2f (per-step throughput must rise %.0f%% to meet it)."
+        text += (" It falls short by a factor %.2f (per-step throughput must rise %.0f%% to "
+                 "meet it)."
                  % (TARGET_IDEALGAS_RATIO / ratio, 100.0 * (TARGET_IDEALGAS_RATIO / ratio - 1.0)))
         text += (" Profile of sph/riemann: %s; of sph/idealgas: %s."
                  % (main_sections(riemann), main_sections(idealgas)))
@@ -573,9 +629,8 @@ def speedup_analysis(gas):
     n, s = case
     one, two = gas[(n, 1)], gas[(n, 2)]
     met = s >= TARGET_SPEEDUP
-    text = ("at %d particles (N = %d) 2 ranks are %.2fx faster than 1 (target %.1fx, %s; "
-            "parallel efficiency %.0f%%)."
-            % (n ** 3, n, s, TARGET_SPEEDUP, "met" if met else "missed", 50.0 * s))
+    text = ("%d particles (N = %d): loop time %.4g s on 1 rank, %.4g s on 2 (parallel "
+            "efficiency %.0f%%)." % (n ** 3, n, one.loop_time, two.loop_time, 50.0 * s))
     if not met:
         pair = two.sections["Pair"]
         text += (" It falls short by %.2f (%.0f%%). Profile on 1 rank: %s; on 2 ranks: %s. "
@@ -606,13 +661,14 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
     summary = []
     if head_n is not None:
         r = gas[(head_n, 1)]
-        summary.append("On %s (%d cores) with LAMMPS %s, the 3D gas box of %d particles runs at "
+        summary.append("On %s with %d cores and LAMMPS %s, the 3D gas box of %d particles runs at "
                        "%s particle-steps/s on one MPI rank (%.1f ns of Pair time per listed "
                        "neighbour pair, %.0f bytes per particle)"
                        % (prov.cpu, prov.cores, prov.version, head_n ** 3,
                           fmt_rate(r.particle_steps_per_s), r.ns_per_pair, r.bytes_per_particle))
         if b_s is not None:
-            summary[-1] += (" and %s particle-steps/s on two, a speed-up of %.2fx (target %.1fx: %s)"
+            summary[-1] += (" and %s particle-steps/s on two, a speed-up of %.2fx "
+                            "(target %.1fx: %s)"
                             % (fmt_rate(gas[(head_n, 2)].particle_steps_per_s), b_s,
                                TARGET_SPEEDUP, "met" if b_met else "missed"))
         summary[-1] += "."
@@ -638,16 +694,21 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
     out.append("## Setup")
     out.append("")
     load_note = contention_note(list(gas.values()) + list(sod.values()) + [idealgas, riemann])
+    load_note = load_note.replace("{retries}", str(mode.retries))
     out.append(md_table(["item", "value"], [
         ["machine", "%s, %d cores, %.0f GB memory" % (prov.cpu, prov.cores, prov.mem_gb)],
-        ["LAMMPS", "%s (`$LAMMPS_BINARY_DIR/lmp`, plugin from `$LAMMPS_PLUGIN_PATH`)" % prov.version],
-        ["plugin source", "commit %s%s" % (prov.commit, ", with uncommitted changes in src/"
-                                           if prov.dirty else "")],
+        ["LAMMPS", "%s (`$LAMMPS_BINARY_DIR/lmp`: MPI, OPENMP, SPH, MACHDYN)" % prov.version],
+        ["plugin source", "commit %s%s%s" % (
+            prov.commit, ", with uncommitted changes in src/" if prov.dirty else "",
+            "; the runs load a copy of the library (SHA-256 %s...) taken right after "
+            "`tools/build`, so a rebuild during the benchmark does not reach them"
+            % prov.plugin_sha[:12])],
         ["date", prov.date],
         ["command", "`%s` (mode %s)" % (prov.command, mode.name)],
         ["MPI", "`mpirun -np P` (Open MPI), 1 OpenMP thread per rank"],
-        ["repeats", "%d per gas-box and Sod case, %d per shock-tube case; the minimum loop "
-                    "time is reported" % (mode.repeats, mode.shock_repeats)],
+        ["repeats", "%d per gas-box and Sod case, %d per shock-tube case (up to %d more "
+                    "while the fastest shared the machine); the minimum loop time is reported"
+                    % (mode.repeats, mode.shock_repeats, mode.retries)],
         ["load average (1 min) before / after", "%.2f / %.2f" % (prov.load_before[0],
                                                                 prov.load_after[0])],
         ["benchmark wall time (all runs)", "%.0f s" % prov.wall_s],
@@ -664,8 +725,13 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
     out.append("")
     out.append("`examples/gas-box/in.gasbox -var n N -var steps S`: a periodic box of air "
                "(N^3 particles on a jittered cubic lattice, 20 m/s random velocities), S = "
-               "max(%d, %.0e / N^3) steps, on 1 and 2 MPI ranks."
-               % (GAS_MIN_STEPS, mode.gas_work))
+               "max(%d, min(%d, %s / N^3)) steps, on 1 and 2 MPI ranks, 1-rank and 2-rank runs "
+               "alternating. The cap of %d steps keeps the runs short and clear of the "
+               "particle-growth limit that stopped a 6000-step run of the N = 10 box when this "
+               "tool was written (`atom ... has diameter ... more than the ... neighbour cutoff "
+               "was sized for ... (growth 1.25)` after about 3500 steps)."
+               % (GAS_MIN_STEPS, GAS_MAX_STEPS, fmt_rate(mode.gas_work), GAS_MAX_STEPS))
+    out[-1] += pair_note(gas)
     out.append("")
     rows = []
     for (n, p) in sorted(gas):
@@ -679,10 +745,10 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
                         + ["%% %s" % s for s in PROFILE] + LOAD_HEADER, rows))
     out.append("")
     out.append("pairs/atom is LAMMPS's `Ave neighs/atom` of the half neighbour list (each pair "
-               "once, neighbour cutoff %s plus skin); ns/pair is the Pair time summed over ranks "
-               "divided by steps x atoms x pairs/atom; bytes/particle is the average per-rank "
-               "memory over the atoms per rank, so it includes fixed per-rank overhead and "
-               "ghost atoms, which dominate at the small sizes."
+               "once, list cutoff %s = pair cutoff plus skin); ns/pair is the Pair time "
+               "summed over ranks divided by steps x atoms x pairs/atom; bytes/particle is "
+               "the average per-rank memory over the atoms per rank, so it includes fixed "
+               "per-rank overhead and "               "ghost atoms, which dominate at the small sizes."
                % ("%.3g m" % gas[min(gas)].cutoff if gas else "n/a"))
     out.append("")
     rows = []
@@ -711,6 +777,7 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
                "adaptive time step. The line is periodic over twice the paper's domain, so a "
                "run has 2n particles (the atom count below is LAMMPS's). The loop time excludes "
                "the input's closing analysis (`shell ... sod_report.py`).")
+    out[-1] += pair_note(sod)
     out.append("")
     rows = []
     for n in sorted(sod):
@@ -734,15 +801,27 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
                "`$LAMMPS_SOURCE_DIR/%s` (pair sph/rhosum + sph/idealgas, fixed time step "
                "%g, %d steps), run in a scratch folder; sph/riemann is "
                "`examples/lammps-shock-tube/in.shock2d -var out DIR` (adaptive time step, "
-               "lands on t = %g)." % (idealgas.atoms, SHOCK_TEND, LAMMPS_SHOCK_INPUT, idealgas.timestep,
-                                      idealgas.steps, riemann.final_time or SHOCK_TEND))
+               "lands on t = %g)."
+               % (idealgas.atoms, SHOCK_TEND, LAMMPS_SHOCK_INPUT, idealgas.timestep,
+                  idealgas.steps, riemann.final_time or SHOCK_TEND))
     out.append("")
-    out.append("The two do not do the same work per step. LAMMPS's case uses a kernel of "
-               "h = 4 lattice spacings; ours uses h = 1 spacing (the particle size), as in the "
-               "paper, but its input lets particles grow (`growth 4`) and the neighbour cutoff "
-               "is sized for the grown particles. They also use different time steps. Per-step "
-               "throughput and time to solution are therefore both given; the neighbour "
-               "cutoff and pairs per atom below are LAMMPS's numbers for each list.")
+    out.append("The two do not do the same work per step, so both per-step throughput and "
+               "time to solution are given. They use different neighbour counts: LAMMPS's case "
+               "uses a kernel of h = 4 lattice spacings (its h is the support radius), ours "
+               "h = 1 spacing (the particle size, support 2h) as in the paper, with a "
+               "neighbour cutoff that leaves room for the particles to grow (`growth`). The "
+               "list cutoff (pair cutoff plus skin) and pairs per atom below are LAMMPS's "
+               "numbers: %.1f pairs per atom for sph/idealgas against %.1f for sph/riemann. "
+               "They also use different time steps: a fixed %g against an adaptive (CFL) one, "
+               "%d steps "               "against %d to t = %g. The pair commands as LAMMPS read them:"
+               % (idealgas.pairs_per_atom, riemann.pairs_per_atom, idealgas.timestep,
+                  idealgas.steps, riemann.steps, SHOCK_TEND))
+    out.append("")
+    out.append("```")
+    for name, r in (("sph/idealgas", idealgas), ("sph/riemann", riemann)):
+        out.append("# %s" % name)
+        out.extend(r.pair_lines or ["(not found in the log)"])
+    out.append("```")
     out.append("")
     rows = []
     for name, r in (("sph/idealgas", idealgas), ("sph/riemann", riemann)):
@@ -783,7 +862,7 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
                    % (TARGET_SPEEDUP, b_text))
     else:
         out.append("- (b) 2 ranks >= %.1fx faster than 1 rank at 1e5 particles: %s, measured "
-                   "%.2fx: %s" % (TARGET_SPEEDUP, verdict(b_met), b_s, b_text))
+                   "%.2fx. %s" % (TARGET_SPEEDUP, verdict(b_met), b_s, b_text))
     out.append("")
     out.append("*%s*" % stamp_md)
     out.append("")
@@ -839,9 +918,11 @@ def main(argv=None):
     with tempfile.TemporaryDirectory(prefix="riemann-bench-") as tmp:
         workdir = Path(args.keep).resolve() if args.keep else Path(tmp)
         workdir.mkdir(parents=True, exist_ok=True)
-        runner = Runner(lmp=lmp, mpirun=mpirun, workdir=workdir, verbose=not args.quiet)
         skipped = []
         try:
+            plugin_sha = snapshot_plugin(workdir / "plugin")
+            runner = Runner(lmp=lmp, mpirun=mpirun, workdir=workdir,
+                            plugin_dir=workdir / "plugin", verbose=not args.quiet)
             if not args.quiet:
                 print("tools/bench: mode %s, scratch %s" % (mode.name, workdir), flush=True)
             gas = bench_gasbox(runner, mode, skipped)
@@ -863,7 +944,7 @@ def main(argv=None):
         date=datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z"),
         command=bench_command(argv), commit=commit, dirty=dirty, mode=mode,
         load_before=load_before, load_after=os.getloadavg(),
-        wall_s=time.monotonic() - start)
+        wall_s=time.monotonic() - start, plugin_sha=plugin_sha)
     FIGURES.mkdir(parents=True, exist_ok=True)
     figures = {"gasbox": FIGURES / "perf_gasbox_throughput.png",
                "breakdown": FIGURES / "perf_gasbox_breakdown.png",

@@ -15,15 +15,18 @@ left of (or on) the exact contact position x0 + u* t and gamma_R right of it.
 
 Error measure.  For q in rho, u, p, e:
 
-    L1(q) = mean over particles with xmin <= x <= xmax of |q_num - q_exact(x)|
-            divided by a scale of q.
+    L1(q) = sum_i w_i |q_num,i - q_exact(x_i)| / sum_i w_i   (xmin <= x_i <= xmax)
+            divided by a scale of q,
 
-The scale of rho, p and e is the jump of the initial data, |q_L - q_R|.  The
-initial velocity jump is zero in Sod's problem, so velocity is normalised by
-|u*|, the exact star (contact) velocity.  Should a scale vanish (e.g. equal
-initial energies, or u* = 0 as in a symmetric problem) it falls back to
-max(|q_L|, |q_R|) and, for velocity, to max(|u_L|, |u_R|) and then to
-max(c_L, c_R); the scales used are printed as comment lines.
+with w_i the particle's length along x (half the distance between its two
+neighbours in x), so that the norm is the usual integral over x, whatever
+the particle spacing (a compressed shell of many particles is not
+over-weighted).  The scale of q is the range (max - min) of the exact
+solution over [xmin, xmax]: for a Sod-type problem that is the initial jump
+of rho, p and e and |u*| for the velocity; for a blast wave with equal
+initial densities it is the height of the density spike.  Should a range
+vanish it falls back to max |q_exact| and then to 1; the scales used are
+printed as comment lines.
 
 The exact solution is exact_riemann.sample (Toro, "Riemann Solvers and
 Numerical Methods for Fluid Dynamics", ch. 4).
@@ -134,22 +137,6 @@ def _first_nonzero(*values):
     return 1.0
 
 
-def error_scales(left, right):
-    """Normalisation of each quantity (see module docstring)."""
-    left, right = exact_riemann.as_state(left), exact_riemann.as_state(right)
-    u_star = exact_riemann.star_state(*left, *right)[1]
-    e_l = exact_riemann.internal_energy(left.p, left.rho, left.gamma)
-    e_r = exact_riemann.internal_energy(right.p, right.rho, right.gamma)
-    scales = {}
-    for q, ql, qr in (("rho", left.rho, right.rho), ("p", left.p, right.p),
-                      ("e", e_l, e_r)):
-        scales[q] = _first_nonzero(abs(ql - qr), max(abs(ql), abs(qr)))
-    scales["u"] = _first_nonzero(abs(u_star), max(abs(left.u), abs(right.u)),
-                                 max(exact_riemann.sound_speed(left),
-                                     exact_riemann.sound_speed(right)))
-    return scales
-
-
 def _window(x, xmin, xmax):
     lo = -math.inf if xmin is None else xmin
     hi = math.inf if xmax is None else xmax
@@ -159,20 +146,50 @@ def _window(x, xmin, xmax):
     return mask
 
 
+def length_weights(x):
+    """Length along x of each particle: half the distance between its
+    neighbours in x (one-sided at the ends of the set)."""
+    x = np.asarray(x, dtype=float)
+    if x.size < 2:
+        return np.ones_like(x)
+    order = np.argsort(x)
+    xs = x[order]
+    edges = np.concatenate(([xs[0] - 0.5 * (xs[1] - xs[0])], 0.5 * (xs[1:] + xs[:-1]),
+                            [xs[-1] + 0.5 * (xs[-1] - xs[-2])]))
+    w = np.empty_like(x)
+    w[order] = np.diff(edges)
+    return w
+
+
+def exact_scales(t, x0, left, right, xmin, xmax, n=20001):
+    """Range of each exact profile over the window (see module docstring)."""
+    grid = np.linspace(xmin, xmax, n)
+    exact = exact_riemann.sample(grid, t, x0, left, right)
+    scales = {}
+    for q in QUANTITIES:
+        scales[q] = _first_nonzero(float(np.ptp(exact[q])), float(np.abs(exact[q]).max()))
+    return scales
+
+
 def l1_errors(x, num, t, x0, left, right, xmin=None, xmax=None):
-    """Normalised L1 errors of num = {'rho','u','p','e': arrays} against the
-    exact solution at the particle positions x.  Returns a dict with keys
-    rho, u, p, e, n_particles (particles in the window) and t."""
+    """Normalised, length-weighted L1 errors of num = {'rho','u','p','e':
+    arrays} against the exact solution at the particle positions x.  Returns
+    a dict with keys rho, u, p, e, n_particles (particles in the window), t
+    and scales."""
     x = np.asarray(x, dtype=float)
     mask = _window(x, xmin, xmax)
     exact = exact_riemann.sample(x[mask], t, x0, left, right)
-    scales = error_scales(left, right)
+    lo = x[mask].min() if xmin is None else xmin
+    hi = x[mask].max() if xmax is None else xmax
+    scales = exact_scales(t, x0, left, right, lo, hi)
+    w = length_weights(x[mask])
     out = {}
     for q in QUANTITIES:
         diff = np.abs(np.asarray(num[q], dtype=float)[mask] - exact[q])
-        out[q] = float(diff.mean() / scales[q])
+        out[q] = float((w * diff).sum() / w.sum() / scales[q])
     out["n_particles"] = int(mask.sum())
     out["t"] = float(t)
+    out["scales"] = scales
     return out
 
 
@@ -272,7 +289,7 @@ def report(args):
     prof = numerical_profiles(cols, t, args.x0, args.left, args.right)
     errors = l1_errors(prof["x"], prof, t, args.x0, args.left, args.right,
                        args.xmin, args.xmax)
-    scales = error_scales(args.left, args.right)
+    scales = errors["scales"]
     print("# timestep %d  t %.6g  n_particles %d" % (timestep, t, errors["n_particles"]))
     print("# scales " + " ".join("%s %.6g" % (q, scales[q]) for q in QUANTITIES))
     for q in QUANTITIES:

@@ -45,13 +45,15 @@ struct GasPairTerms {
   ContactState contact;
 };
 
-// dw = W'(r/h) including the normalisation, h = pair smoothing length.
+// Pair terms for a given contact state (U*, P*) along e_R.  dw = W'(r/h)
+// including the normalisation, h = pair smoothing length.  With the pair
+// means as contact state, (U*, P*) = ((U_i + U_j)/2, (P_i + P_j)/2), these
+// are the standard SPH equations (6)-(8).
 template <ContinuityForm FORM = ContinuityForm::CONTACT>
-inline GasPairTerms gas_pair_terms(const GasParticle &pi, const GasParticle &pj, double h,
-                                   double dw, double continuity_factor = 2.0)
+inline GasPairTerms gas_pair_terms(const GasParticle &pi, const GasParticle &pj,
+                                   const ContactState &star, double h, double dw,
+                                   double continuity_factor = 2.0)
 {
-  const ContactState star = acoustic_contact({pi.velocity_r, pi.pressure, pi.impedance},
-                                             {pj.velocity_r, pj.pressure, pj.impedance});
   const double dw_h = dw / h;
   const double inv_rho_i = 1.0 / pi.rho;
   const double inv_rho_j = 1.0 / pj.rho;
@@ -73,6 +75,22 @@ inline GasPairTerms gas_pair_terms(const GasParticle &pi, const GasParticle &pj,
   t.de_i = -t.force_r * rel_i / pi.mass;
   t.de_j = t.force_r * rel_j / pj.mass;
   return t;
+}
+
+// The paper's pair terms (14)-(16) with the acoustic contact solution (10)-(11).
+template <ContinuityForm FORM = ContinuityForm::CONTACT>
+inline GasPairTerms gas_pair_terms(const GasParticle &pi, const GasParticle &pj, double h,
+                                   double dw, double continuity_factor = 2.0)
+{
+  const ContactState star = acoustic_contact({pi.velocity_r, pi.pressure, pi.impedance},
+                                             {pj.velocity_r, pj.pressure, pj.impedance});
+  return gas_pair_terms<FORM>(pi, pj, star, h, dw, continuity_factor);
+}
+
+// Pair means: standard SPH, eqs. (6)-(8).
+inline ContactState mean_contact(const GasParticle &pi, const GasParticle &pj)
+{
+  return {0.5 * (pi.velocity_r + pj.velocity_r), 0.5 * (pi.pressure + pj.pressure)};
 }
 
 }    // namespace RiemannSPH

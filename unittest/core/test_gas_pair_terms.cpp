@@ -95,3 +95,15 @@ TEST(GasPairTerms, GalileanInvariantDensityRate)
   EXPECT_NEAR(gas_pair_terms(i, j, 1.0, -0.5).drho_i, 0.0, 1e-15);
   EXPECT_NEAR(gas_pair_terms<ContinuityForm::MEAN>(i, j, 1.0, -0.5).drho_j, 0.0, 1e-15);
 }
+
+// With the pair means as contact state the terms are standard SPH (6)-(8).
+TEST(GasPairTerms, MeanContactIsStandardSPH)
+{
+  const GasParticle i = particle(0.7, 1.3, 2.0, 1.1, 0.2);
+  const GasParticle j = particle(0.9, 0.8, 1.0, 1.4, -0.1);
+  const double h = 0.9, dw = -0.4, du = 0.2 - -0.1;
+  const GasPairTerms t = gas_pair_terms(i, j, mean_contact(i, j), h, dw);
+  EXPECT_NEAR(t.drho_i, -j.mass * i.rho / (j.rho * h) * dw * du, 1e-15);                      // (6)
+  EXPECT_NEAR(t.force_r / i.mass, j.mass * (2.0 + 1.0) / (j.rho * i.rho * h) * dw, 1e-15);    // (7)
+  EXPECT_NEAR(t.de_i, -j.mass * (2.0 + 1.0) / (2.0 * j.rho * i.rho * h) * dw * du, 1e-15);    // (8)
+}

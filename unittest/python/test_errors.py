@@ -139,7 +139,7 @@ def test_missing_pair_coeff():
 
 @pytest.mark.parametrize("style,message", [
     ("sph/riemann kernel 4d", "kernel must be 1d, 2d or 3d, not '4d'"),
-    ("sph/riemann solver hllc", "unknown solver 'hllc'"),
+    ("sph/riemann solver hllc", "unknown solver 'hllc' (available: acoustic, exact, mean)"),
     ("sph/riemann growth 0.5", "growth must be >= 1, not 0.5"),
     ("sph/riemann continuity sideways", "continuity must be contact or mean, not 'sideways'"),
     ("sph/riemann continuity_factor -1", "continuity factor must be > 0, not -1"),
@@ -213,3 +213,20 @@ pair_coeff * * parshikov-medin.materials gas-gamma1.4
 fix integrate all sph/riemann
 run 2000
 """, "diameter", "growth")
+
+
+def test_viscosity_only_with_solver_mean():
+    expect_error(BOX + "pair_style sph/riemann solver exact viscosity 20 0.5",
+                 "viscosity applies to solver mean only")
+
+
+def test_negative_viscosity():
+    expect_error(BOX + "pair_style sph/riemann solver mean viscosity -1 0.5",
+                 "viscosity coefficients must be >= 0, not -1 0.5")
+
+
+def test_exact_solver_needs_ideal_gas():
+    expect_error(BOX + """pair_style sph/riemann solver exact
+pair_coeff * * parshikov-medin.materials rubber
+fix integrate all sph/riemann
+run 0""", "solver exact needs ideal_gas materials", "rubber")

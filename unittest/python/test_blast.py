@@ -1,0 +1,118 @@
+"""Strong shocks: the paper's blast wave (Figs. 8-9) and a strong rarefaction.
+
+- solver exact runs the blast (pressure ratio 3e5, gamma 1.3 | 1.4) to
+  t = 0.2 us with positive densities and finite states; the contact is within
+  2 initial spacings of its exact position (first-order capturing smears a
+  front over a few particles); the shocked shell is under-compressed (density
+  ~4 instead of 6, the paper's own observation for factor 2), so by mass
+  conservation it is ~1.5 times wider and the shock runs up to
+  0.0044 m * 0.5 = 4.4 spacings ahead: we bound it by 5; the L1 errors
+  (tools/sod_report.py) stay below 0.05 (a spike of the 6x compressed shell
+  that is underestimated by ~30 % over its 0.0044 m width, 4 % of [0, L],
+  gives ~0.02 for the density).
+- solver acoustic fails this case, as the paper says: the run stops with the
+  particle that outgrew the cutoff instead of carrying NaNs.
+- the artificial-viscosity baseline (solver mean, (53)) runs it with
+  smoothing 1.5 (with h = D standard SPH cannot damp particle-scale noise).
+- a strong double rarefaction (U = -/+ 1.9 C, close to vacuum) runs with the
+  exact solver without NaN or negative density.
+"""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import exact_riemann
+import sod_report
+from conftest import LMP, REPO, clean_environment
+
+LEFT = (1.0, 0.0, 3.0e10, 1.3)
+RIGHT = (1.0, 0.0, 1.0e5, 1.4)
+
+
+def run_blast(tmp_path, *extra):
+    done = subprocess.run([LMP, "-in", "examples/blast/in.blast", "-log", "none", "-nocite",
+                           "-var", "out", str(tmp_path), *extra],
+                          cwd=REPO, capture_output=True, text=True, timeout=600,
+                          env=clean_environment())
+    return done
+
+
+def test_exact_solver_runs_the_blast_wave(tmp_path):
+    done = run_blast(tmp_path, "-var", "solver", "exact")
+    assert done.returncode == 0, done.stdout[-3000:]
+    stem = "blast_N200_exact_f2.0"
+    errors = json.loads((tmp_path / (stem + ".json")).read_text())
+    for q in ("rho", "u", "p", "e"):
+        assert errors[q] < 0.05, (q, errors[q])
+    _, _, cols = sod_report.read_last_snapshot(tmp_path / (stem + ".dump"))
+    x, u, rho, e = cols["x"], cols["vx"], cols["c_state[1]"], cols["c_state[2]"]
+    assert np.all(rho > 0) and np.all(np.isfinite(rho)) and np.all(np.isfinite(e))
+    t = errors["t"]
+    wave = exact_riemann.wave_pattern(LEFT, RIGHT)
+    dx = 0.1 / 200
+    order = np.argsort(x)
+    x, u, rho = x[order], u[order], rho[order]
+    shock = 0.05 + wave["right"][1] * t
+    front = x[np.flatnonzero(u > 0.5 * wave["u_star"])[-1]]
+    assert abs(front - shock) < 5 * dx
+    contact = 0.05 + wave["u_star"] * t
+    shell = x[rho > 2.0]     # the shocked shell lies between contact and shock
+    assert abs(shell.min() - contact) < 2 * dx
+
+
+def test_acoustic_solver_fails_the_blast_wave_cleanly(tmp_path):
+    done = run_blast(tmp_path, "-var", "solver", "acoustic")
+    assert done.returncode == 1
+    error = [line for line in done.stdout.splitlines() if line.startswith("ERROR")][0]
+    assert "diameter" in error and "growth" in error
+
+
+def test_artificial_viscosity_baseline_runs_the_blast_wave(tmp_path):
+    done = run_blast(tmp_path, "-var", "solver", "mean", "-var", "smoothing", "1.5")
+    assert done.returncode == 0, done.stdout[-3000:]
+    errors = json.loads((tmp_path / "blast_N200_mean_f2.0.json").read_text())
+    assert errors["rho"] < 0.05
+
+
+def test_strong_rarefaction_stays_positive(tmp_path):
+    """Two gases pulled apart at 1.9 times their sound speed (vacuum would form
+    at 5 C for gamma 1.4): the exact solver's star pressure is tiny but positive."""
+    c = np.sqrt(1.4 * 1e5 / 1.2)
+    text = f"""
+units si
+atom_style sph/riemann
+boundary p f f
+atom_modify map array
+region box block -0.05 0.05 -0.00025 0.00025 -0.00025 0.00025 units box
+create_box 1 box
+lattice sc 0.0005 origin 0.5 0.5 0.5
+create_atoms 1 box
+set type 1 sph/rho 1.2
+set type 1 sph/e {1e5 / (0.4 * 1.2)}
+set type 1 mass {1.2 * 0.0005}
+variable vx atom -{1.9 * c}*(x<0)+{1.9 * c}*(x>=0)
+velocity all set v_vx 0 0
+pair_style sph/riemann kernel 1d solver exact growth 4
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann tstop 2e-5
+fix line all setforce NULL 0 0
+compute state all property/atom rho esph
+variable t equal time
+fix stop all halt 1 v_t >= $(2e-5*(1-1e-12)) error continue
+run 10000
+write_dump all custom {tmp_path}/rare.dump id x vx c_state[1] c_state[2]
+"""
+    (tmp_path / "in.rare").write_text(text)
+    done = subprocess.run([LMP, "-in", str(tmp_path / "in.rare"), "-log", "none"], cwd=REPO,
+                          capture_output=True, text=True, timeout=600, env=clean_environment())
+    assert done.returncode == 0, done.stdout[-3000:]
+    _, _, cols = sod_report.read_last_snapshot(tmp_path / "rare.dump")
+    rho, e = cols["c_state[1]"], cols["c_state[2]"]
+    assert np.all(rho > 0) and np.all(e > 0) and np.all(np.isfinite(cols["vx"]))
+    # the centre is strongly rarefied: exact star density ~ 0.1 rho (Toro's 123-type problem)
+    p_star, _ = exact_riemann.star_state(1.2, -1.9 * c, 1e5, 1.4, 1.2, 1.9 * c, 1e5, 1.4)
+    assert rho.min() < 0.5 * 1.2
+    assert p_star > 0
