@@ -24,7 +24,8 @@
    to round-off.  The two differ by O(dt^2) per step, the order of the
    scheme's own truncation error.
 
-   Time step (B.17): dt = min_i beta D_i / sqrt(C_i^2 + (4 D_i eps_i)^2).
+   Time step (B.17): dt = min_i beta D_i / sqrt(C_i^2 + (4 D_i eps_i)^2),
+   and with heat conduction also (41): dt = min_i beta_heat rho_i Cv_i h_i^2 / lambda_i.
 ------------------------------------------------------------------------- */
 
 #include "fix_sph_riemann.h"
@@ -41,6 +42,8 @@
 #include "pair.h"
 #include "pair_sph_riemann.h"
 #include "update.h"
+
+#include "core/heat_exchange.h"
 #include "utils.h"
 
 #include <cmath>
@@ -50,14 +53,21 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static constexpr double BIG = 1.0e300;
+// largest stable beta_heat: 1/2 is the limit of explicit Euler for the 1D three-point
+// heat equation that (40) and (46) become for one material with h = D (doc/theory.md);
+// measured on the paper's Fig. 5 tests: stable at 0.5, unstable at 0.6 (doc/validation.md)
+static constexpr double BETA_HEAT_LIMIT_CLEARY = 0.5;
+static constexpr double BETA_HEAT_LIMIT_CONTACT = 0.5;
 
 /* ----------------------------------------------------------------------
-   fix ID group sph/riemann [scheme euler|kdk] [beta B] [adapt yes|no]
+   fix ID group sph/riemann [scheme euler|kdk] [beta B] [beta_heat B] [adapt yes|no]
+                            [from_temperature yes|no]
                             [energy conservative|paper] [dtmax DT] [tstop T]
 ------------------------------------------------------------------------- */
 
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), scheme(EULER), beta(0.0), adapt(1), energy_paper(0), dtmax(0.0),
+    Fix(lmp, narg, arg), scheme(EULER), beta(0.0), beta_heat(0.0), beta_heat_given(0),
+    from_temperature(0), energy_set_from_temperature(0), adapt(1), energy_paper(0), dtmax(0.0),
     tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr)
 {
   if (!AtomVecSPHRiemann::instance(lmp))
@@ -79,6 +89,12 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
       beta = utils::numeric(FLERR, value, false, lmp);
       if (!(beta > 0.0 && beta <= 1.0))
         error->all(FLERR, "Fix sph/riemann: beta must be in (0, 1], not {}", value);
+    } else if (key == "beta_heat") {
+      beta_heat = utils::numeric(FLERR, value, false, lmp);
+      if (!(beta_heat > 0.0 && beta_heat <= 1.0))
+        error->all(FLERR, "Fix sph/riemann: beta_heat must be in (0, 1], not {}", value);
+    } else if (key == "from_temperature") {
+      from_temperature = utils::logical(FLERR, value, false, lmp);
     } else if (key == "adapt") {
       adapt = utils::logical(FLERR, value, false, lmp);
     } else if (key == "energy") {
@@ -101,6 +117,7 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
   }
 
   beta_given = beta > 0.0;
+  beta_heat_given = beta_heat > 0.0;
   time_integrate = 1;
   dynamic_group_allow = 0;
   scalar_flag = 1;    // the stable time step of (B.17)
@@ -159,6 +176,30 @@ void FixSPHRiemann::init()
                    "Fix sph/riemann: with newton off the pair rates are computed twice "
                    "across processor boundaries; newton on is faster and conserves momentum "
                    "to round-off");
+
+  // thermal Courant factor of (41): the stability limits measured in
+  // doc/validation.md (section 7) for the Fig. 5 tests
+  if (pair->heat_model() != PairSPHRiemann::HEAT_NONE) {
+    const bool cleary = pair->heat_model() == PairSPHRiemann::HEAT_CLEARY;
+    const double limit = cleary ? BETA_HEAT_LIMIT_CLEARY : BETA_HEAT_LIMIT_CONTACT;
+    if (!beta_heat_given) beta_heat = cleary ? 0.15 : 0.35;    // the paper's values
+    if (beta_heat > limit && comm->me == 0)
+      error->warning(
+          FLERR,
+          "Fix sph/riemann: beta_heat {} is above the measured stability limit {} of heat "
+          "{}; expect the temperatures to oscillate and blow up",
+          beta_heat, limit, cleary ? "cleary" : "contact");
+    for (int itype = 1; itype <= atom->ntypes; itype++)
+      if (!pair->material_of_type(itype).has_thermal())
+        error->all(FLERR, "Fix sph/riemann: atom type {} has no thermal properties", itype);
+  }
+  if (from_temperature)
+    for (int itype = 1; itype <= atom->ntypes; itype++)
+      if (!(pair->material_of_type(itype).heat_capacity > 0.0))
+        error->all(FLERR,
+                   "Fix sph/riemann: from_temperature needs cv of every material; atom type {} is "
+                   "material '{}' without it",
+                   itype, pair->material_of_type(itype).name);
 }
 
 /* ----------------------------------------------------------------------
@@ -168,6 +209,14 @@ void FixSPHRiemann::init()
 
 void FixSPHRiemann::setup_pre_force(int /*vflag*/)
 {
+  if (from_temperature && !energy_set_from_temperature) {
+    // E = Cv T for every particle (also those outside the group: held temperatures)
+    for (int i = 0; i < atom->nlocal; i++)
+      atom->esph[i] = pair->material_of_type(atom->type[i]).heat_capacity * atom->temperature[i];
+    energy_set_from_temperature = 1;
+  }
+  if (pair->heat_model() != PairSPHRiemann::HEAT_NONE)
+    for (int i = 0; i < atom->nlocal; i++) update_temperature(i);
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double **v = atom->v;
@@ -257,8 +306,19 @@ void FixSPHRiemann::check_state(int i)
 
 /* ---------------------------------------------------------------------- */
 
+void FixSPHRiemann::update_temperature(int i)
+{
+  if (!(atom->esph[i] >= 0.0))
+    error->one(FLERR,
+               "Fix sph/riemann: atom {} has a negative temperature ({} J/kg) at step {}: the heat "
+               "conduction is unstable (lower beta_heat, now {})",
+               atom->tag[i], atom->esph[i], update->ntimestep, beta_heat);
+  atom->temperature[i] = atom->esph[i] / pair->material_of_type(atom->type[i]).heat_capacity;
+}
+
 void FixSPHRiemann::initial_integrate(int /*vflag*/)
 {
+  const bool heat_on = pair->heat_model() != PairSPHRiemann::HEAT_NONE;
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double **x = atom->x;
@@ -273,6 +333,7 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
       double vold[3] = {v[i][0], v[i][1], v[i][2]};
       kick(i, dt);
       check_state(i);
+      if (heat_on) update_temperature(i);
       for (int k = 0; k < 3; k++) {
         x[i][k] += 0.5 * dt * (vold[k] + v[i][k]);    // (B.16)
         vest[i][k] = v[i][k];
@@ -284,6 +345,7 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
       if (!(mask[i] & groupbit)) continue;
       kick(i, dth);    // half kick: U, E, rho at n+1/2
       check_state(i);
+      if (heat_on) update_temperature(i);
       const double dtm = dth / atom->rmass[i];
       for (int k = 0; k < 3; k++) {
         x[i][k] += dt * v[i][k];
@@ -304,6 +366,7 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
 void FixSPHRiemann::final_integrate()
 {
   if (scheme != KDK) return;
+  const bool heat_on = pair->heat_model() != PairSPHRiemann::HEAT_NONE;
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const double dth = 0.5 * update->dt;
@@ -314,6 +377,7 @@ void FixSPHRiemann::final_integrate()
     std::swap(atom->esph[i], stored[i][1]);
     kick(i, dth);
     check_state(i);
+    if (heat_on) update_temperature(i);
   }
 }
 
@@ -333,13 +397,24 @@ double FixSPHRiemann::stable_timestep()
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double dtmin = BIG;
+  const bool mechanics = pair->mechanics();
+  const bool heat_on = pair->heat_model() != PairSPHRiemann::HEAT_NONE;
+  const double eta = pair->smoothing_factor();
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double d = pair->particle_diameter(i);
-    const double c = pair->sound_speed(i);
-    const double eps = atom->drho[i] / atom->rho[i];
-    const double speed = std::sqrt(c * c + 16.0 * d * d * eps * eps);
-    if (speed > 0.0) dtmin = std::min(dtmin, beta * d / speed);
+    if (mechanics) {
+      const double c = pair->sound_speed(i);
+      const double eps = atom->drho[i] / atom->rho[i];
+      const double speed = std::sqrt(c * c + 16.0 * d * d * eps * eps);
+      if (speed > 0.0) dtmin = std::min(dtmin, beta * d / speed);
+    }
+    if (heat_on) {
+      const auto &mat = pair->material_of_type(atom->type[i]);
+      dtmin = std::min(dtmin,
+                       RiemannSPH::thermal_time_step(beta_heat, atom->rho[i], mat.heat_capacity,
+                                                     eta * d, mat.conductivity));
+    }
   }
   double dtall;
   MPI_Allreduce(&dtmin, &dtall, 1, MPI_DOUBLE, MPI_MIN, world);

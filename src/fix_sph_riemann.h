@@ -47,12 +47,16 @@ class FixSPHRiemann : public Fix {
  protected:
   enum Scheme { EULER = 0, KDK = 1 };
   int scheme;
-  double beta;            // Courant factor of (B.17)
-  int beta_given;         // beta set by keyword (else the default of the scheme)
-  int adapt;              // set the time step by (B.17) every step
-  int energy_paper;       // 1: E += dt dE/dt as printed; 0: energy-consistent update
-  double dtmax;           // upper bound on the adaptive time step (0 = none)
-  double tstop;           // adaptive steps land exactly on this time (0 = none)
+  double beta;    // Courant factor of (B.17)
+  int beta_given;
+  double beta_heat;    // Courant factor of the thermal step (41)
+  int beta_heat_given;
+  int from_temperature;               // set E = Cv T at the first setup
+  int energy_set_from_temperature;    // done         // beta set by keyword (else the default of the scheme)
+  int adapt;                          // set the time step by (B.17) every step
+  int energy_paper;                   // 1: E += dt dE/dt as printed; 0: energy-consistent update
+  double dtmax;                       // upper bound on the adaptive time step (0 = none)
+  double tstop;                       // adaptive steps land exactly on this time (0 = none)
   int have_prediction;    // KDK: 'stored' holds the predicted rho, E of the last force call
   double **stored;        // KDK: [0] density, [1] energy (half step or prediction)
   class PairSPHRiemann *pair;
@@ -62,6 +66,7 @@ class FixSPHRiemann : public Fix {
   double stable_timestep();
   void swap_stored();
   void check_state(int i);
+  void update_temperature(int i);
 };
 
 }    // namespace LAMMPS_NS

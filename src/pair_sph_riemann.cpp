@@ -11,6 +11,7 @@
 
 #include "atom_vec_sph_riemann.h"
 #include "core/gas_pair_terms.h"
+#include "core/heat_exchange.h"
 #include "core/kernel.h"
 #include "core/material_file.h"
 #include "core/riemann_exact.h"
@@ -39,8 +40,8 @@ using namespace RiemannSPH;
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0),
     continuity_mean(0), solver(ACOUSTIC), viscosity_quadratic(20.0), viscosity_linear(0.5),
-    cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr), diameter(nullptr),
-    strain_rate(nullptr)
+    heat(HEAT_NONE), mechanics_on(1), cut_global(0.0), nmax(0), pressure(nullptr),
+    impedance(nullptr), diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr)
 {
   comm_forward = 1;    // the artificial viscosity of solver mean
   comm_reverse = 1;
@@ -58,6 +59,7 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(impedance);
   memory->destroy(diameter);
   memory->destroy(strain_rate);
+  memory->destroy(temperature_local);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -79,6 +81,7 @@ void PairSPHRiemann::allocate()
 /* ----------------------------------------------------------------------
    pair_style sph/riemann [kernel 1d|2d|3d] [solver acoustic|exact|mean]
                           [viscosity A B] [growth G] [smoothing ETA]
+                          [heat none|cleary|contact] [mechanics yes|no]
                           [continuity contact|mean] [continuity_factor C]
 ------------------------------------------------------------------------- */
 
@@ -92,6 +95,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
   solver = ACOUSTIC;
   viscosity_quadratic = 20.0;
   viscosity_linear = 0.5;
+  heat = HEAT_NONE;
+  mechanics_on = 1;
   bool viscosity_given = false;
   int iarg = 0;
   while (iarg < narg) {
@@ -128,6 +133,18 @@ void PairSPHRiemann::settings(int narg, char **arg)
         error->all(FLERR, "Pair style sph/riemann: viscosity coefficients must be >= 0, not {} {}",
                    arg[iarg + 1], arg[iarg + 2]);
       iarg += 1;    // three words in all
+    } else if (key == "heat") {
+      if (value == "none")
+        heat = HEAT_NONE;
+      else if (value == "cleary")
+        heat = HEAT_CLEARY;
+      else if (value == "contact")
+        heat = HEAT_CONTACT;
+      else
+        error->all(FLERR, "Pair style sph/riemann: heat must be none, cleary or contact, not '{}'",
+                   value);
+    } else if (key == "mechanics") {
+      mechanics_on = utils::logical(FLERR, value, false, lmp);
     } else if (key == "growth") {
       growth = utils::numeric(FLERR, value, false, lmp);
       if (!(growth >= 1.0))
@@ -153,6 +170,10 @@ void PairSPHRiemann::settings(int narg, char **arg)
     }
     iarg += 2;
   }
+  if (!mechanics_on && heat == HEAT_NONE)
+    error->all(FLERR,
+               "Pair style sph/riemann: mechanics no leaves nothing to compute without a "
+               "heat model (heat cleary or heat contact)");
   if (viscosity_given && solver != MEAN)
     error->all(FLERR,
                "Pair style sph/riemann: viscosity applies to solver mean only (the contact "
@@ -244,8 +265,22 @@ void PairSPHRiemann::init_style()
   neighbor->add_request(this);
 
   type_gamma.assign(atom->ntypes + 1, 0.0);
+  type_cv.assign(atom->ntypes + 1, 0.0);
+  type_lambda.assign(atom->ntypes + 1, 0.0);
   for (int itype = 1; itype <= atom->ntypes; itype++) {
     const Material &mat = material_of_type(itype);
+    if (heat != HEAT_NONE && !mat.has_thermal())
+      error->all(FLERR,
+                 "Pair style sph/riemann: heat {} needs cv and lambda of every material; atom type "
+                 "{} is material '{}' without them (add 'cv VALUE lambda VALUE' in {})",
+                 heat == HEAT_CLEARY ? "cleary" : "contact", itype, mat.name, materials_file);
+    if (mechanics_on && mat.eos == EosKind::NONE)
+      error->all(FLERR,
+                 "Pair style sph/riemann: material '{}' (atom type {}) has no equation of state; "
+                 "it can only be used with mechanics no",
+                 mat.name, itype);
+    type_cv[itype] = mat.heat_capacity;
+    type_lambda[itype] = mat.conductivity;
     if (solver == EXACT && mat.eos != EosKind::IDEAL_GAS)
       error->all(FLERR,
                  "Pair style sph/riemann: solver exact needs ideal_gas materials; atom type {} is "
@@ -336,6 +371,7 @@ void PairSPHRiemann::compute_particle_states(int nall)
     const EosState s = eos_state(material_of_type(type[i]), rho[i], esph[i]);
     pressure[i] = s.pressure;
     impedance[i] = rho[i] * s.sound_speed;
+    if (heat != HEAT_NONE) temperature_local[i] = esph[i] / type_cv[type[i]];
   }
 }
 
@@ -367,7 +403,9 @@ void PairSPHRiemann::compute(int eflag, int vflag)
     memory->destroy(impedance);
     memory->destroy(diameter);
     memory->destroy(strain_rate);
+    memory->destroy(temperature_local);
     memory->create(strain_rate, nmax, "pair:strain_rate");
+    memory->create(temperature_local, nmax, "pair:temperature");
     memory->create(pressure, nmax, "pair:pressure");
     memory->create(impedance, nmax, "pair:impedance");
     memory->create(diameter, nmax, "pair:diameter");
@@ -375,7 +413,8 @@ void PairSPHRiemann::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   compute_particle_states(nall);
 
-  const bool viscous = solver == MEAN && (viscosity_quadratic > 0.0 || viscosity_linear > 0.0);
+  const bool viscous =
+      mechanics_on && solver == MEAN && (viscosity_quadratic > 0.0 || viscosity_linear > 0.0);
   switch (kernel_dim) {
     case 1:
       compute_diameters<1>(nall);
@@ -404,19 +443,48 @@ void PairSPHRiemann::compute(int eflag, int vflag)
 template <int DIM> void PairSPHRiemann::eval_dispatch()
 {
   const int newton = force->newton_pair;
+  const int solver = mechanics_on ? this->solver : NO_MECHANICS;
   // solver mean is standard SPH: the continuity form makes no difference there
-  if (solver == MEAN) {
-    newton ? eval<DIM, 1, 0, MEAN>() : eval<DIM, 0, 0, MEAN>();
+  if (solver == NO_MECHANICS) {
+    newton ? eval_heat_dispatch<DIM, 1, 0, NO_MECHANICS>()
+           : eval_heat_dispatch<DIM, 0, 0, NO_MECHANICS>();
+  } else if (solver == MEAN) {
+    newton ? eval_heat_dispatch<DIM, 1, 0, MEAN>() : eval_heat_dispatch<DIM, 0, 0, MEAN>();
   } else if (solver == EXACT) {
     if (newton)
-      continuity_mean ? eval<DIM, 1, 1, EXACT>() : eval<DIM, 1, 0, EXACT>();
+      continuity_mean ? eval_heat_dispatch<DIM, 1, 1, EXACT>()
+                      : eval_heat_dispatch<DIM, 1, 0, EXACT>();
     else
-      continuity_mean ? eval<DIM, 0, 1, EXACT>() : eval<DIM, 0, 0, EXACT>();
+      continuity_mean ? eval_heat_dispatch<DIM, 0, 1, EXACT>()
+                      : eval_heat_dispatch<DIM, 0, 0, EXACT>();
   } else {
     if (newton)
-      continuity_mean ? eval<DIM, 1, 1, ACOUSTIC>() : eval<DIM, 1, 0, ACOUSTIC>();
+      continuity_mean ? eval_heat_dispatch<DIM, 1, 1, ACOUSTIC>()
+                      : eval_heat_dispatch<DIM, 1, 0, ACOUSTIC>();
     else
-      continuity_mean ? eval<DIM, 0, 1, ACOUSTIC>() : eval<DIM, 0, 0, ACOUSTIC>();
+      continuity_mean ? eval_heat_dispatch<DIM, 0, 1, ACOUSTIC>()
+                      : eval_heat_dispatch<DIM, 0, 0, ACOUSTIC>();
+  }
+}
+
+template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER>
+void PairSPHRiemann::eval_heat_dispatch()
+{
+  if constexpr (SOLVER == NO_MECHANICS) {
+    // init_style refuses mechanics no without a heat model
+    heat == HEAT_CLEARY ? eval<DIM, NEWTON_PAIR, 0, SOLVER, HEAT_CLEARY>()
+                        : eval<DIM, NEWTON_PAIR, 0, SOLVER, HEAT_CONTACT>();
+  } else {
+    switch (heat) {
+      case HEAT_CLEARY:
+        eval<DIM, NEWTON_PAIR, MEAN_CONTINUITY, SOLVER, HEAT_CLEARY>();
+        break;
+      case HEAT_CONTACT:
+        eval<DIM, NEWTON_PAIR, MEAN_CONTINUITY, SOLVER, HEAT_CONTACT>();
+        break;
+      default:
+        eval<DIM, NEWTON_PAIR, MEAN_CONTINUITY, SOLVER, HEAT_NONE>();
+    }
   }
 }
 
@@ -509,9 +577,12 @@ void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
   for (int k = 0; k < n; k++) strain_rate[list_[k]] += buf[k];
 }
 
-template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER> void PairSPHRiemann::eval()
+template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER, int HEAT>
+void PairSPHRiemann::eval()
 {
+  constexpr bool MECHANICS = SOLVER != NO_MECHANICS;
   constexpr ContinuityForm form = MEAN_CONTINUITY ? ContinuityForm::MEAN : ContinuityForm::CONTACT;
+  constexpr HeatModel heat_model = static_cast<HeatModel>(HEAT);
   auto avec = AtomVecSPHRiemann::instance(lmp);
   const double *const *const x = atom->x;
   const double *const *const vest = atom->vest;
@@ -531,11 +602,15 @@ template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER> void PairSP
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
+    const int itype = type[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double vxi = vest[i][0], vyi = vest[i][1], vzi = vest[i][2];
     const double di = diameter[i];
     GasParticle pi{rmass[i], rho[i], pressure[i], impedance[i], 0.0};
-    [[maybe_unused]] const double gammai = type_gamma[type[i]];
+    [[maybe_unused]] const double gammai = type_gamma[itype];
+    [[maybe_unused]] ThermalParticle ti{};
+    if constexpr (HEAT != HEAT_NONE)
+      ti = {rmass[i], rho[i], temperature_local[i], type_lambda[itype], type_cv[itype]};
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
 
     const int *jlist = firstneigh[i];
@@ -555,52 +630,67 @@ template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER> void PairSP
                    atom->tag[i], atom->tag[j], xi, yi, zi);
 
       const double r = std::sqrt(rsq);
-      const double inv_r = 1.0 / r;
-      const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
-      pi.velocity_r = vxi * ex + vyi * ey + vzi * ez;
-      const GasParticle pj{rmass[j], rho[j], pressure[j], impedance[j],
-                           vest[j][0] * ex + vest[j][1] * ey + vest[j][2] * ez};
-      ContactState star;
-      if constexpr (SOLVER == MEAN) {
-        star = mean_contact(pi, pj);
-      } else if constexpr (SOLVER == EXACT) {
-        if (pi.pressure > 0.0 && pj.pressure > 0.0)
-          star = exact_contact_state({pi.rho, pi.velocity_r, pi.pressure, gammai},
-                                     {pj.rho, pj.velocity_r, pj.pressure, type_gamma[type[j]]});
-        else    // no ideal-gas Riemann solution without positive pressures
+      const double dw = kernel_derivative<DIM>(r, h);
+      const bool j_owned_here = NEWTON_PAIR || j < nlocal;
+
+      if constexpr (MECHANICS) {
+        const double inv_r = 1.0 / r;
+        const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
+        pi.velocity_r = vxi * ex + vyi * ey + vzi * ez;
+        const GasParticle pj{rmass[j], rho[j], pressure[j], impedance[j],
+                             vest[j][0] * ex + vest[j][1] * ey + vest[j][2] * ez};
+        ContactState star;
+        if constexpr (SOLVER == MEAN) {
+          star = mean_contact(pi, pj);
+        } else if constexpr (SOLVER == EXACT) {
+          if (pi.pressure > 0.0 && pj.pressure > 0.0)
+            star = exact_contact_state({pi.rho, pi.velocity_r, pi.pressure, gammai},
+                                       {pj.rho, pj.velocity_r, pj.pressure, type_gamma[type[j]]});
+          else    // no ideal-gas Riemann solution without positive pressures
+            star = acoustic_contact({pi.velocity_r, pi.pressure, pi.impedance},
+                                    {pj.velocity_r, pj.pressure, pj.impedance});
+        } else {
           star = acoustic_contact({pi.velocity_r, pi.pressure, pi.impedance},
                                   {pj.velocity_r, pj.pressure, pj.impedance});
-      } else {
-        star = acoustic_contact({pi.velocity_r, pi.pressure, pi.impedance},
-                                {pj.velocity_r, pj.pressure, pj.impedance});
-      }
-      const GasPairTerms t =
-          gas_pair_terms<form>(pi, pj, star, h, kernel_derivative<DIM>(r, h), continuity_factor);
+        }
+        const GasPairTerms t = gas_pair_terms<form>(pi, pj, star, h, dw, continuity_factor);
 
-      const double fx = t.force_r * ex, fy = t.force_r * ey, fz = t.force_r * ez;
-      fxi += fx;
-      fyi += fy;
-      fzi += fz;
-      drhoi += t.drho_i;
-      desphi += t.de_i;
-      if (NEWTON_PAIR || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-        fsph[j][0] -= fx;
-        fsph[j][1] -= fy;
-        fsph[j][2] -= fz;
-        drho[j] += t.drho_j;
-        desph[j] += t.de_j;
+        const double fx = t.force_r * ex, fy = t.force_r * ey, fz = t.force_r * ez;
+        fxi += fx;
+        fyi += fy;
+        fzi += fz;
+        drhoi += t.drho_i;
+        desphi += t.de_i;
+        if (j_owned_here) {
+          f[j][0] -= fx;
+          f[j][1] -= fy;
+          f[j][2] -= fz;
+          fsph[j][0] -= fx;
+          fsph[j][1] -= fy;
+          fsph[j][2] -= fz;
+          drho[j] += t.drho_j;
+          desph[j] += t.de_j;
+        }
+      }
+
+      if constexpr (HEAT != HEAT_NONE) {
+        const int jtype = type[j];
+        const ThermalParticle tj{rmass[j], rho[j], temperature_local[j], type_lambda[jtype],
+                                 type_cv[jtype]};
+        const HeatPairTerms q = heat_pair_terms<heat_model>(ti, tj, h, dw, r);
+        desphi += q.de_i;
+        if (j_owned_here) desph[j] += q.de_j;
       }
     }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    f[i][2] += fzi;
-    fsph[i][0] += fxi;
-    fsph[i][1] += fyi;
-    fsph[i][2] += fzi;
-    drho[i] += drhoi;
+    if constexpr (MECHANICS) {
+      f[i][0] += fxi;
+      f[i][1] += fyi;
+      f[i][2] += fzi;
+      fsph[i][0] += fxi;
+      fsph[i][1] += fyi;
+      fsph[i][2] += fzi;
+      drho[i] += drhoi;
+    }
     desph[i] += desphi;
   }
 }

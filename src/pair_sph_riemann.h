@@ -36,13 +36,17 @@ class PairSPHRiemann : public Pair {
   }
   double particle_diameter(int i) const;
   double sound_speed(int i) const;
+  int heat_model() const { return heat; }
+  int mechanics() const { return mechanics_on; }
+  double smoothing_factor() const { return smoothing; }
 
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
 
-  enum Solver { ACOUSTIC = 0, EXACT = 1, MEAN = 2 };
+  enum Solver { ACOUSTIC = 0, EXACT = 1, MEAN = 2, NO_MECHANICS = 3 };
+  enum Heat { HEAT_NONE = 0, HEAT_CLEARY = 1, HEAT_CONTACT = 2 };
 
  protected:
   int kernel_dim;                // 1, 2 or 3; 0 = domain dimension
@@ -53,6 +57,8 @@ class PairSPHRiemann : public Pair {
   int solver;                    // contact solution: acoustic (10)-(11), exact, or pair means
   double viscosity_quadratic;    // artificial viscosity (53) of solver mean: 20 in the paper
   double viscosity_linear;       //   and 0.5
+  int heat;                      // heat conduction: none, (40) or (46)
+  int mechanics_on;              // 0: heat conduction alone, no forces or density rates
   double cut_global;
 
   std::vector<RiemannSPH::Material> materials;
@@ -62,14 +68,17 @@ class PairSPHRiemann : public Pair {
   int nmax;
   double *pressure, *impedance, *diameter;
   double *strain_rate;               // solver mean: (1/rho) d rho/dt of (6), for the viscosity (53)
+  double *temperature_local;         // heat: T = E / Cv of owned and ghost particles
   std::vector<double> type_gamma;    // solver exact: gamma of each atom type
+  std::vector<double> type_cv, type_lambda;    // heat: Cv and lambda of each atom type
 
   void allocate();
   void read_materials(const std::string &file);
   void choose_skin(double dmax);
   void compute_particle_states(int nall);
   template <int DIM> void compute_diameters(int nall);
-  template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER> void eval();
+  template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER, int HEAT> void eval();
+  template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER> void eval_heat_dispatch();
   template <int DIM> void eval_dispatch();
   template <int DIM, int NEWTON_PAIR> void strain_rate_pass();
   template <int DIM> void add_artificial_viscosity();

@@ -14,8 +14,8 @@ doc/performance.md with its figures doc/figures/perf_*.png:
 
 Run it through the wrapper, which sets up the environment (tools/env.sh):
 
-    tools/bench            # default, a few minutes on 2 cores
-    tools/bench --quick    # about a minute, fewer steps and repeats
+    tools/bench            # default, about 1.5 minutes on 2 cores (under 6)
+    tools/bench --quick    # under a minute, fewer steps and repeats
     tools/bench --full     # adds 1e6 particles and a larger Sod tube
 """
 
@@ -64,7 +64,6 @@ BACKGROUND_LIMIT = 0.25           # other processes' load (cores) that marks a r
 @dataclasses.dataclass(frozen=True)
 class Mode:
     name: str
-    option: str          # the tools/bench option that selects it
     gas_sizes: tuple     # N of the N^3 gas box
     gas_work: float      # particle-steps per gas-box run (sets the step count)
     sod_sizes: tuple     # particles in the paper's [0, L]
@@ -74,9 +73,9 @@ class Mode:
 
 
 MODES = {
-    "quick": Mode("quick", "--quick", (10, 22, 46), 1.0e6, (200, 800, 3200), 1, 3, 1),
-    "default": Mode("default", "", (10, 22, 46), 6.0e6, (200, 800, 3200), 3, 3, 3),
-    "full": Mode("full", "--full", (10, 22, 46, 100), 6.0e6, (200, 800, 3200, 12800), 3, 3, 3),
+    "quick": Mode("quick", (10, 22, 46), 1.0e6, (200, 800, 3200), 1, 3, 1),
+    "default": Mode("default", (10, 22, 46), 6.0e6, (200, 800, 3200), 3, 3, 3),
+    "full": Mode("full", (10, 22, 46, 100), 6.0e6, (200, 800, 3200, 12800), 3, 3, 3),
 }
 
 
@@ -106,6 +105,7 @@ class Run:
     pair_lines: list     # the pair_style / pair_coeff commands as LAMMPS echoed them
     wall_s: float
     background: float = 0.0  # CPU cores busy with other processes during the run
+    label: str = ""
     loop_times: list = dataclasses.field(default_factory=list)  # all repeats
 
     @property
@@ -239,6 +239,7 @@ class Runner:
             raise BenchError("%s: %s\n  %s\n--- last output lines ---\n%s"
                              % (label, err, shlex.join(cmd),
                                 "\n".join(proc.stdout.splitlines()[-40:]))) from None
+        result.label = label
         if busy0 is not None and busy1 is not None and wall > 0:
             result.background = max(0.0, (busy1 - busy0) - (ours1 - ours0)) / wall
         if self.verbose:
@@ -541,11 +542,15 @@ def fmt_rate(x):
     return "%se%d" % (mantissa, int(exponent))
 
 
-LOAD_HEADER = ["CPU use %", "other load (cores)"]
+LOAD_HEADER = ["runs", "spread %", "CPU use %", "other load (cores)"]
 
 
 def load_cells(run):
-    return ["%.1f" % run.cpu_use, "%.2f" % run.background]
+    """Number of repeats, spread of their loop times (max/min - 1), and the load of the
+    reported (fastest) run."""
+    times = run.loop_times or [run.loop_time]
+    spread = 100.0 * (max(times) / min(times) - 1.0)
+    return [len(times), "%.0f" % spread, "%.1f" % run.cpu_use, "%.2f" % run.background]
 
 
 def md_table(header, rows):
@@ -575,14 +580,23 @@ def contention_note(runs):
     busy = [r for r in runs if r.background > BACKGROUND_LIMIT]
     text = (" The 'other load' columns give the CPU cores that processes other than the "
             "benchmark kept busy during each reported run (from /proc/stat, steal time "
-            "included), and 'CPU use' is LAMMPS's own figure (below 100%% when a rank waited). "
-            "A case whose fastest run had other load above %.2f cores is run up to %s more "
-            "times." % (BACKGROUND_LIMIT, "{retries}"))
+            "included), and 'CPU use' is LAMMPS's own figure (below 100%% when a rank waited); "
+            "'runs' is the number of repeats and 'spread' how much slower the slowest was than "
+            "the fastest. A case whose fastest run had other load above %.2f cores is run up "
+            "to %s more times." % (BACKGROUND_LIMIT, "{retries}"))
     if busy:
-        text += (" %d of the %d reported runs still shared the machine, so their numbers are on "
-                 "the pessimistic side; the 2-rank runs suffer most." % (len(busy), len(runs)))
+        text += (" %d of the %d reported runs still shared the machine (%s), so %s on the "
+                 "pessimistic side."
+                 % (len(busy), len(runs), ", ".join("`%s`" % r.label for r in busy),
+                    "its numbers are" if len(busy) == 1 else "their numbers are"))
     else:
         text += " No reported run shared the machine noticeably."
+    spreads = [max(r.loop_times) / min(r.loop_times) - 1.0 for r in runs if r.loop_times]
+    if spreads and max(spreads) > 0.1:
+        text += (" Repeats of one case differed by up to %.0f%% (median %.0f%%), also where no "
+                 "other load was visible (this is a virtual machine), so take differences "
+                 "smaller than the spread as noise."
+                 % (100.0 * max(spreads), 100.0 * sorted(spreads)[len(spreads) // 2]))
     return text
 
 
@@ -592,6 +606,26 @@ def pair_note(runs):
         if runs[key].pair_lines:
             return " Pair commands: %s." % "; ".join("`%s`" % l for l in runs[key].pair_lines)
     return ""
+
+
+def display_command(run, workdir):
+    """A run's command line with the machine-specific paths spelled as in tools/env.sh."""
+    subs = [(str(workdir), "$SCRATCH"),
+            (os.environ.get("LAMMPS_BINARY_DIR", "\0"), "$LAMMPS_BINARY_DIR"),
+            (os.environ.get("LAMMPS_SOURCE_DIR", "\0"), "$LAMMPS_SOURCE_DIR"),
+            (str(REPO) + "/", "")]
+    words = []
+    command = [str(w) for w in run.command[1:]]      # drop mpirun's absolute path
+    if "-log" in command:                             # the scratch log file
+        k = command.index("-log")
+        del command[k:k + 2]
+    for word in command:
+        for old, new in subs:
+            word = word.replace(old, new)
+        words.append(word)
+    cwd = run.cwd.replace(str(workdir), "$SCRATCH")
+    where = "" if Path(run.cwd) == REPO else "(cd %s && " % cwd
+    return "%smpirun %s%s" % (where, " ".join(words), ")" if where else "")
 
 
 def verdict(met):
@@ -644,10 +678,14 @@ def speedup_analysis(gas):
         text += (" Against a perfect halving of each section, the 2-rank run loses most in %s "
                  "(%.3g s of %.3g s lost in total)."
                  % (worst, lost[worst], two.loop_time - one.loop_time / 2.0))
+        for ranks, run in ((1, one), (2, two)):
+            if run.background > BACKGROUND_LIMIT:
+                text += (" The %d-rank run shared the machine (other load %.2f cores), which "
+                         "distorts the ratio." % (ranks, run.background))
     return met, n, s, text
 
 
-def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path):
+def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path, workdir):
     mode = prov.mode
     stamp_md = ("Machine: %s, %d cores, %.0f GB. LAMMPS %s. Measured %s. Regenerate: `%s`."
                 % (prov.cpu, prov.cores, prov.mem_gb, prov.version, prov.date, prov.command))
@@ -748,7 +786,7 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
                "once, list cutoff %s = pair cutoff plus skin); ns/pair is the Pair time "
                "summed over ranks divided by steps x atoms x pairs/atom; bytes/particle is "
                "the average per-rank memory over the atoms per rank, so it includes fixed "
-               "per-rank overhead and "               "ghost atoms, which dominate at the small sizes."
+               "per-rank overhead and ghost atoms, which dominate at the small sizes."
                % ("%.3g m" % gas[min(gas)].cutoff if gas else "n/a"))
     out.append("")
     rows = []
@@ -813,7 +851,7 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
                "list cutoff (pair cutoff plus skin) and pairs per atom below are LAMMPS's "
                "numbers: %.1f pairs per atom for sph/idealgas against %.1f for sph/riemann. "
                "They also use different time steps: a fixed %g against an adaptive (CFL) one, "
-               "%d steps "               "against %d to t = %g. The pair commands as LAMMPS read them:"
+               "%d steps against %d to t = %g. The pair commands as LAMMPS read them:"
                % (idealgas.pairs_per_atom, riemann.pairs_per_atom, idealgas.timestep,
                   idealgas.steps, riemann.steps, SHOCK_TEND))
     out.append("")
@@ -865,6 +903,20 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
                    "%.2fx. %s" % (TARGET_SPEEDUP, verdict(b_met), b_s, b_text))
     out.append("")
     out.append("*%s*" % stamp_md)
+    out.append("")
+
+    # --- the LAMMPS command lines
+    out.append("## LAMMPS command lines")
+    out.append("")
+    out.append("The fastest run of each case, as tools/bench ran it from the repository root "
+               "(`$SCRATCH` is its scratch folder; the variables are those of `tools/env.sh`, "
+               "with `LAMMPS_PLUGIN_PATH` pointing at the copy of the plugin):")
+    out.append("")
+    out.append("```")
+    cases = ([gas[k] for k in sorted(gas)] + [sod[k] for k in sorted(sod)]
+             + [idealgas, riemann])
+    out.extend(display_command(r, workdir) for r in cases)
+    out.append("```")
     out.append("")
 
     doc_path.parent.mkdir(parents=True, exist_ok=True)
@@ -952,7 +1004,7 @@ def main(argv=None):
     plot_gasbox(gas, prov, figures["gasbox"])
     plot_breakdown(gas, prov, figures["breakdown"])
     plot_shock(idealgas, riemann, prov, figures["shock"])
-    write_document(prov, gas, sod, idealgas, riemann, skipped, figures, DOC)
+    write_document(prov, gas, sod, idealgas, riemann, skipped, figures, DOC, workdir)
     if not args.quiet:
         print("tools/bench: wrote %s and %s (%.0f s)"
               % (DOC.relative_to(REPO), ", ".join(str(p.relative_to(REPO))

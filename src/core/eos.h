@@ -5,6 +5,7 @@
      ideal_gas  P = (gamma - 1) rho E                 eq. (49)
      linear     P = K (rho - rho0) / rho0              eq. (50)
      linear_c0  P = (rho - rho0) C0^2                  eq. (54)
+     none       no mechanical response (heat conduction alone)
 ------------------------------------------------------------------------- */
 
 #ifndef RIEMANN_SPH_CORE_EOS_H
@@ -15,16 +16,19 @@
 
 namespace RiemannSPH {
 
-enum class EosKind { IDEAL_GAS, LINEAR, LINEAR_C0 };
+enum class EosKind { IDEAL_GAS, LINEAR, LINEAR_C0, NONE };
 
 // A named material as read from a potentials/ materials file.
 struct Material {
   std::string name;
   EosKind eos = EosKind::IDEAL_GAS;
-  double gamma = 0.0;           // ideal_gas: ratio of specific heats
-  double rho0 = 0.0;            // linear, linear_c0: reference density
-  double bulk_modulus = 0.0;    // linear: K
-  double sound_speed0 = 0.0;    // linear_c0: C0
+  double gamma = 0.0;            // ideal_gas: ratio of specific heats
+  double rho0 = 0.0;             // linear, linear_c0: reference density
+  double bulk_modulus = 0.0;     // linear: K
+  double sound_speed0 = 0.0;     // linear_c0: C0
+  double heat_capacity = 0.0;    // Cv, optional for every EOS (heat conduction)
+  double conductivity = 0.0;     // lambda, optional for every EOS (heat conduction)
+  bool has_thermal() const { return heat_capacity > 0.0 && conductivity > 0.0; }
 };
 
 struct EosState {
@@ -51,6 +55,8 @@ inline EosState eos_state(const Material &mat, double rho, double energy)
               std::sqrt(mat.bulk_modulus / mat.rho0)};
     case EosKind::LINEAR_C0:
       return {(rho - mat.rho0) * mat.sound_speed0 * mat.sound_speed0, mat.sound_speed0};
+    case EosKind::NONE:
+      return {0.0, 0.0};
   }
   return {0.0, 0.0};
 }

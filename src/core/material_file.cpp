@@ -21,12 +21,16 @@ namespace {
     std::vector<std::string> required;
   };
 
+  // keys any material may have: the thermal properties of heat conduction
+  const std::vector<std::string> optional_keys = {"cv", "lambda"};
+
   const std::map<std::string, EosSpec> &eos_specs()
   {
     static const std::map<std::string, EosSpec> specs = {
         {"ideal_gas", {EosKind::IDEAL_GAS, {"gamma"}}},
         {"linear", {EosKind::LINEAR, {"rho0", "K"}}},
         {"linear_c0", {EosKind::LINEAR_C0, {"rho0", "C0"}}},
+        {"none", {EosKind::NONE, {}}},
     };
     return specs;
   }
@@ -50,7 +54,7 @@ namespace {
     if (spec == eos_specs().end())
       throw MaterialFileError(line,
                               "unknown equation of state '" + words[1] + "' for material '" +
-                                  mat.name + "' (known: ideal_gas, linear, linear_c0)");
+                                  mat.name + "' (known: ideal_gas, linear, linear_c0, none)");
     mat.eos = spec->second.kind;
     if ((words.size() - 2) % 2 != 0)
       throw MaterialFileError(
@@ -60,7 +64,8 @@ namespace {
     for (std::size_t k = 2; k < words.size(); k += 2) {
       const std::string &key = words[k];
       const bool allowed = std::find(spec->second.required.begin(), spec->second.required.end(),
-                                     key) != spec->second.required.end();
+                                     key) != spec->second.required.end() ||
+          std::find(optional_keys.begin(), optional_keys.end(), key) != optional_keys.end();
       if (!allowed)
         throw MaterialFileError(line,
                                 "key '" + key + "' is not a parameter of equation of state '" +
@@ -84,6 +89,10 @@ namespace {
           mat.bulk_modulus = value;
         else if (key == "C0")
           mat.sound_speed0 = value;
+        else if (key == "cv")
+          mat.heat_capacity = value;
+        else if (key == "lambda")
+          mat.conductivity = value;
       }
     }
     for (const auto &key : spec->second.required)

@@ -66,16 +66,17 @@ namespace detail {
   {
     const double pmin = std::min(l.pressure, r.pressure);
     const double pmax = std::max(l.pressure, r.pressure);
-    const double ppv = std::max(0.0,
-                                0.5 * (l.pressure + r.pressure) -
-                                    0.125 * (r.velocity - l.velocity) * (l.rho + r.rho) * (cl + cr));
+    const double ppv =
+        std::max(0.0,
+                 0.5 * (l.pressure + r.pressure) -
+                     0.125 * (r.velocity - l.velocity) * (l.rho + r.rho) * (cl + cr));
     if (pmax / pmin <= 2.0 && ppv >= pmin && ppv <= pmax) return ppv;
     if (ppv < pmin) {    // two rarefactions, exponent averaged for unequal gammas
       const double zl = (l.gamma - 1.0) / (2.0 * l.gamma);
       const double zr = (r.gamma - 1.0) / (2.0 * r.gamma);
       const double z = 0.5 * (zl + zr);
-      const double num = cl / (0.5 * (l.gamma - 1.0)) + cr / (0.5 * (r.gamma - 1.0)) -
-          (r.velocity - l.velocity);
+      const double num =
+          cl / (0.5 * (l.gamma - 1.0)) + cr / (0.5 * (r.gamma - 1.0)) - (r.velocity - l.velocity);
       const double den = cl / (0.5 * (l.gamma - 1.0)) / std::pow(l.pressure, z) +
           cr / (0.5 * (r.gamma - 1.0)) / std::pow(r.pressure, z);
       return std::pow(std::max(num, 0.0) / den, 1.0 / z);

@@ -52,3 +52,16 @@ TEST(MaterialFile, ErrorsNameTheLine)
   EXPECT_EQ(error_line("lonely\n", "expected 'NAME EOS"), 1);
   EXPECT_EQ(error_line("# nothing\n", "defines no material"), 0);
 }
+
+TEST(MaterialFile, ThermalKeysAndNoEos)
+{
+  const auto mats = parse_materials("al linear rho0 2700 K 73e9 cv 880 lambda 209\n"
+                                    "china none cv 920 lambda 1.68\n");
+  EXPECT_DOUBLE_EQ(mats[0].heat_capacity, 880.0);
+  EXPECT_DOUBLE_EQ(mats[0].conductivity, 209.0);
+  EXPECT_TRUE(mats[0].has_thermal());
+  EXPECT_EQ(mats[1].eos, EosKind::NONE);
+  EXPECT_DOUBLE_EQ(mats[1].conductivity, 1.68);
+  EXPECT_EQ(error_line("x none cv -1 lambda 1\n", "must be > 0"), 1);
+  EXPECT_EQ(error_line("x none K 1\n", "not a parameter"), 1);
+}

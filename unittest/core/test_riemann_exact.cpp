@@ -83,9 +83,9 @@ TEST(ExactContact, ReducesToAcousticForWeakJumps)
   for (double dp : {1e-2, 1e-3, 1e-4}) {
     const GasSide l{1.2, 0.0, 1e5 * (1 + dp), 1.4}, r{1.0, 0.0, 1e5, 1.4};
     const ExactContact e = exact_contact(l, r);
-    const ContactState a = acoustic_contact(
-        {l.velocity, l.pressure, l.rho * detail::sound_speed(l)},
-        {r.velocity, r.pressure, r.rho * detail::sound_speed(r)});
+    const ContactState a =
+        acoustic_contact({l.velocity, l.pressure, l.rho * detail::sound_speed(l)},
+                         {r.velocity, r.pressure, r.rho * detail::sound_speed(r)});
     EXPECT_NEAR(e.velocity, a.velocity, dp * std::fabs(e.velocity));
     EXPECT_NEAR(e.pressure, a.pressure, dp * dp * 1e5);
   }

@@ -230,3 +230,51 @@ def test_exact_solver_needs_ideal_gas():
 pair_coeff * * parshikov-medin.materials rubber
 fix integrate all sph/riemann
 run 0""", "solver exact needs ideal_gas materials", "rubber")
+
+
+def test_heat_without_thermal_parameters():
+    expect_error(BOX + """pair_style sph/riemann heat contact
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann
+run 0""", "heat contact needs cv and lambda", "gas-gamma1.4")
+
+
+def test_negative_conductivity_in_materials_file(tmp_path):
+    bad = tmp_path / "bad.materials"
+    bad.write_text("# UNITS: si\nrock none cv 800 lambda -2\n")
+    expect_error(BOX + f"pair_style sph/riemann mechanics no heat cleary\npair_coeff * * {bad} rock",
+                 "line 2", "lambda = -2", "must be > 0")
+
+
+def test_negative_heat_capacity_in_materials_file(tmp_path):
+    bad = tmp_path / "bad.materials"
+    bad.write_text("# UNITS: si\nrock none cv -800 lambda 2\n")
+    expect_error(BOX + f"pair_style sph/riemann mechanics no heat cleary\npair_coeff * * {bad} rock",
+                 "line 2", "cv = -800", "must be > 0")
+
+
+def test_mechanics_off_needs_a_heat_model():
+    expect_error(BOX + "pair_style sph/riemann mechanics no", "nothing to compute")
+
+
+def test_material_without_eos_needs_mechanics_off():
+    expect_error(BOX + """pair_style sph/riemann heat cleary
+pair_coeff * * parshikov-medin.materials aluminium
+fix integrate all sph/riemann
+run 0""", "has no equation of state", "mechanics no")
+
+
+def test_bad_heat_keyword():
+    expect_error(BOX + "pair_style sph/riemann heat fourier",
+                 "heat must be none, cleary or contact, not 'fourier'")
+
+
+def test_bad_beta_heat():
+    expect_error(BOX + "fix integrate all sph/riemann beta_heat 2", "beta_heat must be in (0, 1], not 2")
+
+
+def test_from_temperature_needs_heat_capacity():
+    expect_error(BOX + """pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann from_temperature yes
+run 0""", "from_temperature needs cv", "gas-gamma1.4")

@@ -1,0 +1,200 @@
+"""Heat conduction by contact temperature, eqs. (33)-(46), paper Figs. 5-7.
+
+Bounds and why:
+- Fig. 5 aluminium | aluminium at t = 2 s, 100 particles: max error below 1 %
+  of the 700 K jump.  For one material (40) and (46) are the three-point heat
+  equation; its error against the erf solution is the insulated ends
+  ((1 - erf(0.05 / (2 sqrt(a t))))/2 = 0.4 %) plus the discretisation of the
+  initial step, O((dx / sqrt(a t))^2) = (1e-3 / 0.0133)^2 = 0.6 %.
+- Against the insulated rod that the test poses (tools/heat_report.py solves
+  it with a converged finite-volume reference), one material converges at
+  second order (the three-point heat equation): observed order >= 1.5 from
+  N = 100 to 400; at an aluminium | brass contact (40) keeps order >= 1.5 and
+  (46) converges at first order (>= 0.7).
+- An insulated body conserves energy to round-off (the pair exchange is
+  antisymmetric): 1e-12 relative over a few thousand steps.
+- A uniform temperature stays exactly uniform; two held-temperature ends give
+  the linear steady profile (the steady state of the three-point scheme is
+  exactly linear), to 1e-6 of the end difference once t >> L^2 / a.
+- (40) and (46) coincide for equal diffusivities (to round-off).
+- beta_heat 0.5 (the explicit-Euler limit of the three-point scheme) is stable;
+  0.6 stops with a negative-temperature error, after a warning.
+"""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import sod_report
+from conftest import LMP, REPO, clean_environment, run_lmp
+
+
+def run_heat(tmp_path, *args, nprocs=1):
+    cmd = [LMP, "-in", "examples/heat/in.heat", "-log", "none", "-nocite",
+           "-var", "out", str(tmp_path), *args]
+    if nprocs > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)] + cmd
+    return subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600,
+                          env=clean_environment())
+
+
+def result(tmp_path, left, right, model, n):
+    stem = tmp_path / f"heat_{left}_{right}_{model}_N{n}"
+    errors = json.loads(pathlib_text(stem, ".json"))
+    _, _, cols = sod_report.read_last_snapshot(str(stem) + ".dump")
+    return errors, cols
+
+
+def pathlib_text(stem, suffix):
+    import pathlib
+    return pathlib.Path(str(stem) + suffix).read_text()
+
+
+@pytest.mark.parametrize("model", ["cleary", "contact"])
+def test_aluminium_aluminium_against_exact_solution(tmp_path, model):
+    done = run_heat(tmp_path, "-var", "model", model)
+    assert done.returncode == 0, done.stdout[-3000:]
+    errors, _ = result(tmp_path, "aluminium", "aluminium", model, 100)
+    assert errors["max"] < 0.01
+    assert errors["contact_exact"] == pytest.approx(650.0)
+
+
+@pytest.mark.parametrize("right,rho,tend,model,order", [
+    ("aluminium", "2700", "2", "cleary", 1.5),
+    ("aluminium", "2700", "2", "contact", 1.5),
+    ("brass", "8700", "3", "cleary", 1.5),
+    ("brass", "8700", "3", "contact", 0.7),
+])
+def test_convergence_against_the_insulated_rod(tmp_path, right, rho, tend, model, order):
+    import convergence
+    l2 = []
+    ns = (100, 200, 400)
+    for n in ns:
+        done = run_heat(tmp_path, "-var", "right", right, "-var", "rho_right", rho,
+                        "-var", "tend", tend, "-var", "N", str(n), "-var", "model", model)
+        assert done.returncode == 0, done.stdout[-3000:]
+        l2.append(result(tmp_path, "aluminium", right, model, n)[0]["rod_l2_K"])
+    assert l2[0] > l2[1] > l2[2]
+    assert convergence.fit_order(ns, l2) >= order
+
+
+def test_models_coincide_for_equal_diffusivities(tmp_path):
+    temps = []
+    for model in ("cleary", "contact"):
+        done = run_heat(tmp_path, "-var", "model", model, "-var", "beta_heat", "0.3")
+        assert done.returncode == 0
+        temps.append(result(tmp_path, "aluminium", "aluminium", model, 100)[1]["c_T"])
+    np.testing.assert_allclose(temps[0], temps[1], rtol=1e-12)
+
+
+def test_one_and_two_ranks_agree(tmp_path):
+    dumps = []
+    for nprocs in (1, 2):
+        out = tmp_path / str(nprocs)
+        done = run_heat(out, "-var", "right", "lead", "-var", "rho_right", "11350",
+                        "-var", "tend", "1", nprocs=nprocs)
+        assert done.returncode == 0, done.stdout[-3000:]
+        dumps.append(result(out, "aluminium", "lead", "contact", 100)[1]["c_T"])
+    np.testing.assert_allclose(dumps[0], dumps[1], rtol=1e-12)
+
+
+def test_stable_at_the_limit_and_reported_beyond(tmp_path):
+    ok = run_heat(tmp_path, "-var", "right", "china", "-var", "rho_right", "2500", "-var", "tend",
+                  "10", "-var", "beta_heat", "0.5")
+    assert ok.returncode == 0
+    assert result(tmp_path, "aluminium", "china", "contact", 100)[0]["max"] < 0.1
+    bad = run_heat(tmp_path, "-var", "beta_heat", "0.6", "-var", "model", "cleary")
+    assert bad.returncode == 1
+    assert "above the measured stability limit 0.5" in bad.stdout
+    error = [line for line in bad.stdout.splitlines() if line.startswith("ERROR")][0]
+    assert "negative temperature" in error and "beta_heat" in error
+
+
+ROD = """
+units si
+atom_style sph/riemann
+atom_modify map array
+boundary f f f
+region box block -0.001 0.011 -0.0005 0.0005 -0.0005 0.0005 units box
+create_box 2 box
+lattice sc 0.001 origin 0.5 0.5 0.5
+region rod block 0 0.01 INF INF INF INF units box
+create_atoms 1 region rod
+region right block 0.005 0.01 INF INF INF INF units box
+set region right type 2
+set type * sph/rho 2700
+set type * mass 2.7
+{temperatures}
+pair_style sph/riemann kernel 1d mechanics no heat contact
+pair_coeff * * parshikov-medin.materials aluminium {second}
+compute T all property/atom temperature
+compute esum all reduce sum c_e
+"""
+
+
+def rod_state(lmp_text, tmp_path, steps):
+    out = tmp_path / "rod.dump"
+    text = lmp_text + f"""
+run {steps}
+write_dump all custom {out} id x c_T modify sort id format float %.17g
+"""
+    stdout = run_lmp(text, tmp_path)
+    _, _, cols = sod_report.read_last_snapshot(out)
+    return stdout, cols
+
+
+def test_insulated_body_conserves_energy(tmp_path):
+    text = ROD.format(temperatures="set type 1 temperature 300\nset type 2 temperature 1000",
+                      second="china") + """
+set type 2 sph/rho 2500
+set type 2 mass 2.5
+fix integrate all sph/riemann from_temperature yes
+compute e all property/atom esph
+variable me atom mass*c_e
+compute energy all reduce sum v_me
+thermo_style custom step time c_energy
+thermo_modify format float %.17g
+thermo 3000
+""".replace("compute esum all reduce sum c_e\n", "")
+    stdout, cols = rod_state(text.replace("compute esum all reduce sum c_e", ""), tmp_path, 3000)
+    rows = [line.split() for line in stdout.splitlines()
+            if line.strip() and line.split()[0] in ("0", "3000") and len(line.split()) == 3]
+    e0, e1 = float(rows[0][2]), float(rows[-1][2])
+    assert abs(e1 - e0) <= 1e-12 * e0
+    assert cols["c_T"].min() > 300.5    # heat did flow into the cold side
+
+
+def test_uniform_temperature_stays_uniform(tmp_path):
+    text = ROD.format(temperatures="set type * temperature 500", second="brass").replace(
+        "compute esum all reduce sum c_e\n", "") + "fix integrate all sph/riemann from_temperature yes\n"
+    _, cols = rod_state(text, tmp_path, 500)
+    assert np.all(cols["c_T"] == 500.0)
+
+
+def test_held_ends_give_a_linear_profile(tmp_path):
+    """The first and last two particles are left out of the fix group: they keep
+    their temperatures (300 K and 400 K); the rod between relaxes to a line."""
+    text = ROD.format(temperatures="set type * temperature 350", second="aluminium").replace(
+        "compute esum all reduce sum c_e\n", "") + """
+region cold block INF 0.002 INF INF INF INF units box
+region hot block 0.008 INF INF INF INF INF units box
+group cold region cold
+group hot region hot
+set group cold temperature 300
+set group hot temperature 400
+group held union cold hot
+group free subtract all held
+fix integrate free sph/riemann from_temperature yes
+"""
+    # the held particles' energy must also follow their temperature: set it through
+    # from_temperature, which converts every particle (group or not) at the first setup
+    _, cols = rod_state(text, tmp_path, 20000)
+    x, t = cols["x"], cols["c_T"]
+    order = np.argsort(x)
+    x, t = x[order], t[order]
+    assert t[0] == 300.0 and t[-1] == 400.0
+    inner = slice(1, -1)    # from the last cold to the first hot particle
+    line = 300.0 + (x[inner] - x[1]) / (x[-2] - x[1]) * 100.0
+    np.testing.assert_allclose(t[inner], line, atol=1e-6 * 100.0)
