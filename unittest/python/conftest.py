@@ -59,6 +59,21 @@ def run_lmp(input_text, tmp_path, nprocs=1, args=(), name="in.test"):
     return done.stdout
 
 
+# 64 air particles of 1 cm in a 4 cm box, no pair style yet
+SMALL_AIR_BOX = """
+units si
+atom_style sph/riemann
+atom_modify map array
+region box block 0 0.04 0 0.04 0 0.04 units box
+create_box 1 box
+lattice sc 0.01 origin 0.5 0.5 0.5
+create_atoms 1 box
+set type 1 sph/rho 1.2
+set type 1 sph/e 2e5
+set type 1 mass 1.2e-6
+"""
+
+
 # Air at 1e5 Pa: rho = 1.2 kg/m^3, E = P / ((gamma - 1) rho), C = 342 m/s.
 AIR_RHO = 1.2
 AIR_E = 1.0e5 / (0.4 * AIR_RHO)

@@ -9,20 +9,7 @@ import subprocess
 
 import pytest
 
-from conftest import LMP, REPO, clean_environment, gas_box_commands
-
-BOX = """
-units si
-atom_style sph/riemann
-atom_modify map array
-region box block 0 0.04 0 0.04 0 0.04 units box
-create_box 1 box
-lattice sc 0.01 origin 0.5 0.5 0.5
-create_atoms 1 box
-set type 1 sph/rho 1.2
-set type 1 sph/e 2e5
-set type 1 mass 1.2e-6
-"""
+from conftest import LMP, REPO, SMALL_AIR_BOX as BOX, clean_environment, gas_box_commands
 
 
 def expect_error(text, *fragments):

@@ -6,19 +6,9 @@ invalid read or write, or use of uninitialised memory, fails the test."""
 
 import subprocess
 
-from conftest import LMP, REPO, clean_environment
+from conftest import LMP, REPO, SMALL_AIR_BOX, clean_environment
 
-INPUT = """
-units si
-atom_style sph/riemann
-atom_style sph/riemann
-region box block 0 0.04 0 0.04 0 0.04 units box
-create_box 1 box
-lattice sc 0.01 origin 0.5 0.5 0.5
-create_atoms 1 box
-set type 1 sph/rho 1.2
-set type 1 sph/e 2e5
-set type 1 mass 1.2e-6
+INPUT = "atom_style sph/riemann\n" + SMALL_AIR_BOX + """
 velocity all set 1 0 0
 pair_style sph/riemann
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
