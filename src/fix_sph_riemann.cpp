@@ -169,7 +169,7 @@ void FixSPHRiemann::init()
     if (scheme == KDK)
       beta = 0.3;
     else
-      beta = (kdim == 1) ? 0.8 : 0.4;
+      beta = (kdim == 1) ? 0.8 : 0.3;
   }
   if (!force->newton_pair && comm->me == 0)
     error->warning(FLERR,

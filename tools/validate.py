@@ -197,6 +197,7 @@ def contact_section():
 
 def box_run(steps, scheme="euler", energy="conservative", beta=None, speed=20.0, stats=False):
     from conftest import commands, gas_box_commands, new_lammps, per_atom, totals
+    volume = 0.06 ** 3    # gas_box_commands: 6 x 6 x 6 particles of 1 cm
     lmp = new_lammps()
     text = gas_box_commands(speed=speed, scheme=scheme, energy=energy)
     if beta is not None:
@@ -208,14 +209,15 @@ def box_run(steps, scheme="euler", energy="conservative", beta=None, speed=20.0,
         lmp.command(f"run {steps}")
         m1, p1, e1, _ = totals(lmp)
         vmax = float(np.abs(per_atom(lmp, "v")).max())
+        drift = float((per_atom(lmp, "rmass") / per_atom(lmp, "rho")).sum() / volume - 1.0)
         ok = True
     except Exception as err:    # an instability stops the run with a LAMMPS error
-        ok, vmax, p1, e1 = False, float("nan"), p0, e0
+        ok, vmax, p1, e1, drift = False, float("nan"), p0, e0, float("nan")
         pscale = max(pscale, 1e-300)
         if stats:
             raise err
     lmp.close()
-    return {"ok": ok, "vmax": vmax, "dp": float(np.abs(p1 - p0).max() / pscale),
+    return {"ok": ok, "vmax": vmax, "volume_drift": drift, "dp": float(np.abs(p1 - p0).max() / pscale),
             "de": float(abs(e1 - e0) / e0)}
 
 
@@ -239,21 +241,26 @@ def conservation_section():
 def stability_section():
     lines = ["## 5. Stability limit of the Courant factor beta (B.17)", "",
              "The paper found (B.17) stable for beta <= 0.8. Measured here: the 3D air box at rest on a "
-             "perfect lattice (speed 0, so any motion grows from round-off) and with the 20 m/s random "
-             "field, 600 steps; 'stable' when the run completes and the largest velocity at the end is "
-             "below 1 m/s (a stable run damps the random field to below 1 m/s). In 1D (examples/sod) "
-             "the euler scheme runs at 0.8; kdk fails the Sod case at 0.6.", "",
+             "perfect lattice (speed 0, so any motion grows from round-off), 600 steps, and with the "
+             "20 m/s random field, 5000 steps; a stable run keeps the lattice at rest and damps the "
+             "random field to below 1 m/s. The last column is the total particle volume sum m/rho "
+             "over the box volume, minus 1, at the end of the long run: the continuity equation (14) "
+             "does not conserve it exactly; a stable run settles at a fixed offset, a slowly unstable "
+             "one drifts away (at beta 0.4 the random-field box ran 600 steps cleanly but collapsed "
+             "after ~3000). In 1D (examples/sod) the euler scheme runs at 0.8; kdk fails the Sod case "
+             "at 0.6.", "",
              "Regenerate: `tools/validate`.", "",
-             "| scheme | beta | lattice at rest: max U [m/s] | random field: max U [m/s] |",
-             "|---|---|---|---|"]
+             "| scheme | beta | lattice at rest: max U [m/s] | random field: max U [m/s] | volume offset |",
+             "|---|---|---|---|---|"]
     for scheme in ("euler", "kdk"):
         for beta in (0.2, 0.3, 0.4, 0.5, 0.6, 0.8):
             rest = box_run(600, scheme=scheme, beta=beta, speed=0.0)
-            moving = box_run(600, scheme=scheme, beta=beta, speed=20.0)
+            moving = box_run(5000, scheme=scheme, beta=beta, speed=20.0)
             fmt = lambda r: f"{r['vmax']:.2g}" if r["ok"] else "run stopped (instability)"
-            lines.append(f"| {scheme} | {beta} | {fmt(rest)} | {fmt(moving)} |")
+            drift = f"{moving['volume_drift']:.4f}" if moving["ok"] else ""
+            lines.append(f"| {scheme} | {beta} | {fmt(rest)} | {fmt(moving)} | {drift} |")
     lines += ["", "Defaults chosen from this table: euler 0.8 with the 1D kernel (the paper's value), "
-              "0.4 with the 2D/3D kernels; kdk 0.3. With 2D/3D kernels a particle has ~10-50 neighbours "
+              "0.3 with the 2D/3D kernels; kdk 0.3. With 2D/3D kernels a particle has ~10-50 neighbours "
               "instead of 2, so the contact solver's damping of the fastest modes is stronger and the "
               "explicit step must be shorter; beyond the limit a lattice-scale mode grows from round-off.",
               ""]

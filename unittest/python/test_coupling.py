@@ -21,7 +21,7 @@ def test_gravity_accelerates_the_centre_of_mass_at_g(lmp):
     expected = u0 + np.array([0.0, 0.0, -G * t])
     # round-off: 500 steps of sums of O(20 m/s) velocities, 2.2e-16 each
     np.testing.assert_allclose(u1, expected, rtol=0, atol=1e-10)
-    assert t > 0.005    # g t is well above the tolerance
+    assert G * t > 1e6 * 1e-10    # g t is far above the round-off tolerance
 
 
 def test_gravity_work_does_not_enter_internal_energy(lmp):
