@@ -2,12 +2,18 @@
    Riemann SPH plugin for LAMMPS: plugin registration.
 
    PLUGIN registers pair, fix and compute styles; atom styles it does not
-   know, so the atom style is inserted into Atom::avec_map directly.
+   know, so the atom style is inserted into Atom::avec_map directly.  PLUGIN
+   also keeps one process-wide list of loaded plugins and skips the
+   registration for a second LAMMPS instance in the same process (Python
+   users create several); the styles are therefore also inserted into this
+   instance's own style maps.
 ------------------------------------------------------------------------- */
 
 #include "lammpsplugin.h"
 
 #include "atom.h"
+#include "force.h"
+#include "modify.h"
 #include "lammps.h"
 #include "version.h"
 
@@ -66,4 +72,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info = "per-particle pressure, sound speed and diameter of sph/riemann particles";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_sph_riemann_atom_creator;
   (*register_style)(&plugin, lmp);
+
+  (*lammps->force->pair_map)["sph/riemann"] = &pair_sph_riemann_creator;
+  (*lammps->modify->fix_map)["sph/riemann"] = &fix_sph_riemann_creator;
+  (*lammps->modify->compute_map)["sph/riemann/atom"] = &compute_sph_riemann_atom_creator;
 }

@@ -195,11 +195,11 @@ def contact_section():
     return lines
 
 
-def box_run(steps, scheme="euler", energy="conservative", beta=None, speed=20.0, stats=False):
+def box_run(steps, scheme="euler", energy="conservative", beta=None, speed=20.0, stats=False, n=6):
     from conftest import commands, gas_box_commands, new_lammps, per_atom, totals
-    volume = 0.06 ** 3    # gas_box_commands: 6 x 6 x 6 particles of 1 cm
+    volume = (n * 0.01) ** 3    # gas_box_commands: n x n x n particles of 1 cm
     lmp = new_lammps()
-    text = gas_box_commands(speed=speed, scheme=scheme, energy=energy)
+    text = gas_box_commands(n=n, speed=speed, scheme=scheme, energy=energy)
     if beta is not None:
         text = text.replace(f"energy {energy}", f"energy {energy} beta {beta}")
     commands(lmp, text)
@@ -241,13 +241,12 @@ def conservation_section():
 def stability_section():
     lines = ["## 5. Stability limit of the Courant factor beta (B.17)", "",
              "The paper found (B.17) stable for beta <= 0.8. Measured here: the 3D air box at rest on a "
-             "perfect lattice (speed 0, so any motion grows from round-off), 600 steps, and with the "
-             "20 m/s random field, 5000 steps; a stable run keeps the lattice at rest and damps the "
+             "perfect lattice (6^3 particles, speed 0, so any motion grows from round-off), 600 steps, "
+             "and a 10^3 box with the 20 m/s random field, 5000 steps; a stable run keeps the lattice at rest and damps the "
              "random field to below 1 m/s. The last column is the total particle volume sum m/rho "
              "over the box volume, minus 1, at the end of the long run: the continuity equation (14) "
              "does not conserve it exactly; a stable run settles at a fixed offset, a slowly unstable "
-             "one drifts away (at beta 0.4 the random-field box ran 600 steps cleanly but collapsed "
-             "after ~3000). In 1D (examples/sod) the euler scheme runs at 0.8; kdk fails the Sod case "
+             "one drifts away and eventually stops with a particle outgrowing the cutoff. In 1D (examples/sod) the euler scheme runs at 0.8; kdk fails the Sod case "
              "at 0.6.", "",
              "Regenerate: `tools/validate`.", "",
              "| scheme | beta | lattice at rest: max U [m/s] | random field: max U [m/s] | volume offset |",
@@ -255,7 +254,7 @@ def stability_section():
     for scheme in ("euler", "kdk"):
         for beta in (0.2, 0.3, 0.4, 0.5, 0.6, 0.8):
             rest = box_run(600, scheme=scheme, beta=beta, speed=0.0)
-            moving = box_run(5000, scheme=scheme, beta=beta, speed=20.0)
+            moving = box_run(5000, scheme=scheme, beta=beta, speed=20.0, n=10)
             fmt = lambda r: f"{r['vmax']:.2g}" if r["ok"] else "run stopped (instability)"
             drift = f"{moving['volume_drift']:.4f}" if moving["ok"] else ""
             lines.append(f"| {scheme} | {beta} | {fmt(rest)} | {fmt(moving)} | {drift} |")

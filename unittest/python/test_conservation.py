@@ -42,3 +42,29 @@ def test_paper_energy_update_is_not_conservative(lmp):
     lmp.command("run 100")
     _, _, e1, _ = totals(lmp)
     assert abs(e1 - e0) > 1e3 * ROUNDOFF * e0
+
+
+def test_mechanics_with_heat_conduction_conserves_energy():
+    """Heat exchange (46) in the same pair loop as the gas dynamics: a closed box
+    with a hot half still conserves kinetic + internal energy to round-off, and
+    heat flows (the temperature spread narrows faster than without conduction)."""
+    def spread(heat):
+        from conftest import new_lammps, per_atom
+        box = new_lammps()
+        text = gas_box_commands(extra_pair=f"heat {heat}").replace("gas-gamma1.4", "air")
+        commands(box, text)
+        box.command("region hot block INF 0.03 INF INF INF INF units box")
+        box.command(f"set region hot sph/e {3 * 2.0833e5}")
+        box.command("run 0")
+        _, _, e0, _ = totals(box)
+        box.command("run 300")
+        _, _, e1, _ = totals(box)
+        t = per_atom(box, "esph") / 718.0
+        box.close()
+        return abs(e1 - e0) / e0, t.max() - t.min()
+
+    drift_heat, spread_heat = spread("contact")
+    drift_none, spread_none = spread("none")
+    assert drift_heat <= ROUNDOFF
+    assert drift_none <= ROUNDOFF
+    assert spread_heat < spread_none

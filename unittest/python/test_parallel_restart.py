@@ -112,3 +112,18 @@ def test_second_atom_style_and_clear(lmp):
     commands(lmp, gas_box_commands(n=4))
     lmp.command("run 5")
     assert lmp.get_natoms() == 64
+
+
+def test_two_instances_in_one_process():
+    """LAMMPS's plugin loader registers a plugin's styles for the first instance
+    of a process only; the plugin adds them to every instance (Python users
+    often hold several)."""
+    first, second = new_lammps(), new_lammps()
+    try:
+        for lmp in (first, second):
+            commands(lmp, gas_box_commands(n=4))
+            lmp.command("run 10")
+        np.testing.assert_array_equal(state(first)["x"], state(second)["x"])
+    finally:
+        first.close()
+        second.close()
