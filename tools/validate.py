@@ -213,11 +213,11 @@ def box_run(steps, scheme="euler", energy="conservative", beta=None, speed=20.0,
         ok = True
     except Exception as err:    # an instability stops the run with a LAMMPS error
         ok, vmax, p1, e1, drift = False, float("nan"), p0, e0, float("nan")
-        pscale = max(pscale, 1e-300)
         if stats:
             raise err
     lmp.close()
-    return {"ok": ok, "vmax": vmax, "volume_drift": drift, "dp": float(np.abs(p1 - p0).max() / pscale),
+    dp = float(np.abs(p1 - p0).max() / pscale) if pscale > 0 else 0.0
+    return {"ok": ok, "vmax": vmax, "volume_drift": drift, "dp": dp,
             "de": float(abs(e1 - e0) / e0)}
 
 
