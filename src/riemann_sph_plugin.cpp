@@ -13,8 +13,8 @@
 
 #include "atom.h"
 #include "force.h"
-#include "modify.h"
 #include "lammps.h"
+#include "modify.h"
 #include "version.h"
 
 #include "atom_vec_sph_riemann.h"

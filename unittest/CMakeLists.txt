@@ -9,6 +9,7 @@ add_executable(test_core
   core/test_riemann_acoustic.cpp
   core/test_riemann_exact.cpp
   core/test_heat_exchange.cpp
+  core/test_strength.cpp
   core/test_gas_pair_terms.cpp
   core/test_material_file.cpp)
 target_link_libraries(test_core PRIVATE riemann_sph_core GTest::gtest GTest::gtest_main)

@@ -30,6 +30,7 @@ namespace {
         {"ideal_gas", {EosKind::IDEAL_GAS, {"gamma"}}},
         {"linear", {EosKind::LINEAR, {"rho0", "K"}}},
         {"linear_c0", {EosKind::LINEAR_C0, {"rho0", "C0"}}},
+        {"mie_gruneisen", {EosKind::MIE_GRUNEISEN, {"rho0", "K", "Gamma", "Ca", "Sa"}}},
         {"none", {EosKind::NONE, {}}},
     };
     return specs;
@@ -54,7 +55,8 @@ namespace {
     if (spec == eos_specs().end())
       throw MaterialFileError(line,
                               "unknown equation of state '" + words[1] + "' for material '" +
-                                  mat.name + "' (known: ideal_gas, linear, linear_c0, none)");
+                                  mat.name +
+                                  "' (known: ideal_gas, linear, linear_c0, mie_gruneisen, none)");
     mat.eos = spec->second.kind;
     if ((words.size() - 2) % 2 != 0)
       throw MaterialFileError(
@@ -89,6 +91,12 @@ namespace {
           mat.bulk_modulus = value;
         else if (key == "C0")
           mat.sound_speed0 = value;
+        else if (key == "Gamma")
+          mat.gruneisen = value;
+        else if (key == "Ca")
+          mat.hugoniot_c = value;
+        else if (key == "Sa")
+          mat.hugoniot_s = value;
         else if (key == "cv")
           mat.heat_capacity = value;
         else if (key == "lambda")

@@ -69,3 +69,50 @@ TEST(Eos, NegativeGasEnergyHasNoSoundSpeed)
   EXPECT_LT(s.pressure, 0.0);
   EXPECT_EQ(s.sound_speed, 0.0);
 }
+
+namespace {
+Material steel()
+{
+  // paper Figs. 13-15: rho0 7900, K 176 GPa, Gamma 2; Hugoniot of steel
+  // (Ca = 4570 m/s, Sa = 1.49, the values of Marsh's LASL Shock Hugoniot Data for iron-based steels)
+  Material m;
+  m.eos = EosKind::MIE_GRUNEISEN;
+  m.rho0 = 7900.0;
+  m.bulk_modulus = 176e9;
+  m.gruneisen = 2.0;
+  m.hugoniot_c = 4570.0;
+  m.hugoniot_s = 1.49;
+  return m;
+}
+}    // namespace
+
+// On the Hugoniot (E = E_H) the pressure is P_H = rho0 Us Up with Us = Ca + Sa Up
+// and the compression eta = Up/Us (mass conservation across the shock).
+TEST(Eos, MieGruneisenOnItsHugoniot)
+{
+  const Material m = steel();
+  for (double up : {100.0, 500.0, 1000.0}) {
+    const double us = m.hugoniot_c + m.hugoniot_s * up;
+    const double eta = up / us;
+    const double rho = m.rho0 / (1.0 - eta);
+    const double p_h = m.rho0 * us * up;
+    const double e_h = 0.5 * up * up;    // Rankine-Hugoniot energy: E_H = P_H eta/(2 rho0) = Up^2/2
+    EXPECT_NEAR(eos_state(m, rho, e_h).pressure, p_h, 1e-9 * p_h);
+  }
+}
+
+TEST(Eos, MieGruneisenSoundSpeedIsIsentropic)
+{
+  const Material m = steel();
+  for (double rho : {7000.0, 7900.0 * 0.999, 8500.0, 9500.0}) {
+    const double e = 2e5;
+    const double c = eos_state(m, rho, e).sound_speed;
+    // finite differences of a smooth branch: relative accuracy ~1e-8
+    EXPECT_NEAR(c * c, isentropic_dp_drho(m, rho, e), 1e-6 * c * c) << rho;
+  }
+  // continuous pressure at the reference density: the two branches 2e-12 rho0 apart
+  // differ by the slope, dP/drho ~ K/rho0, times that step: ~0.35 Pa of 1.6e7 Pa
+  const double p_plus = eos_state(m, 7900.0 * (1 + 1e-12), 1e3).pressure;
+  const double p_minus = eos_state(m, 7900.0 * (1 - 1e-12), 1e3).pressure;
+  EXPECT_NEAR(p_plus, p_minus, 2.0 * 176e9 / 7900.0 * 2e-12 * 7900.0);
+}

@@ -84,3 +84,21 @@ def test_default_skin_follows_particle_size(tmp_path):
     assert "neighbor skin set to 0.003 (0.3 particle diameters)" in out
     out = run_lmp(base + "neighbor 0.002 bin\nrun 0\n", tmp_path)
     assert "neighbor skin set" not in out
+
+
+def test_mie_gruneisen_pressure_through_the_compute(lmp):
+    """The Mie-Gruneisen EOS (A.11) of the steel material, read from the
+    materials file and evaluated by the pair style, against the formula."""
+    commands(lmp, gas_box_commands(n=4).replace("gas-gamma1.4", "steel")
+             .replace("set type 1 sph/rho 1.2", "set type 1 sph/rho 8300.0")
+             .replace(f"set type 1 sph/e {2.0833e5}", "set type 1 sph/e 1.0e5"))
+    lmp.command("set type 1 sph/rho 8300.0")
+    lmp.command("set type 1 sph/e 1.0e5")
+    lmp.command("compute eos all sph/riemann/atom")
+    lmp.command("run 0")
+    p = np.array(lmp.numpy.extract_compute("eos", 1, 2))[:, 0]
+    rho0, ca, sa, gamma, rho, e = 7900.0, 4570.0, 1.49, 2.0, 8300.0, 1.0e5
+    eta = (rho - rho0) / rho
+    p_h = rho0 * ca ** 2 * eta / (1 - sa * eta) ** 2
+    e_h = p_h * eta / (2 * rho0)
+    np.testing.assert_allclose(p, p_h + gamma * rho * (e - e_h), rtol=1e-12)
