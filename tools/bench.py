@@ -10,17 +10,23 @@ doc/performance.md with its figures doc/figures/perf_*.png:
    particle, the time breakdown and the 2-rank speed-up;
 2. the quasi-1D Sod tube (examples/sod/in.sod): particle-steps/s;
 3. LAMMPS's own SPH shock tube (pair sph/rhosum + sph/idealgas) against
-   examples/lammps-shock-tube/in.shock2d in the same LAMMPS binary.
+   examples/lammps-shock-tube/in.shock2d in the same LAMMPS binary;
+4. error against cost on that shock tube: L1 density error and loop time at
+   lattice spacings s = 4, 2, 1, 0.5, 0.25 for sph/idealgas
+   (examples/lammps-shock-tube/in.shock2d.idealgas) and four sph/riemann
+   variants (acoustic/exact solver, euler/kdk scheme, contact/mean continuity),
+   a Pareto plot, the error ratio at equal wall time and the observed orders.
 
 Run it through the wrapper, which sets up the environment (tools/env.sh):
 
-    tools/bench            # default, about 1.5 minutes on 2 cores (under 6)
-    tools/bench --quick    # under a minute, fewer steps and repeats
-    tools/bench --full     # adds 1e6 particles and a larger Sod tube
+    tools/bench            # default, about 3 minutes on 2 cores (under 4)
+    tools/bench --quick    # about a minute, fewer steps and repeats, s = 2, 1 only
+    tools/bench --full     # adds 1e6 particles, a larger Sod tube and s = 0.125
 """
 
 import argparse
 import dataclasses
+import math
 import datetime
 import hashlib
 import os
@@ -36,6 +42,10 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "tools"))
+import convergence  # noqa: E402  (tools/ sibling modules)
+import exact_riemann  # noqa: E402
+import sod_report  # noqa: E402
 DOC = REPO / "doc" / "performance.md"
 FIGURES = REPO / "doc" / "figures"
 
@@ -43,6 +53,8 @@ GASBOX_INPUT = REPO / "examples" / "gas-box" / "in.gasbox"
 SOD_INPUT = REPO / "examples" / "sod" / "in.sod"
 RIEMANN_SHOCK_INPUT = REPO / "examples" / "lammps-shock-tube" / "in.shock2d"
 LAMMPS_SHOCK_INPUT = Path("examples/PACKAGES/sph/shock_tube/shock2d.lmp")  # in LAMMPS_SOURCE_DIR
+IDEALGAS_SHOCK_INPUT = REPO / "examples" / "lammps-shock-tube" / "in.shock2d.idealgas"
+LAMMPS_SHOCK_EXACT = Path("examples/PACKAGES/sph/shock_tube/exact_solution.dat")  # ditto
 
 SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
 PROFILE = ("Pair", "Neigh", "Comm", "Modify", "Other")
@@ -50,6 +62,7 @@ MBYTE = 1024.0 * 1024.0           # LAMMPS's Mbytes
 SHOCK_TEND = 20.0
 
 TARGET_IDEALGAS_RATIO = 1.5       # sph/riemann vs sph/idealgas particle-steps/s
+TARGET_ERROR_RATIO = 2.0          # L1 error sph/idealgas / sph/riemann at equal wall time
 TARGET_SPEEDUP = 1.8              # 2 ranks vs 1 rank on the gas box
 SPEEDUP_PARTICLES = 1.0e5         # ... at (about) this many particles
 RANKS = (1, 2)
@@ -59,6 +72,44 @@ GAS_MIN_STEPS = 20
 GAS_MAX_STEPS = 2000
 BYTES_PER_PARTICLE_GUESS = 2500   # to skip gas boxes that would not fit in memory
 BACKGROUND_LIMIT = 0.25           # other processes' load (cores) that marks a run as shared
+
+# error against cost (section 4): LAMMPS's shock tube at lattice spacing s
+SHOCK_LEFT = (1.0, 0.0, 1.0, 1.4)       # rho, u, p, gamma (x < 1)
+SHOCK_RIGHT = (0.25, 0.0, 0.25, 1.4)    # x >= 1
+SHOCK_JUMP_X = 1.0                      # the 'right' region of the inputs starts here
+SHOCK_DENSITY_JUMP = 0.75               # the L1 norm's scale, as tools/shock_tube_compare.py
+SHOCK_L1_WINDOW = (-50.0, 50.0)         # ... and the range of exact_solution.dat
+PARETO_ROWS = 8                         # periodic y extent [-4 s, 4 s]: 8 rows at every s
+PARETO_GROWTH_STEP = 1.25               # growth raised by this after a growth-limit stop
+PARETO_GROWTH_MAX = 8.0
+GROWTH_ERROR = "the neighbour cutoff was sized for"
+
+
+@dataclasses.dataclass(frozen=True)
+class Method:
+    key: str
+    label: str
+    riemann: bool
+    variables: tuple     # -var NAME VALUE pairs of in.shock2d (riemann only)
+
+
+METHODS = (
+    Method("idealgas", "sph/idealgas (LAMMPS)", False, ()),
+    Method("acoustic", "sph/riemann acoustic euler", True, ()),
+    Method("exact", "sph/riemann exact euler", True, (("solver", "exact"),)),
+    Method("kdk", "sph/riemann acoustic kdk", True, (("scheme", "kdk"),)),
+    Method("mean", "sph/riemann acoustic euler, continuity mean", True,
+           (("continuity", "mean"),)),
+)
+METHOD = {m.key: m for m in METHODS}
+
+
+def pareto_growth(spacing):
+    """Starting pair_style growth at spacing s: the input's 1.5 at s >= 1, 0.5 more per
+    halving below. The free ends expand into vacuum and the end particles grow more the finer
+    the lattice (measured when this was written: 1.5 stops at s = 0.5, 2 at s = 0.25); a run
+    that still stops at the growth limit is repeated with growth x PARETO_GROWTH_STEP."""
+    return 1.5 if spacing >= 1.0 else 1.5 + 0.5 * math.log2(1.0 / spacing)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -70,12 +121,16 @@ class Mode:
     repeats: int         # runs per gas-box / Sod case (the minimum loop time is kept)
     shock_repeats: int   # runs per shock-tube case
     retries: int         # extra runs of a case whose best run shared the machine
+    pareto_spacings: tuple   # lattice spacings of the error-against-cost study
+    pareto_repeats: int      # runs per (method, spacing)
 
 
 MODES = {
-    "quick": Mode("quick", (10, 22, 46), 1.0e6, (200, 800, 3200), 1, 3, 1),
-    "default": Mode("default", (10, 22, 46), 6.0e6, (200, 800, 3200), 3, 3, 3),
-    "full": Mode("full", (10, 22, 46, 100), 6.0e6, (200, 800, 3200, 12800), 3, 3, 3),
+    "quick": Mode("quick", (10, 22, 46), 1.0e6, (200, 800, 3200), 1, 3, 1, (2.0, 1.0), 1),
+    "default": Mode("default", (10, 22, 46), 6.0e6, (200, 800, 3200), 3, 3, 3,
+                    (4.0, 2.0, 1.0, 0.5, 0.25), 3),
+    "full": Mode("full", (10, 22, 46, 100), 6.0e6, (200, 800, 3200, 12800), 3, 3, 3,
+                 (4.0, 2.0, 1.0, 0.5, 0.25, 0.125), 3),
 }
 
 
@@ -249,17 +304,19 @@ class Runner:
                      result.cpu_use, result.background), flush=True)
         return result
 
-    def best_of(self, repeats, retries, cases):
+    def best_of(self, repeats, retries, cases, done=None):
         """Run each case `repeats` times, the cases interleaved within each round so that a
         passing disturbance hits them alike, then up to `retries` more times while the fastest
         run of a case shared the machine with other processes.
-        cases: key -> (label, nprocs, args, cwd).
+        cases: key -> (label, nprocs, args, cwd); done: key -> runs already made of a case,
+        which count as its first repeats.
         Returns key -> the run with the smallest loop time, all loop times attached."""
-        runs = {key: [] for key in cases}
+        runs = {key: list((done or {}).get(key, [])) for key in cases}
         for k in range(repeats + retries):
             todo = [key for key in cases
-                    if k < repeats or min(runs[key], key=lambda r: r.loop_time).background
-                    > BACKGROUND_LIMIT]
+                    if (k < repeats and len(runs[key]) <= k)
+                    or (k >= repeats and min(runs[key], key=lambda r: r.loop_time).background
+                        > BACKGROUND_LIMIT)]
             for key in todo:
                 label, nprocs, args, cwd = cases[key]
                 runs[key].append(self.run("%s_r%d" % (label, k), nprocs, args, cwd))
@@ -321,6 +378,212 @@ def bench_shock(runner, mode, lammps_source):
         raise BenchError("the shock tubes differ in atom count: %d (sph/idealgas) vs %d"
                          % (idealgas.atoms, riemann.atoms))
     return idealgas, riemann
+
+
+@dataclasses.dataclass
+class ParetoPoint:
+    """One (method, spacing) case of the error-against-cost study."""
+    method: str
+    spacing: float
+    run: Run             # the fastest repeat
+    growth: float        # pair_style growth (sph/riemann), None for sph/idealgas
+    l1: float            # L1 density error against the exact solution, lattice's jump
+    l1_dat: float        # ... against LAMMPS's exact_solution.dat (jump at x = 0)
+    final_time: float
+    regions: dict        # region name -> its share of l1 (they add up to l1)
+    plateaus: tuple      # mean density / exact - 1 between rarefaction and contact, contact
+                         # and shock (PLATEAU_MARGIN clear of the waves); None where empty
+
+
+REGIONS = ("undisturbed left", "rarefaction", "rarefaction tail to contact",
+           "contact to shock", "undisturbed right")
+PLATEAU_MARGIN = 4.0
+
+
+def shock_wave_edges(spacing):
+    """Exact positions at t = 20 of the rarefaction head and tail, contact and shock."""
+    waves = exact_riemann.wave_pattern(SHOCK_LEFT, SHOCK_RIGHT)
+    x0 = shock_jump(spacing)
+    _, head, tail = waves["left"]
+    _, shock, _ = waves["right"]
+    return [x0 + SHOCK_TEND * v for v in (head, tail, waves["u_star"], shock)], waves
+
+
+def shock_regions(x, spacing):
+    """Index 0..4 of REGIONS for each x, from the exact wave positions at t = 20."""
+    import numpy as np
+    edges, _ = shock_wave_edges(spacing)
+    return np.searchsorted(edges, x, side="right")
+
+
+def shock_plateaus(x, rho, spacing):
+    """Mean density / exact - 1 of the particles in the two star-state plateaus."""
+    edges, waves = shock_wave_edges(spacing)
+    result = []
+    for lo, hi, exact in ((edges[1], edges[2], waves["rho_star_l"]),
+                          (edges[2], edges[3], waves["rho_star_r"])):
+        inside = (x > lo + PLATEAU_MARGIN) & (x < hi - PLATEAU_MARGIN)
+        result.append(float(rho[inside].mean() / exact - 1.0) if inside.any() else None)
+    return tuple(result)
+
+
+def fmt_num(x):
+    """A lattice spacing or growth as a LAMMPS -var value and in labels: 0.25, 2, 1.5."""
+    return "%g" % x
+
+
+def shock_jump(spacing):
+    """Where the lattice puts the jump: the inputs make every column at x >= 1 'right' (the
+    columns are the multiples of s), so the jump, the boundary between the volumes of the last
+    left and the first right particle, lies s/2 before the first column at x >= 1: 1 - s/2
+    for s <= 1, 1 at s = 2, 2 at s = 4."""
+    first_right = spacing * math.ceil(SHOCK_JUMP_X / spacing - 1e-9)
+    return first_right - 0.5 * spacing
+
+
+def shock_exact_density(x, spacing):
+    """Exact density at t = 20 with the jump where the lattice puts it."""
+    return exact_riemann.sample(x, SHOCK_TEND, shock_jump(spacing), SHOCK_LEFT,
+                                SHOCK_RIGHT)["rho"]
+
+
+def shock_dat(lammps_source):
+    import numpy as np
+    data = np.loadtxt(Path(lammps_source) / LAMMPS_SHOCK_EXACT)
+    return data[:, 0], data[:, 1]
+
+
+def shock_l1(x, rho, spacing, dat):
+    """tools/shock_tube_compare.py's l1_density (mean over the particles with -50 <= x <= 50
+    of |rho - rho_exact(x)| / 0.75), against the exact solution with the lattice's jump
+    (shock_jump) and against exact_solution.dat (linear interpolation, as there); and the
+    shares of the first from each of REGIONS."""
+    import numpy as np
+    lo, hi = SHOCK_L1_WINDOW
+    inside = (x >= lo) & (x <= hi)
+    if not inside.any():
+        raise BenchError("no particle in %g <= x <= %g" % (lo, hi))
+    xs, rs = x[inside], rho[inside]
+    exact = shock_exact_density(xs, spacing)
+    err = np.abs(rs - exact) / SHOCK_DENSITY_JUMP
+    l1 = float(np.mean(err))
+    l1_dat = float(np.mean(np.abs(rs - np.interp(xs, dat[0], dat[1]))) / SHOCK_DENSITY_JUMP)
+    region = shock_regions(xs, spacing)
+    regions = {name: float(np.sum(err[region == k]) / len(err)) for k, name in enumerate(REGIONS)}
+    return l1, l1_dat, regions
+
+
+def reference_offset_floor(spacing, dat):
+    """L1 between exact_solution.dat and the exact solution with the lattice's jump, averaged
+    over x in the L1 window: what exact_solution.dat charges a perfect solution."""
+    import numpy as np
+    lo, hi = SHOCK_L1_WINDOW
+    x = np.linspace(lo, hi, 200001)
+    return float(np.mean(np.abs(shock_exact_density(x, spacing) - np.interp(x, dat[0], dat[1])))
+                 / SHOCK_DENSITY_JUMP)
+
+
+def pareto_case(runner, method, spacing, growth):
+    """(label, nprocs, args, cwd) of one case, and the folder its dump goes to."""
+    tag = "%s_s%s" % (method.key, fmt_num(spacing))
+    out = runner.workdir / "pareto" / tag
+    out.mkdir(parents=True, exist_ok=True)
+    common = ["-var", "spacing", fmt_num(spacing),
+              "-var", "yhalf", fmt_num(0.5 * PARETO_ROWS * spacing), "-var", "out", out]
+    if method.riemann:
+        args = ["-in", RIEMANN_SHOCK_INPUT] + common + ["-var", "growth", fmt_num(growth)]
+        for name, value in method.variables:
+            args += ["-var", name, value]
+    else:
+        args = ["-in", IDEALGAS_SHOCK_INPUT] + common
+    return ("pareto_" + tag, 1, args, REPO), out
+
+
+def bench_pareto(runner, mode, lammps_source):
+    """Every method at every spacing, mode.pareto_repeats times (interleaved); the first
+    round also finds the growth each sph/riemann case needs. Returns a list of ParetoPoint."""
+    cases, outs, growth, first = {}, {}, {}, {}
+    for spacing in mode.pareto_spacings:
+        for method in METHODS:
+            key = (method.key, spacing)
+            growth[key] = pareto_growth(spacing) if method.riemann else None
+            while True:
+                cases[key], outs[key] = pareto_case(runner, method, spacing, growth[key])
+                label, nprocs, args, cwd = cases[key]
+                try:
+                    first[key] = [runner.run(label + "_r0", nprocs, args, cwd)]
+                except BenchError as err:
+                    if (method.riemann and GROWTH_ERROR in str(err)
+                            and growth[key] * PARETO_GROWTH_STEP <= PARETO_GROWTH_MAX):
+                        growth[key] = round(growth[key] * PARETO_GROWTH_STEP, 2)
+                        if runner.verbose:
+                            print("  %s stopped at the growth limit: growth %s"
+                                  % (label, fmt_num(growth[key])), flush=True)
+                        continue
+                    raise
+                break
+    best = runner.best_of(mode.pareto_repeats, mode.retries, cases, done=first)
+    dat = shock_dat(lammps_source)
+    points = []
+    for (key, spacing), run in best.items():
+        method = METHOD[key]
+        if run.final_time is None or abs(run.final_time - SHOCK_TEND) > 1e-6 * SHOCK_TEND:
+            raise BenchError("%s ended at t = %s, not %g" % (run.label, run.final_time, SHOCK_TEND))
+        dump = outs[(key, spacing)] / ("riemann.dump" if method.riemann else "idealgas.dump")
+        try:
+            _, _, cols = sod_report.read_last_snapshot(dump)
+        except (OSError, ValueError) as err:
+            raise BenchError("%s: cannot read %s: %s" % (run.label, dump, err)) from None
+        rho = cols["c_state[1]" if method.riemann else "c_rhoatom"]
+        if len(rho) != run.atoms:
+            raise BenchError("%s: %d particles in %s, LAMMPS ran %d"
+                             % (run.label, len(rho), dump, run.atoms))
+        l1, l1_dat, regions = shock_l1(cols["x"], rho, spacing, dat)
+        points.append(ParetoPoint(key, spacing, run, growth[(key, spacing)], l1, l1_dat,
+                                  run.final_time, regions, shock_plateaus(cols["x"], rho,
+                                                                          spacing)))
+    return points
+
+
+def equal_time_ratios(points):
+    """For each sph/riemann point inside sph/idealgas's measured loop-time range: the L1
+    error of sph/idealgas at that loop time, interpolated linearly in log L1 against log T,
+    and the ratio idealgas / riemann. Returns method -> list of (point, l1_idealgas, ratio);
+    points outside the range are listed with None."""
+    import numpy as np
+    ideal = sorted((p for p in points if p.method == "idealgas"), key=lambda p: p.run.loop_time)
+    out = {m.key: [] for m in METHODS if m.riemann}
+    if len(ideal) < 2:
+        for p in points:
+            if METHOD[p.method].riemann:
+                out[p.method].append((p, None, None))
+        return out
+    logt = np.log([p.run.loop_time for p in ideal])
+    loge = np.log([p.l1 for p in ideal])
+    for p in sorted(points, key=lambda p: -p.spacing):
+        if not METHOD[p.method].riemann:
+            continue
+        t = math.log(p.run.loop_time)
+        if logt[0] <= t <= logt[-1]:
+            l1_ideal = float(np.exp(np.interp(t, logt, loge)))
+            out[p.method].append((p, l1_ideal, l1_ideal / p.l1))
+        else:
+            out[p.method].append((p, None, None))
+    return out
+
+
+def orders(points, attr="l1"):
+    """method -> (least-squares order in 1/s, pairwise orders), err ~ (1/s)^-p."""
+    result = {}
+    for method in METHODS:
+        ps = sorted((p for p in points if p.method == method.key), key=lambda p: -p.spacing)
+        if len(ps) < 2:
+            continue
+        ns = [1.0 / p.spacing for p in ps]
+        errs = [getattr(p, attr) for p in ps]
+        result[method.key] = (convergence.fit_order(ns, errs),
+                              convergence.observed_orders(ns, errs))
+    return result
 
 
 # ----------------------------------------------------------------------------
@@ -533,6 +796,82 @@ def plot_shock(idealgas, riemann, prov, path):
     plt.close(fig)
 
 
+MARKERS = {"idealgas": ("k", "o", "-"), "acoustic": ("C0", "s", "-"), "exact": ("C1", "^", "-"),
+           "kdk": ("C2", "D", "--"), "mean": ("C3", "v", ":")}
+
+
+def pareto_front(points):
+    """The points no other point beats in both loop time and L1 error, fastest first."""
+    front, best = [], float("inf")
+    for p in sorted(points, key=lambda p: (p.run.loop_time, p.l1)):
+        if p.l1 < best:
+            front.append(p)
+            best = p.l1
+    return front
+
+
+def plot_pareto(points, prov, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib import ticker
+
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(12, 5.6), gridspec_kw={"width_ratios": [3, 2]})
+    ideal = sorted((p for p in points if p.method == "idealgas"), key=lambda p: p.run.loop_time)
+    if ideal:
+        ax.plot([p.run.loop_time for p in ideal], [p.l1 / TARGET_ERROR_RATIO for p in ideal],
+                color="k", ls="--", lw=0.9, alpha=0.6,
+                label="target: sph/idealgas error / %.0f" % TARGET_ERROR_RATIO)
+    for method in METHODS:
+        ps = sorted((p for p in points if p.method == method.key), key=lambda p: -p.spacing)
+        if not ps:
+            continue
+        color, marker, ls = MARKERS[method.key]
+        lw = 2.2 if method.key == "idealgas" else 1.4
+        ax.plot([p.run.loop_time for p in ps], [p.l1 for p in ps], color=color, marker=marker,
+                ls=ls, lw=lw, ms=6, label=method.label)
+        ax2.plot([p.spacing for p in ps], [p.l1 for p in ps], color=color, marker=marker,
+                 ls=ls, lw=lw, ms=6, label=method.label)
+        if method.key in ("idealgas", "acoustic"):
+            for p in ps:
+                ax.annotate("s=%s" % fmt_num(p.spacing), (p.run.loop_time, p.l1),
+                            textcoords="offset points", xytext=(5, -11 if method.riemann else 5),
+                            fontsize=7, color=color)
+    front = pareto_front(points)
+    ax.step([p.run.loop_time for p in front], [p.l1 for p in front], where="post",
+            color="0.6", lw=4, alpha=0.35, zorder=0, label="Pareto front (all methods)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("loop time to t = %g, one rank (s)" % SHOCK_TEND)
+    ax.set_ylabel("L1 density error / 0.75 (-50 <= x <= 50)")
+    ax.set_title("error against cost (lower left is better)", fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=8, frameon=False,
+               bbox_to_anchor=(0.5, 0.035))
+    ax2.set_xscale("log", base=2)
+    ax2.set_yscale("log")
+    for a in (ax, ax2):
+        a.yaxis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 3.0, 5.0)))
+        a.yaxis.set_major_formatter(ticker.FormatStrFormatter("%g"))
+        a.yaxis.set_minor_formatter(ticker.NullFormatter())
+    spacings = sorted({p.spacing for p in points})
+    ax2.set_xticks(spacings)
+    ax2.set_xticklabels([fmt_num(s) for s in spacings])
+    ax2.xaxis.set_minor_locator(ticker.NullLocator())
+    ax2.invert_xaxis()
+    ax2.set_xlabel("lattice spacing s (finer to the right)")
+    ax2.set_ylabel("L1 density error / 0.75")
+    ax2.set_title("convergence", fontsize=10)
+    ax2.grid(True, which="both", alpha=0.3)
+    fig.suptitle("LAMMPS 2D shock tube (shock2d.lmp), %d rows, t = %g: sph/riemann variants "
+                 "against sph/idealgas" % (PARETO_ROWS, SHOCK_TEND), fontsize=11)
+    fig.tight_layout(rect=(0, 0.13, 1, 1))
+    _footer(fig, prov)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 # ----------------------------------------------------------------------------
 # the document
 
@@ -685,12 +1024,242 @@ def speedup_analysis(gas):
     return met, n, s, text
 
 
-def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path, workdir):
+def pareto_analysis(points):
+    """The target: sph/idealgas's L1 / sph/riemann's L1 >= TARGET_ERROR_RATIO at equal loop
+    time. A variant meets it when the ratio reaches the target at every one of its spacings
+    inside sph/idealgas's time range; the target is met when one variant meets it.
+    Returns (met or None when nothing was comparable, per-variant dict, text)."""
+    ratios = equal_time_ratios(points)
+    verdicts = {}
+    for key, rows in ratios.items():
+        inside = [(p, r) for p, _, r in rows if r is not None]
+        if not inside:
+            verdicts[key] = None
+            continue
+        worst = min(inside, key=lambda pr: pr[1])
+        best = max(inside, key=lambda pr: pr[1])
+        verdicts[key] = {"met": worst[1] >= TARGET_ERROR_RATIO, "worst": worst, "best": best,
+                         "n": len(inside), "n_all": len(rows)}
+    comparable = {k: v for k, v in verdicts.items() if v is not None}
+    if not comparable:
+        return None, verdicts, ("not measured: no sph/riemann run took a loop time inside "
+                                "sph/idealgas's measured range.")
+    met = any(v["met"] for v in comparable.values())
+    parts = []
+    for key, v in comparable.items():
+        (pw, rw), (pb, rb) = v["worst"], v["best"]
+        if v["n"] == 1:
+            text = ("%s: ratio %.2f at s = %s (the one of its %d spacings inside the range)"
+                    % (METHOD[key].label, rb, fmt_num(pb.spacing), v["n_all"]))
+        else:
+            text = ("%s: ratio %.2f (s = %s) to %.2f (s = %s) over %d of its %d spacings"
+                    % (METHOD[key].label, rw, fmt_num(pw.spacing), rb, fmt_num(pb.spacing),
+                       v["n"], v["n_all"]))
+        if v["met"]:
+            text += ", met"
+        elif v["n"] == 1 or rb < TARGET_ERROR_RATIO:
+            text += (", missed: to meet it its error would have to fall %.1fx%s"
+                     % (TARGET_ERROR_RATIO / rw, "" if v["n"] == 1 else
+                        " at s = %s and %.1fx at s = %s"
+                        % (fmt_num(pw.spacing), TARGET_ERROR_RATIO / rb, fmt_num(pb.spacing))))
+        else:
+            text += (", missed: met at s = %s but not at s = %s, where its error would have "
+                     "to fall %.1fx" % (fmt_num(pb.spacing), fmt_num(pw.spacing),
+                                         TARGET_ERROR_RATIO / rw))
+        parts.append(text)
+    top = max(comparable, key=lambda k: comparable[k]["best"][1])
+    pb, rb = comparable[top]["best"]
+    summary = ("The best ratio of any variant is %.2f (%s at s = %s, %.3g s loop time, L1 %.3g "
+               "against %.3g for sph/idealgas at that time)"
+               % (rb, METHOD[top].label, fmt_num(pb.spacing), pb.run.loop_time, pb.l1,
+                  pb.l1 * rb))
+    if rb < 1.0:
+        summary += ": at equal wall time sph/idealgas is the more accurate everywhere measured"
+    return met, verdicts, "; ".join(parts) + ". " + summary + "."
+
+
+def pareto_section(points, figure, stamp_md, lammps_source, mode):
+    """The lines of section 4 and (met, text) for the targets."""
+    by = {(p.method, p.spacing): p for p in points}
+    spacings = sorted({p.spacing for p in points}, reverse=True)
+    dat = shock_dat(lammps_source)
+    finest = spacings[-1]
+    out = ["## 4. Error against cost on LAMMPS's shock tube", ""]
+    out.append(
+        "The shock tube of section 3 (`$LAMMPS_SOURCE_DIR/%s`: x in [-100, 150], rho = 1, p = 1 "
+        "| rho = 0.25, p = 0.25 for x >= 1, gamma = 1.4, t = %g, quasi-1D by `fix setforce`) at "
+        "lattice spacings s = %s, for sph/idealgas and four variants of sph/riemann, each on "
+        "one rank. The periodic y extent is [-4s, 4s], so every run has %d rows (of 250/s + 1 "
+        "particles, s <= 2): the full [-4, 4] of LAMMPS's case would give 8/s rows, %d at "
+        "s = %s, and loop times grow with the rows (one sph/idealgas run there about %.0f s, too "
+        "long for repeats within this benchmark). The flow is one-dimensional (the rows are "
+        "identical), so the rows set the cost, not the error, and they scale the cost of both "
+        "styles alike. At s = 1 the cases are those of section 3."
+        % (LAMMPS_SHOCK_INPUT, SHOCK_TEND, ", ".join(fmt_num(s) for s in spacings), PARETO_ROWS,
+           round(8 / finest), fmt_num(finest),
+           by[("idealgas", finest)].run.loop_time * 8 / finest / PARETO_ROWS
+           if ("idealgas", finest) in by else float("nan")))
+    out.append("")
+    out.append(
+        "- sph/idealgas: `examples/lammps-shock-tube/in.shock2d.idealgas -var spacing s -var "
+        "yhalf 4s`, shock2d.lmp with mass = rho s^2, esph = 2.5 mass (an energy per particle), "
+        "h = 4s for sph/rhosum and sph/idealgas, `neighbor 0.5s bin`, a fixed dt = 0.05s (the "
+        "Courant number of shock2d.lmp) and 20/dt steps.")
+    out.append(
+        "- sph/riemann: `examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s -var "
+        "growth G`, mass = rho s^2, specific e = 2.5, `neighbor 0.3s bin`, cutoff and adaptive "
+        "time step set by the styles. Variants: %s. Each must reach t = %g: the free ends "
+        "expand into vacuum and their particles outgrow the neighbour cutoff sooner the finer "
+        "the lattice, so G is 1.5 (the input's) at s >= 1 and 0.5 more per halving below, "
+        "raised by %gx after a run stopped at the growth limit. G enlarges every particle's "
+        "neighbour list (cutoff 2 G s + skin), a cost paid for the two end particles."
+        % ("; ".join("%s (%s)" % (m.label, " ".join("`-var %s %s`" % v for v in m.variables)
+                                   or "the defaults") for m in METHODS if m.riemann),
+           SHOCK_TEND, PARETO_GROWTH_STEP))
+    out.append(
+        "- L1 error: tools/shock_tube_compare.py's measure, the mean over the particles with "
+        "-50 <= x <= 50 of |rho - rho_exact(x)| / 0.75, with rho_exact the exact Riemann solution "
+        "(tools/exact_riemann.py) with the jump x0 where the lattice puts it, midway between the "
+        "last left and the first right column (the columns are the multiples of s, 'right' is "
+        "x >= 1): x0 = %s. LAMMPS's exact_solution.dat is that solution with the jump at x = 0 "
+        "(they agree to 1e-8 there), so it charges a perfect solution for the misplaced jump: "
+        "%s (the mean over -50 <= x <= 50), a floor of the size of sph/idealgas's errors at fine "
+        "s. Its numbers are the last L1 column, for comparison with [validation](validation.md) "
+        "and tools/shock_tube_compare.py; the target and the orders use the first."
+        % (", ".join("%s at s = %s" % (fmt_num(shock_jump(s)), fmt_num(s)) for s in spacings),
+           ", ".join("%.4f at s = %s" % (reference_offset_floor(s, dat), fmt_num(s))
+                     for s in spacings)))
+    out.append(
+        "- Loop time: LAMMPS's `Loop time`, the minimum of %d repeats (the cases interleaved), "
+        "as in the other sections." % mode.pareto_repeats)
+    out.append("")
+    rows = []
+    for method in METHODS:
+        for s in spacings:
+            p = by.get((method.key, s))
+            if p is None:
+                continue
+            r = p.run
+            rows.append([method.label, fmt_num(s), r.atoms, r.steps,
+                         fmt_num(p.growth) if p.growth is not None else "-",
+                         "%.3g" % r.cutoff, "%.1f" % r.pairs_per_atom,
+                         " / ".join("%.4g" % x for x in r.loop_times), "%.4g" % r.loop_time,
+                         fmt_rate(r.particle_steps_per_s), "%.4f" % p.l1, "%.4f" % p.l1_dat]
+                        + load_cells(r))
+    out.append(md_table(["method", "s", "particles", "steps", "growth", "list cutoff",
+                         "pairs/atom", "loop times (s)", "min loop time (s)", "particle-steps/s",
+                         "L1 rho", "L1 rho vs exact_solution.dat"] + LOAD_HEADER, rows))
+    out.append("")
+    out.append("![error against cost](figures/%s)" % figure.name)
+    out.append("")
+    out.append("*Figure: %s*" % stamp_md)
+    out.append("")
+
+    met, verdicts, text = pareto_analysis(points)
+    ratios = equal_time_ratios(points)
+    out.append("**At equal wall time.** For each sph/riemann run whose loop time lies inside "
+               "sph/idealgas's measured range, sph/idealgas's L1 at that loop time is "
+               "interpolated linearly in log L1 against log loop time between its two "
+               "neighbouring resolutions; the ratio is that error over sph/riemann's (> 1: "
+               "sph/riemann more accurate; the target is >= %.0fx). Runs faster than "
+               "sph/idealgas's fastest (coarsest) run, or slower than its slowest, have nothing "
+               "to compare with ('outside')."
+               % TARGET_ERROR_RATIO)
+    out.append("")
+    rows = []
+    for key, entries in ratios.items():
+        for p, l1_ideal, ratio in entries:
+            rows.append([METHOD[key].label, fmt_num(p.spacing), "%.4g" % p.run.loop_time,
+                         "%.4f" % p.l1,
+                         "%.4f" % l1_ideal if l1_ideal is not None else "outside",
+                         "%.2f" % ratio if ratio is not None else "-",
+                         ("yes" if ratio >= TARGET_ERROR_RATIO else "no")
+                         if ratio is not None else "-"])
+    out.append(md_table(["method", "s", "loop time (s)", "L1 rho", "sph/idealgas L1 at that time",
+                         "ratio idealgas / riemann", ">= %.0fx" % TARGET_ERROR_RATIO], rows))
+    out.append("")
+    out.append("Target (c), at least %.0fx lower L1 density error than sph/idealgas at equal "
+               "wall time: %s. %s"
+               % (TARGET_ERROR_RATIO, verdict(met) if met is not None else "not measured", text))
+    out.append("")
+
+    ords = orders(points)
+    ords_dat = orders(points, "l1_dat")
+    out.append("**Observed order.** err ~ (1/s)^-p, p the least-squares slope of log L1 "
+               "against log (1/s) over s = %s (tools/convergence.py fit_order) and pairwise "
+               "between successive spacings; p > 0: the error falls as the lattice is refined."
+               % ", ".join(fmt_num(s) for s in spacings))
+    out.append("")
+    rows = []
+    for method in METHODS:
+        if method.key not in ords:
+            continue
+        fit, pairwise = ords[method.key]
+        rows.append([method.label, "%.2f" % fit, " / ".join("%.2f" % q for q in pairwise),
+                     "%.2f" % ords_dat[method.key][0]])
+    out.append(md_table(["method", "order p (fit)", "pairwise (%s)" % " / ".join(
+        "%s-%s" % (fmt_num(a), fmt_num(b)) for a, b in zip(spacings, spacings[1:])),
+        "order p vs exact_solution.dat"], rows))
+    out.append("")
+    flat = [METHOD[k].label for k, (fit, _) in ords.items() if fit < 0.1]
+    if flat:
+        out.append("%s: the error hardly falls as the lattice is refined (fitted order below "
+                   "0.1), so more particles buy no accuracy on this case." % ", ".join(flat))
+        out.append("")
+    growing = [METHOD[k].label for k, (_, pw) in ords.items() if pw and pw[-1] < 0]
+    if growing:
+        out.append("The error grows from s = %s to s = %s (negative pairwise order) for %s."
+                   % (fmt_num(spacings[-2]), fmt_num(spacings[-1]), ", ".join(growing)))
+        out.append("")
+    out.append("**Where the error is.** The L1 error at s = %s split by where the particle "
+               "lies in the exact solution (wave positions of the exact solution at t = %g; "
+               "the parts add up to the L1 error, and a smeared discontinuity shows up in "
+               "the regions on both of its sides):" % (fmt_num(finest), SHOCK_TEND))
+    out.append("")
+    rows = []
+    for method in METHODS:
+        p = by.get((method.key, finest))
+        if p is None:
+            continue
+        top = max(REGIONS, key=lambda name: p.regions[name])
+        rows.append([method.label, "%.4f" % p.l1] + ["%.4f" % p.regions[name] for name in REGIONS]
+                    + ["%s (%.0f%%)" % (top, 100.0 * p.regions[top] / p.l1)])
+    out.append(md_table(["method", "L1 rho"] + list(REGIONS) + ["largest part"], rows))
+    out.append("")
+    edges, waves = shock_wave_edges(1.0)
+    out.append("The density of the two plateaus (star states) against the exact rho*_L = %.4f "
+               "(between the rarefaction tail and the contact) and rho*_R = %.4f (between the "
+               "contact and the shock): the mean over the particles more than %g from either "
+               "end, as the deviation from exact, left / right, in %%:"
+               % (waves["rho_star_l"], waves["rho_star_r"], PLATEAU_MARGIN))
+    out.append("")
+
+    def pct(v):
+        return "%+.1f" % (100.0 * v) if v is not None else "-"
+    rows = []
+    for method in METHODS:
+        cells = []
+        for s in spacings:
+            p = by.get((method.key, s))
+            cells.append("%s / %s" % (pct(p.plateaus[0]), pct(p.plateaus[1])) if p else "-")
+        rows.append([method.label] + cells)
+    out.append(md_table(["method"] + ["s = %s" % fmt_num(s) for s in spacings], rows))
+    out.append("")
+    out.append("*%s*" % stamp_md)
+    out.append("")
+    return out, met, text
+
+
+def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, doc_path,
+                   workdir, lammps_source):
     mode = prov.mode
     stamp_md = ("Machine: %s, %d cores, %.0f GB. LAMMPS %s. Measured %s. Regenerate: `%s`."
                 % (prov.cpu, prov.cores, prov.mem_gb, prov.version, prov.date, prov.command))
     a_met, a_ratio, a_tts, a_text = shock_analysis(idealgas, riemann)
     b_met, b_n, b_s, b_text = speedup_analysis(gas)
+    pareto_lines, c_met, c_text = pareto_section(points, figures["pareto"], stamp_md,
+                                                 lammps_source, mode)
+    c_orders = orders(points)
 
     # headline numbers
     ones = sorted(n for n, p in gas if p == 1)
@@ -721,6 +1290,24 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
                       "met" if a_met else "missed", SHOCK_TEND,
                       a_tts if a_tts >= 1 else 1 / a_tts, "less" if a_tts >= 1 else "more",
                       riemann.steps, idealgas.steps))
+    c_best = pareto_analysis(points)[1]
+    c_best = [v["best"] for v in c_best.values() if v is not None]
+    if c_best:
+        pb, rb = max(c_best, key=lambda pr: pr[1])
+        summary.append("Error against cost on that case (lattice spacing s = %s, %d rows): at "
+                       "equal wall time the best ratio of sph/idealgas's L1 density error to "
+                       "sph/riemann's is %.2f (%s at s = %s; target >= %.0f: %s)%s."
+                       % (", ".join(fmt_num(s) for s in mode.pareto_spacings), PARETO_ROWS,
+                          rb, METHOD[pb.method].label, fmt_num(pb.spacing), TARGET_ERROR_RATIO,
+                          "met" if c_met else "missed",
+                          "; observed orders p (L1 ~ s^p): %s" % ", ".join(
+                              "%s %.2f" % (METHOD[k].key if k != "idealgas" else "sph/idealgas",
+                                           v[0]) for k, v in c_orders.items())
+                          if c_orders else ""))
+    else:
+        summary.append("The error-against-cost study had no sph/riemann run inside "
+                       "sph/idealgas's time range (target %.0fx not measured)."
+                       % TARGET_ERROR_RATIO)
 
     out = []
     out.append("# Performance of sph/riemann")
@@ -731,7 +1318,8 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
     out.append("")
     out.append("## Setup")
     out.append("")
-    load_note = contention_note(list(gas.values()) + list(sod.values()) + [idealgas, riemann])
+    load_note = contention_note(list(gas.values()) + list(sod.values()) + [idealgas, riemann]
+                                + [p.run for p in points])
     load_note = load_note.replace("{retries}", str(mode.retries))
     out.append(md_table(["item", "value"], [
         ["machine", "%s, %d cores, %.0f GB memory" % (prov.cpu, prov.cores, prov.mem_gb)],
@@ -744,9 +1332,10 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
         ["date", prov.date],
         ["command", "`%s` (mode %s)" % (prov.command, mode.name)],
         ["MPI", "`mpirun -np P` (Open MPI), 1 OpenMP thread per rank"],
-        ["repeats", "%d per gas-box and Sod case, %d per shock-tube case (up to %d more "
-                    "while the fastest shared the machine); the minimum loop time is reported"
-                    % (mode.repeats, mode.shock_repeats, mode.retries)],
+        ["repeats", "%d per gas-box and Sod case, %d per shock-tube case, %d per "
+                    "error-against-cost case (up to %d more while the fastest shared the "
+                    "machine); the minimum loop time is reported"
+                    % (mode.repeats, mode.shock_repeats, mode.pareto_repeats, mode.retries)],
         ["load average (1 min) before / after", "%.2f / %.2f" % (prov.load_before[0],
                                                                 prov.load_after[0])],
         ["benchmark wall time (all runs)", "%.0f s" % prov.wall_s],
@@ -889,6 +1478,8 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
     out.append("*Figure: %s*" % stamp_md)
     out.append("")
 
+    out.extend(pareto_lines)
+
     # --- targets
     out.append("## Targets")
     out.append("")
@@ -901,6 +1492,10 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
     else:
         out.append("- (b) 2 ranks >= %.1fx faster than 1 rank at 1e5 particles: %s, measured "
                    "%.2fx. %s" % (TARGET_SPEEDUP, verdict(b_met), b_s, b_text))
+    out.append("- (c) sph/riemann >= %.0fx lower L1 density error than sph/idealgas at equal "
+               "wall time on LAMMPS's shock tube (section 4): %s. %s"
+               % (TARGET_ERROR_RATIO, verdict(c_met) if c_met is not None else "not measured",
+                  c_text))
     out.append("")
     out.append("*%s*" % stamp_md)
     out.append("")
@@ -914,7 +1509,10 @@ def write_document(prov, gas, sod, idealgas, riemann, skipped, figures, doc_path
     out.append("")
     out.append("```")
     cases = ([gas[k] for k in sorted(gas)] + [sod[k] for k in sorted(sod)]
-             + [idealgas, riemann])
+             + [idealgas, riemann]
+             + [p.run for p in sorted(points, key=lambda p: (-p.spacing,
+                                                            [m.key for m in METHODS]
+                                                            .index(p.method)))])
     out.extend(display_command(r, workdir) for r in cases)
     out.append("```")
     out.append("")
@@ -932,9 +1530,11 @@ def parse_args(argv):
                     "doc/figures/perf_*.png.")
     group = ap.add_mutually_exclusive_group()
     group.add_argument("--quick", action="store_true",
-                       help="about a minute: fewer steps, one repeat per gas-box/Sod case")
+                       help="about a minute: fewer steps, one repeat per gas-box/Sod case, "
+                            "error against cost at s = 2, 1 only")
     group.add_argument("--full", action="store_true",
-                       help="adds the 1e6-particle gas box and a 25600-particle Sod tube")
+                       help="adds the 1e6-particle gas box, a 25600-particle Sod tube and "
+                            "s = 0.125 in the error-against-cost study")
     ap.add_argument("--keep", metavar="DIR",
                     help="keep the LAMMPS logs and outputs in DIR instead of a temporary folder")
     ap.add_argument("--quiet", action="store_true", help="do not print each run")
@@ -980,11 +1580,13 @@ def main(argv=None):
             gas = bench_gasbox(runner, mode, skipped)
             sod = bench_sod(runner, mode)
             idealgas, riemann = bench_shock(runner, mode, lammps_source)
+            points = bench_pareto(runner, mode, lammps_source)
         except BenchError as err:
             print("tools/bench: a LAMMPS run failed; %s is left unchanged.\n%s"
                   % (DOC.relative_to(REPO), err), file=sys.stderr)
             return 1
-    versions = {r.version for r in list(gas.values()) + list(sod.values()) + [idealgas, riemann]}
+    versions = {r.version for r in list(gas.values()) + list(sod.values()) + [idealgas, riemann]
+                + [p.run for p in points]}
     if len(versions) != 1:
         print("tools/bench: runs report different LAMMPS versions %s" % sorted(versions),
               file=sys.stderr)
@@ -1000,11 +1602,14 @@ def main(argv=None):
     FIGURES.mkdir(parents=True, exist_ok=True)
     figures = {"gasbox": FIGURES / "perf_gasbox_throughput.png",
                "breakdown": FIGURES / "perf_gasbox_breakdown.png",
-               "shock": FIGURES / "perf_shocktube.png"}
+               "shock": FIGURES / "perf_shocktube.png",
+               "pareto": FIGURES / "perf_pareto.png"}
     plot_gasbox(gas, prov, figures["gasbox"])
     plot_breakdown(gas, prov, figures["breakdown"])
     plot_shock(idealgas, riemann, prov, figures["shock"])
-    write_document(prov, gas, sod, idealgas, riemann, skipped, figures, DOC, workdir)
+    plot_pareto(points, prov, figures["pareto"])
+    write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, DOC, workdir,
+                   lammps_source)
     if not args.quiet:
         print("tools/bench: wrote %s and %s (%.0f s)"
               % (DOC.relative_to(REPO), ", ".join(str(p.relative_to(REPO))

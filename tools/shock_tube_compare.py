@@ -55,9 +55,25 @@ def exact_solution():
 
 
 def l1_density(x, rho):
+    """Against LAMMPS's exact_solution.dat (its jump at x = 0)."""
     xe, rhoe, _ = exact_solution()
     inside = (x >= xe.min()) & (x <= xe.max())
     return float(np.mean(np.abs(rho[inside] - np.interp(x[inside], xe, rhoe))) / DENSITY_JUMP)
+
+
+# The lattice of shock2d.lmp puts the jump between the columns x = 0 and x = 1
+# (region right starts at x = 1), i.e. at x = 0.5, while exact_solution.dat has
+# it at x = 0: against the file even the exact solution scores 0.005.
+LATTICE_JUMP = 0.5
+
+
+def l1_density_lattice_jump(x, rho, t=20.0):
+    """Against the exact Riemann solution (tools/exact_riemann.py) with the jump at x = 0.5."""
+    import exact_riemann
+    inside = (x >= -50.0) & (x <= 50.0)
+    exact = exact_riemann.sample(x[inside], t, LATTICE_JUMP, (1.0, 0.0, 1.0, 1.4),
+                                 (0.25, 0.0, 0.25, 1.4))
+    return float(np.mean(np.abs(rho[inside] - exact["rho"])) / DENSITY_JUMP)
 
 
 def run_idealgas(out):
@@ -68,7 +84,8 @@ def run_idealgas(out):
     _, _, cols = sod_report.read_last_snapshot(workdir / "dump.2d")
     x, rho = cols["x"], cols["c_rhoatom"]
     result = timing(output)
-    result.update(style="sph/rhosum + sph/idealgas", l1_rho=l1_density(x, rho))
+    result.update(style="sph/rhosum + sph/idealgas", l1_rho=l1_density(x, rho),
+                  l1_rho_lattice=l1_density_lattice_jump(x, rho))
     return result, (x, rho)
 
 
@@ -78,7 +95,8 @@ def run_riemann(out):
     _, _, cols = sod_report.read_last_snapshot(out / "riemann.dump")
     x, rho = cols["x"], cols["c_state[1]"]
     result = timing(output)
-    result.update(style="sph/riemann", l1_rho=l1_density(x, rho))
+    result.update(style="sph/riemann", l1_rho=l1_density(x, rho),
+                  l1_rho_lattice=l1_density_lattice_jump(x, rho))
     return result, (x, rho)
 
 

@@ -156,19 +156,29 @@ def shock_tube_section(tmp):
     lines = ["## 2. LAMMPS's own SPH shock tube against pair sph/idealgas", "",
              "LAMMPS's examples/PACKAGES/sph/shock_tube/shock2d.lmp (run unchanged, pair sph/rhosum + "
              "sph/idealgas, h = 4 lattice spacings, fixed dt = 0.05) and examples/lammps-shock-tube/in.shock2d "
-             "(the same 250 x 8 particles and initial state with pair/fix sph/riemann, h = 1 spacing as in "
+             "(the same 251 x 8 = 2008 particles and initial state with pair/fix sph/riemann, h = 1 spacing as in "
              "the paper, adaptive dt), same LAMMPS binary, both against that example's exact_solution.dat "
-             "at t = 20. L1 density error normalised by the density jump 0.75 over -50 <= x <= 50.", "",
+             "at t = 20. L1 density error normalised by the density jump 0.75 over -50 <= x <= 50. The "
+             "file has the jump at x = 0, but the lattice puts it at x = 0.5 (the right state "
+             "starts at the column x = 1): the second L1 column is against the exact solution "
+             "(tools/exact_riemann.py) with the jump at 0.5, the fair reference (against the file "
+             "even the exact solution scores 0.005).", "",
              "Regenerate: `tools/validate` (alone: `/usr/bin/python3 tools/shock_tube_compare.py`, after "
              "`source tools/env.sh`).", "",
-             "| style | L1 rho | steps | wall s | neighbours/atom |", "|---|---|---|---|---|"]
+             "| style | L1 rho vs exact_solution.dat | L1 rho, jump at 0.5 | steps | wall s | neighbours/atom |",
+             "|---|---|---|---|---|---|"]
     for r in (ideal, riemann):
-        lines.append(f"| {r['style']} | {r['l1_rho']:.3e} | {r['steps']} | {r['loop_time']:.3f} | "
-                     f"{r['neighbours_per_atom']:.1f} |")
+        lines.append(f"| {r['style']} | {r['l1_rho']:.3e} | {r['l1_rho_lattice']:.3e} | {r['steps']} | "
+                     f"{r['loop_time']:.3f} | {r['neighbours_per_atom']:.1f} |")
     lines += ["", f"sph/riemann reaches t = 20 in {ideal['loop_time'] / riemann['loop_time']:.1f}x less "
-              f"wall time; its L1 density error is {riemann['l1_rho'] / ideal['l1_rho']:.2f}x that of "
-              "sph/idealgas. The plot shows why: the post-shock density deficit of eq. (14) (section 1) "
-              "is larger for this stronger shock (density ratio 4), and the rarefaction is smeared.", "",
+              f"wall time; its L1 density error (jump at 0.5) is "
+              f"{riemann['l1_rho_lattice'] / ideal['l1_rho_lattice']:.2f}x that of sph/idealgas. The "
+              "plot shows why: on this 2D lattice the plateaus of eq. (14) are off by several per "
+              "cent (post-shock density low, rarefaction-to-contact plateau high), more than in the "
+              "1D case of section 1, and the error does not fall when the lattice is refined "
+              "(doc/performance.md section 4 measures it down to a quarter of the spacing); the "
+              "rarefaction is smeared as well. This is the main accuracy limitation of the paper's "
+              "method found so far.", "",
               "![shock2d](figures/shock2d.png)", ""]
     return lines
 
