@@ -44,6 +44,7 @@
 #include "update.h"
 
 #include "core/heat_exchange.h"
+#include "core/strength.h"
 #include "utils.h"
 
 #include <cmath>
@@ -171,6 +172,9 @@ void FixSPHRiemann::init()
     else
       beta = (kdim == 1) ? 0.8 : 0.3;
   }
+  if (pair->strength() && scheme != EULER)
+    error->all(FLERR, "Fix sph/riemann: materials with strength need scheme euler (kdk does not yet "
+                      "integrate the deviatoric stress)");
   if (!force->newton_pair && comm->me == 0)
     error->warning(FLERR,
                    "Fix sph/riemann: with newton off the pair rates are computed twice "
@@ -316,8 +320,34 @@ void FixSPHRiemann::update_temperature(int i)
   atom->temperature[i] = atom->esph[i] / pair->material_of_type(atom->type[i]).heat_capacity;
 }
 
+/* ----------------------------------------------------------------------
+   deviatoric stress of a solid: (B.11) with the rate (A.4), the rotation
+   correction (B.14) with (A.8), the Wilkins return (A.9)-(A.10)
+------------------------------------------------------------------------- */
+
+void FixSPHRiemann::update_stress(int i, double dt)
+{
+  const auto &mat = pair->material_of_type(atom->type[i]);
+  if (!mat.has_strength()) return;
+  auto avec = AtomVecSPHRiemann::instance(lmp);
+  double *s = avec->sdev[i];
+  const double *ds = avec->dsdev[i];
+  const double *w = avec->omega[i];
+  RiemannSPH::SymTensor stress{s[0] + dt * ds[0], s[1] + dt * ds[1], s[2] + dt * ds[2],
+                               s[3] + dt * ds[3], s[4] + dt * ds[4], s[5] + dt * ds[5]};
+  stress = RiemannSPH::rotate_deviator(stress, {w[0], w[1], w[2]}, dt);
+  if (mat.yield_stress > 0.0) stress = RiemannSPH::von_mises_return(stress, mat.yield_stress);
+  s[0] = stress.xx;
+  s[1] = stress.yy;
+  s[2] = stress.zz;
+  s[3] = stress.xy;
+  s[4] = stress.xz;
+  s[5] = stress.yz;
+}
+
 void FixSPHRiemann::initial_integrate(int /*vflag*/)
 {
+  const bool strength = pair->strength();
   const bool heat_on = pair->heat_model() != PairSPHRiemann::HEAT_NONE;
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
@@ -332,6 +362,7 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
       if (!(mask[i] & groupbit)) continue;
       double vold[3] = {v[i][0], v[i][1], v[i][2]};
       kick(i, dt);
+      if (strength) update_stress(i, dt);
       check_state(i);
       if (heat_on) update_temperature(i);
       for (int k = 0; k < 3; k++) {

@@ -67,6 +67,7 @@ class FixSPHRiemann : public Fix {
   void swap_stored();
   void check_state(int i);
   void update_temperature(int i);
+  void update_stress(int i, double dt);
 };
 
 }    // namespace LAMMPS_NS

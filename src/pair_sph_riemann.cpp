@@ -15,6 +15,7 @@
 #include "core/kernel.h"
 #include "core/material_file.h"
 #include "core/riemann_exact.h"
+#include "core/strength.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -40,11 +41,12 @@ using namespace RiemannSPH;
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0),
     continuity_mean(0), solver(ACOUSTIC), viscosity_quadratic(20.0), viscosity_linear(0.5),
-    heat(HEAT_NONE), mechanics_on(1), cut_global(0.0), nmax(0), pressure(nullptr),
-    impedance(nullptr), diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr)
+    heat(HEAT_NONE), mechanics_on(1), strength_on(0), comm_phase(0), cut_global(0.0), nmax(0), pressure(nullptr),
+    impedance(nullptr), diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr),
+    impedance_t(nullptr)
 {
-  comm_forward = 1;    // the artificial viscosity of solver mean
-  comm_reverse = 1;
+  comm_forward = 6;    // viscous pressure of solver mean (1) or deviatoric stress (6)
+  comm_reverse = 9;    // strain rate of solver mean (1) or stress and rotation rates (9)
   restartinfo = 0;    // like eam: pair_style and pair_coeff are given again after read_restart
   single_enable = 0;
   one_coeff = 1;
@@ -60,6 +62,7 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(diameter);
   memory->destroy(strain_rate);
   memory->destroy(temperature_local);
+  memory->destroy(impedance_t);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -266,6 +269,8 @@ void PairSPHRiemann::init_style()
 
   type_gamma.assign(atom->ntypes + 1, 0.0);
   type_cv.assign(atom->ntypes + 1, 0.0);
+  type_shear.assign(atom->ntypes + 1, 0.0);
+  strength_on = 0;
   type_lambda.assign(atom->ntypes + 1, 0.0);
   for (int itype = 1; itype <= atom->ntypes; itype++) {
     const Material &mat = material_of_type(itype);
@@ -280,6 +285,8 @@ void PairSPHRiemann::init_style()
                  "it can only be used with mechanics no",
                  mat.name, itype);
     type_cv[itype] = mat.heat_capacity;
+    type_shear[itype] = mat.shear_modulus;
+    if (mat.has_strength()) strength_on = 1;
     type_lambda[itype] = mat.conductivity;
     if (solver == EXACT && mat.eos != EosKind::IDEAL_GAS)
       error->all(FLERR,
@@ -288,6 +295,11 @@ void PairSPHRiemann::init_style()
                  itype, mat.name);
     type_gamma[itype] = mat.gamma;
   }
+
+  if (strength_on && (solver != ACOUSTIC || !mechanics_on))
+    error->all(FLERR, "Pair style sph/riemann: materials with strength (G) need solver acoustic "
+                      "and mechanics yes");
+  AtomVecSPHRiemann::instance(lmp)->clear_strength_rates = strength_on;
 
   // the neighbour cutoff follows from the largest particle: 2 h <= 2 D_max,
   // with room for the largest particle to grow by 'growth' during the run
@@ -352,7 +364,10 @@ double PairSPHRiemann::particle_diameter(int i) const
 
 double PairSPHRiemann::sound_speed(int i) const
 {
-  return eos_state(material_of_type(atom->type[i]), atom->rho[i], atom->esph[i]).sound_speed;
+  const Material &mat = material_of_type(atom->type[i]);
+  const double c = eos_state(mat, atom->rho[i], atom->esph[i]).sound_speed;
+  // solids: the longitudinal wave speed C^l limits the step
+  return mat.has_strength() ? longitudinal_speed(c, mat.shear_modulus, atom->rho[i]) : c;
 }
 
 /* ----------------------------------------------------------------------
@@ -371,6 +386,11 @@ void PairSPHRiemann::compute_particle_states(int nall)
     const EosState s = eos_state(material_of_type(type[i]), rho[i], esph[i]);
     pressure[i] = s.pressure;
     impedance[i] = rho[i] * s.sound_speed;
+    if (strength_on) {
+      const double g = type_shear[type[i]];
+      impedance[i] = rho[i] * longitudinal_speed(s.sound_speed, g, rho[i]);
+      impedance_t[i] = rho[i] * transverse_speed(g, rho[i]);
+    }
     if (heat != HEAT_NONE) temperature_local[i] = esph[i] / type_cv[type[i]];
   }
 }
@@ -404,6 +424,8 @@ void PairSPHRiemann::compute(int eflag, int vflag)
     memory->destroy(diameter);
     memory->destroy(strain_rate);
     memory->destroy(temperature_local);
+    memory->destroy(impedance_t);
+    memory->create(impedance_t, nmax, "pair:impedance_t");
     memory->create(strain_rate, nmax, "pair:strain_rate");
     memory->create(temperature_local, nmax, "pair:temperature");
     memory->create(pressure, nmax, "pair:pressure");
@@ -413,6 +435,10 @@ void PairSPHRiemann::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   compute_particle_states(nall);
 
+  if (strength_on) {    // ghosts need their deviatoric stress
+    comm_phase = 1;
+    comm->forward_comm(this, 6);
+  }
   const bool viscous =
       mechanics_on && solver == MEAN && (viscosity_quadratic > 0.0 || viscosity_linear > 0.0);
   switch (kernel_dim) {
@@ -433,6 +459,10 @@ void PairSPHRiemann::compute(int eflag, int vflag)
       break;
   }
 
+  if (strength_on && force->newton_pair) {    // stress and rotation rates of ghosts to owners
+    comm_phase = 1;
+    comm->reverse_comm(this, 9);
+  }
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
@@ -443,9 +473,16 @@ void PairSPHRiemann::compute(int eflag, int vflag)
 template <int DIM> void PairSPHRiemann::eval_dispatch()
 {
   const int newton = force->newton_pair;
-  const int solver = mechanics_on ? this->solver : NO_MECHANICS;
+  const int solver = mechanics_on ? (strength_on ? ELASTIC : this->solver) : NO_MECHANICS;
   // solver mean is standard SPH: the continuity form makes no difference there
-  if (solver == NO_MECHANICS) {
+  if (solver == ELASTIC) {
+    if (newton)
+      continuity_mean ? eval_heat_dispatch<DIM, 1, 1, ELASTIC>()
+                      : eval_heat_dispatch<DIM, 1, 0, ELASTIC>();
+    else
+      continuity_mean ? eval_heat_dispatch<DIM, 0, 1, ELASTIC>()
+                      : eval_heat_dispatch<DIM, 0, 0, ELASTIC>();
+  } else if (solver == NO_MECHANICS) {
     newton ? eval_heat_dispatch<DIM, 1, 0, NO_MECHANICS>()
            : eval_heat_dispatch<DIM, 0, 0, NO_MECHANICS>();
   } else if (solver == MEAN) {
@@ -498,12 +535,13 @@ void PairSPHRiemann::eval_heat_dispatch()
 
 template <int DIM> void PairSPHRiemann::add_artificial_viscosity()
 {
+  comm_phase = 0;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) strain_rate[i] = 0.0;
   if (force->newton_pair) {
     strain_rate_pass<DIM, 1>();
-    comm->reverse_comm(this);
+    comm->reverse_comm(this, 1);
   } else {
     strain_rate_pass<DIM, 0>();
   }
@@ -520,7 +558,7 @@ template <int DIM> void PairSPHRiemann::add_artificial_viscosity()
     strain_rate[i] =
         viscosity_quadratic * rho[i] * d * d * eps * eps + viscosity_linear * rho[i] * d * c * eps;
   }
-  comm->forward_comm(this);
+  comm->forward_comm(this, 1);
   for (int i = 0; i < nall; i++) pressure[i] += strain_rate[i];
 }
 
@@ -554,27 +592,65 @@ template <int DIM, int NEWTON_PAIR> void PairSPHRiemann::strain_rate_pass()
   }
 }
 
+/* ----------------------------------------------------------------------
+   the pair's own communication: phase 0 the viscosity of solver mean (one
+   value), phase 1 the strength model (forward: deviatoric stress, reverse:
+   its rate and the rotation rate)
+------------------------------------------------------------------------- */
+
 int PairSPHRiemann::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
                                       int * /*pbc*/)
 {
-  for (int k = 0; k < n; k++) buf[k] = strain_rate[list_[k]];
-  return n;
+  if (comm_phase == 0) {
+    for (int k = 0; k < n; k++) buf[k] = strain_rate[list_[k]];
+    return n;
+  }
+  double **sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < 6; c++) buf[m++] = sdev[list_[k]][c];
+  return m;
 }
 
 void PairSPHRiemann::unpack_forward_comm(int n, int first, double *buf)
 {
-  for (int k = 0; k < n; k++) strain_rate[first + k] = buf[k];
+  if (comm_phase == 0) {
+    for (int k = 0; k < n; k++) strain_rate[first + k] = buf[k];
+    return;
+  }
+  double **sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
+  int m = 0;
+  for (int k = first; k < first + n; k++)
+    for (int c = 0; c < 6; c++) sdev[k][c] = buf[m++];
 }
 
 int PairSPHRiemann::pack_reverse_comm(int n, int first, double *buf)
 {
-  for (int k = 0; k < n; k++) buf[k] = strain_rate[first + k];
-  return n;
+  if (comm_phase == 0) {
+    for (int k = 0; k < n; k++) buf[k] = strain_rate[first + k];
+    return n;
+  }
+  auto avec = AtomVecSPHRiemann::instance(lmp);
+  int m = 0;
+  for (int k = first; k < first + n; k++) {
+    for (int c = 0; c < 6; c++) buf[m++] = avec->dsdev[k][c];
+    for (int c = 0; c < 3; c++) buf[m++] = avec->omega[k][c];
+  }
+  return m;
 }
 
 void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
 {
-  for (int k = 0; k < n; k++) strain_rate[list_[k]] += buf[k];
+  if (comm_phase == 0) {
+    for (int k = 0; k < n; k++) strain_rate[list_[k]] += buf[k];
+    return;
+  }
+  auto avec = AtomVecSPHRiemann::instance(lmp);
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    for (int c = 0; c < 6; c++) avec->dsdev[list_[k]][c] += buf[m++];
+    for (int c = 0; c < 3; c++) avec->omega[list_[k]][c] += buf[m++];
+  }
 }
 
 template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER, int HEAT>
@@ -588,6 +664,9 @@ void PairSPHRiemann::eval()
   const double *const *const vest = atom->vest;
   double *const *const f = atom->f;
   double *const *const fsph = avec->fsph;
+  [[maybe_unused]] const double *const *const sdev = avec->sdev;
+  [[maybe_unused]] double *const *const dsdev = avec->dsdev;
+  [[maybe_unused]] double *const *const omega = avec->omega;
   const double *rmass = atom->rmass;
   const double *rho = atom->rho;
   const int *type = atom->type;
@@ -633,8 +712,69 @@ void PairSPHRiemann::eval()
       const double dw = kernel_derivative<DIM>(r, h);
       const bool j_owned_here = NEWTON_PAIR || j < nlocal;
 
-      if constexpr (MECHANICS) {
+      if constexpr (SOLVER == ELASTIC) {
+        // elastic-plastic contact, (23)-(28), in (31), (32), (14), (A.4), (A.6)
         const double inv_r = 1.0 / r;
+        const Vec3 e{dx * inv_r, dy * inv_r, dz * inv_r};
+        const Vec3 dr{dx, dy, dz};
+        const Vec3 ui{vxi, vyi, vzi}, uj{vest[j][0], vest[j][1], vest[j][2]};
+        const SymTensor si{sdev[i][0], sdev[i][1], sdev[i][2], sdev[i][3], sdev[i][4], sdev[i][5]};
+        const SymTensor sj{sdev[j][0], sdev[j][1], sdev[j][2], sdev[j][3], sdev[j][4], sdev[j][5]};
+        const SolidContact c =
+            solid_contact({ui, stress_vector(pressure[i], si, e), impedance[i], impedance_t[i]},
+                          {uj, stress_vector(pressure[j], sj, e), impedance[j], impedance_t[j]}, e);
+        // F_i = -k sigma*, m_i dE_i = k sigma*.(U_i - U*); j sees the axis -e and the
+        // stress vector -sigma*: F_j = -F_i, m_j dE_j = -k sigma*.(U_j - U*)
+        const double k = 2.0 * rmass[i] * rmass[j] * dw / (rho[i] * rho[j] * h);
+        const Vec3 du_i = ui - c.velocity, du_j = uj - c.velocity;
+        const double fx = -k * c.traction.x, fy = -k * c.traction.y, fz = -k * c.traction.z;
+        fxi += fx;
+        fyi += fy;
+        fzi += fz;
+        desphi += k * dot(c.traction, du_i) / rmass[i];
+        const double ustar =
+            MEAN_CONTINUITY ? 0.5 * (dot(ui, e) + dot(uj, e)) : dot(c.velocity, e);
+        drhoi -= continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw * (dot(ui, e) - ustar);
+        const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
+        const SymTensor dsi = deviatoric_strain_rate_term(ci, du_i, dr, r);
+        const double gi = 2.0 * type_shear[itype];
+        dsdev[i][0] += gi * dsi.xx;
+        dsdev[i][1] += gi * dsi.yy;
+        dsdev[i][2] += gi * dsi.zz;
+        dsdev[i][3] += gi * dsi.xy;
+        dsdev[i][4] += gi * dsi.xz;
+        dsdev[i][5] += gi * dsi.yz;
+        const Vec3 wi = rotation_rate_term(ci, du_i, dr, r);
+        omega[i][0] += wi.x;
+        omega[i][1] += wi.y;
+        omega[i][2] += wi.z;
+        if (j_owned_here) {
+          f[j][0] -= fx;
+          f[j][1] -= fy;
+          f[j][2] -= fz;
+          fsph[j][0] -= fx;
+          fsph[j][1] -= fy;
+          fsph[j][2] -= fz;
+          desph[j] -= k * dot(c.traction, du_j) / rmass[j];
+          drho[j] +=
+              continuity_factor * rmass[i] * rho[j] / (rho[i] * h) * dw * (dot(uj, e) - ustar);
+          const Vec3 mdr = -1.0 * dr;
+          const SymTensor dsj = deviatoric_strain_rate_term(cj, du_j, mdr, r);
+          const double gj = 2.0 * type_shear[type[j]];
+          dsdev[j][0] += gj * dsj.xx;
+          dsdev[j][1] += gj * dsj.yy;
+          dsdev[j][2] += gj * dsj.zz;
+          dsdev[j][3] += gj * dsj.xy;
+          dsdev[j][4] += gj * dsj.xz;
+          dsdev[j][5] += gj * dsj.yz;
+          const Vec3 wj = rotation_rate_term(cj, du_j, mdr, r);
+          omega[j][0] += wj.x;
+          omega[j][1] += wj.y;
+          omega[j][2] += wj.z;
+        }
+      } else if constexpr (MECHANICS) {
+        const double inv_r = 1.0 / r;
+
         const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
         pi.velocity_r = vxi * ex + vyi * ey + vzi * ez;
         const GasParticle pj{rmass[j], rho[j], pressure[j], impedance[j],

@@ -45,7 +45,8 @@ class PairSPHRiemann : public Pair {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
 
-  enum Solver { ACOUSTIC = 0, EXACT = 1, MEAN = 2, NO_MECHANICS = 3 };
+  enum Solver { ACOUSTIC = 0, EXACT = 1, MEAN = 2, NO_MECHANICS = 3, ELASTIC = 4 };
+  int strength() const { return strength_on; }
   enum Heat { HEAT_NONE = 0, HEAT_CLEARY = 1, HEAT_CONTACT = 2 };
 
  protected:
@@ -59,6 +60,8 @@ class PairSPHRiemann : public Pair {
   double viscosity_linear;       //   and 0.5
   int heat;                      // heat conduction: none, (40) or (46)
   int mechanics_on;              // 0: heat conduction alone, no forces or density rates
+  int strength_on;               // some material has a shear modulus: elastic-plastic contacts
+  int comm_phase;                // what the pair's own communication carries
   double cut_global;
 
   std::vector<RiemannSPH::Material> materials;
@@ -69,8 +72,10 @@ class PairSPHRiemann : public Pair {
   double *pressure, *impedance, *diameter;
   double *strain_rate;               // solver mean: (1/rho) d rho/dt of (6), for the viscosity (53)
   double *temperature_local;         // heat: T = E / Cv of owned and ghost particles
+  double *impedance_t;               // strength: rho C^t (impedance holds rho C^l)
   std::vector<double> type_gamma;    // solver exact: gamma of each atom type
   std::vector<double> type_cv, type_lambda;    // heat: Cv and lambda of each atom type
+  std::vector<double> type_shear;              // strength: G of each atom type
 
   void allocate();
   void read_materials(const std::string &file);

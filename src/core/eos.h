@@ -33,7 +33,10 @@ struct Material {
   double hugoniot_s = 0.0;       // mie_gruneisen: Sa
   double heat_capacity = 0.0;    // Cv, optional for every EOS (heat conduction)
   double conductivity = 0.0;     // lambda, optional for every EOS (heat conduction)
+  double shear_modulus = 0.0;    // G, optional for solid EOS (strength); 0: a fluid
+  double yield_stress = 0.0;     // Y0, optional with G; 0: no yield limit (elastic)
   bool has_thermal() const { return heat_capacity > 0.0 && conductivity > 0.0; }
+  bool has_strength() const { return shear_modulus > 0.0; }
 };
 
 struct EosState {

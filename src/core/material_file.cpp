@@ -23,6 +23,8 @@ namespace {
 
   // keys any material may have: the thermal properties of heat conduction
   const std::vector<std::string> optional_keys = {"cv", "lambda"};
+  // keys of the strength model, for the equations of state of solids
+  const std::vector<std::string> strength_keys = {"G", "Y0"};
 
   const std::map<std::string, EosSpec> &eos_specs()
   {
@@ -67,7 +69,9 @@ namespace {
       const std::string &key = words[k];
       const bool allowed = std::find(spec->second.required.begin(), spec->second.required.end(),
                                      key) != spec->second.required.end() ||
-          std::find(optional_keys.begin(), optional_keys.end(), key) != optional_keys.end();
+          std::find(optional_keys.begin(), optional_keys.end(), key) != optional_keys.end() ||
+          (spec->second.kind != EosKind::IDEAL_GAS && spec->second.kind != EosKind::NONE &&
+           std::find(strength_keys.begin(), strength_keys.end(), key) != strength_keys.end());
       if (!allowed)
         throw MaterialFileError(line,
                                 "key '" + key + "' is not a parameter of equation of state '" +
@@ -97,12 +101,19 @@ namespace {
           mat.hugoniot_c = value;
         else if (key == "Sa")
           mat.hugoniot_s = value;
+        else if (key == "G")
+          mat.shear_modulus = value;
+        else if (key == "Y0")
+          mat.yield_stress = value;
         else if (key == "cv")
           mat.heat_capacity = value;
         else if (key == "lambda")
           mat.conductivity = value;
       }
     }
+    if (given.count("Y0") && !given.count("G"))
+      throw MaterialFileError(line, "material '" + mat.name +
+                                  "' has a yield stress Y0 but no shear modulus G");
     for (const auto &key : spec->second.required)
       if (!given.count(key))
         throw MaterialFileError(line,

@@ -46,7 +46,7 @@ TEST(MaterialFile, ErrorsNameTheLine)
   EXPECT_EQ(error_line("gas ideal_gas gamma 1.0\n", "must be > 1"), 1);
   EXPECT_EQ(error_line("al linear rho0 2700\n", "lacks required key 'K'"), 1);
   EXPECT_EQ(error_line("al linear rho0 -2700 K 1\n", "must be > 0"), 1);
-  EXPECT_EQ(error_line("al linear rho0 2700 K 1 G 3\n", "not a parameter"), 1);
+  EXPECT_EQ(error_line("al linear rho0 2700 K 1 Q 3\n", "not a parameter"), 1);
   EXPECT_EQ(error_line("a ideal_gas gamma 2\na ideal_gas gamma 3\n", "defined twice"), 2);
   EXPECT_EQ(error_line("a ideal_gas gamma 2 gamma 3\n", "given twice"), 1);
   EXPECT_EQ(error_line("lonely\n", "expected 'NAME EOS"), 1);
@@ -64,4 +64,18 @@ TEST(MaterialFile, ThermalKeysAndNoEos)
   EXPECT_DOUBLE_EQ(mats[1].conductivity, 1.68);
   EXPECT_EQ(error_line("x none cv -1 lambda 1\n", "must be > 0"), 1);
   EXPECT_EQ(error_line("x none K 1\n", "not a parameter"), 1);
+}
+
+TEST(MaterialFile, StrengthKeys)
+{
+  const auto mats = parse_materials("al linear rho0 2700 K 73e9 G 23e9 Y0 0.3e9\n"
+                                    "rubber linear_c0 rho0 1200 C0 850 G 0.22e6\n");
+  EXPECT_DOUBLE_EQ(mats[0].shear_modulus, 23e9);
+  EXPECT_DOUBLE_EQ(mats[0].yield_stress, 0.3e9);
+  EXPECT_TRUE(mats[1].has_strength());
+  EXPECT_EQ(mats[1].yield_stress, 0.0);
+  EXPECT_EQ(error_line("gas ideal_gas gamma 1.4 G 1e9\n", "not a parameter"), 1);
+  EXPECT_EQ(error_line("al linear rho0 2700 K 73e9 Y0 1e8\n", "no shear modulus G"), 1);
+  EXPECT_EQ(error_line("al linear rho0 2700 K 73e9 G -1\n", "must be > 0"), 1);
+  EXPECT_EQ(error_line("al linear rho0 2700 K 73e9 G 1e9 Y0 0\n", "must be > 0"), 1);
 }
