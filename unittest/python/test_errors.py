@@ -265,3 +265,38 @@ def test_from_temperature_needs_heat_capacity():
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
 fix integrate all sph/riemann from_temperature yes
 run 0""", "from_temperature needs cv", "gas-gamma1.4")
+
+
+def test_strength_needs_the_acoustic_solver():
+    expect_error(BOX + """pair_style sph/riemann solver mean
+pair_coeff * * parshikov-medin.materials aluminium-elastic
+fix integrate all sph/riemann
+run 0""", "strength (G) need solver acoustic")
+
+
+def test_strength_needs_the_euler_scheme():
+    expect_error(BOX + """pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials aluminium-elastic
+fix integrate all sph/riemann scheme kdk
+run 0""", "strength need scheme euler")
+
+
+def test_yield_stress_without_shear_modulus(tmp_path):
+    bad = tmp_path / "bad.materials"
+    bad.write_text("# UNITS: si\nal linear rho0 2700 K 73e9 Y0 3e8\n")
+    expect_error(BOX + f"pair_style sph/riemann\npair_coeff * * {bad} al", "line 2",
+                 "yield stress Y0 but no shear modulus G")
+
+
+def test_non_positive_yield_stress(tmp_path):
+    bad = tmp_path / "bad.materials"
+    bad.write_text("# UNITS: si\nal linear rho0 2700 K 73e9 G 23e9 Y0 0\n")
+    expect_error(BOX + f"pair_style sph/riemann\npair_coeff * * {bad} al", "line 2", "Y0 = 0",
+                 "must be > 0")
+
+
+def test_negative_shear_modulus(tmp_path):
+    bad = tmp_path / "bad.materials"
+    bad.write_text("# UNITS: si\nal linear rho0 2700 K 73e9 G -23e9\n")
+    expect_error(BOX + f"pair_style sph/riemann\npair_coeff * * {bad} al", "line 2", "G = -23e9",
+                 "must be > 0")

@@ -1,0 +1,115 @@
+"""Elastic-perfectly-plastic solids: contact stresses (23)-(28) in the pair loop,
+stress rate (A.4), rotation (A.6)/(A.8) and the von Mises return (A.9)-(A.10).
+
+Bounds and why (examples/solid-bar: two aluminium bars colliding at -/+ v,
+uniaxial strain, 400 particles of 0.25 mm, t = 5 us):
+- elastic (v = 1 m/s): the front runs at C^l = sqrt((K + 4G/3)/rho) = 6196 m/s
+  within one particle spacing over 5 us (50 m/s; the fluid speed sqrt(K/rho) is
+  5200 m/s), and the plateau S_xx = -(4/3) G U/C^l (uniaxial strain, acoustic
+  impedance relation) within 0.1 %;
+- elastic-plastic (v = 100 m/s, Y0 = 0.3 GPa): sqrt(3/2 S:S) <= Y0 everywhere to
+  round-off, the plastic plateau is on the yield surface, |S_xx| = 2 Y0/3 (to 1 %
+  near the collision point, whose start-up unloads it slightly); the
+  elastic precursor at C^l and the plastic wave at sqrt(K/rho) within 3 spacings;
+  the precursor carries U_HEL = C^l Y0/(2G) (its median between the fronts to 5 %:
+  both fronts are smeared over a few of its ~14 particles).
+- a closed periodic 3D box of elastic aluminium with random velocities conserves
+  momentum and energy to round-off; 1 and 2 MPI ranks agree to round-off (the
+  deviatoric stress goes to ghosts, its rates come back).
+"""
+
+import subprocess
+
+import numpy as np
+import pytest
+
+import sod_report
+from conftest import (LMP, REPO, clean_environment, commands, gas_box_commands, new_lammps,
+                      run_lmp, totals)
+
+K, G, RHO, Y0 = 73e9, 23e9, 2700.0, 0.3e9
+C_L = np.sqrt((K + 4.0 * G / 3.0) / RHO)
+C_B = np.sqrt(K / RHO)
+T_END, DX = 5e-6, 0.1 / 400
+
+
+def run_bar(tmp_path, v, mat):
+    done = subprocess.run([LMP, "-in", "examples/solid-bar/in.bar", "-log", "none", "-nocite",
+                           "-var", "out", str(tmp_path), "-var", "v", str(v), "-var", "mat", mat],
+                          cwd=REPO, capture_output=True, text=True, timeout=600,
+                          env=clean_environment())
+    assert done.returncode == 0, done.stdout[-3000:]
+    _, _, cols = sod_report.read_last_snapshot(tmp_path / f"bar_{mat}_v{v}.dump")
+    order = np.argsort(cols["x"])
+    return {k: np.asarray(v_)[order] for k, v_ in cols.items()}
+
+
+def test_elastic_wave_speed_and_stress(tmp_path):
+    c = run_bar(tmp_path, 1, "aluminium-elastic")
+    x, u, sxx = c["x"], c["vx"], c["c_s[1]"]
+    right = x > 0.05
+    front = x[right][u[right] > -0.5].max()
+    assert abs((front - 0.05) / T_END - C_L) < DX / T_END
+    plateau = sxx[np.abs(x - 0.05) < 0.01]
+    np.testing.assert_allclose(plateau, -4.0 / 3.0 * G * 1.0 / C_L, rtol=1e-3)
+
+
+def test_elastic_plastic_waves_and_yield(tmp_path):
+    c = run_bar(tmp_path, 100, "aluminium-fig4")
+    x, u = c["x"], c["vx"]
+    s = np.stack([c["c_s[1]"], c["c_s[2]"], c["c_s[3]"]])
+    von_mises = np.sqrt(1.5 * (s ** 2).sum(axis=0))
+    assert von_mises.max() <= Y0 * (1 + 1e-12)
+    # the plastic plateau sits on the yield surface (within 1 %: the start-up at
+    # the collision point unloads its particles slightly), some particles exactly
+    assert np.abs(c["c_s[1]"]).max() == pytest.approx(2.0 * Y0 / 3.0, rel=1e-9)
+    centre = np.abs(x - 0.05) < 0.01
+    np.testing.assert_allclose(c["c_s[1]"][centre], -2.0 * Y0 / 3.0, rtol=1e-2)
+    u_hel = C_L * Y0 / (2.0 * G)
+    right = x > 0.05
+    precursor = x[right][u[right] > -100 + 0.5 * u_hel].max()
+    plastic = x[right][u[right] > -100 + u_hel + 0.5 * (100 - u_hel)].max()
+    assert abs(precursor - (0.05 + C_L * T_END)) < 3 * DX
+    assert abs(plastic - (0.05 + C_B * T_END)) < 3 * DX
+    between = (x > 0.05 + C_B * T_END + 3 * DX) & (x < 0.05 + C_L * T_END - 3 * DX)
+    assert np.median(u[between] + 100) == pytest.approx(u_hel, rel=0.05)
+
+
+def solid_box(n=6, speed=20.0):
+    return (gas_box_commands(n=n, speed=speed)
+            .replace("gas-gamma1.4", "aluminium-elastic")
+            .replace("set type 1 sph/rho 1.2", "set type 1 sph/rho 2700")
+            .replace(f"set type 1 sph/e {1.0e5 / (0.4 * 1.2)}", "set type 1 sph/e 0")
+            .replace(f"set type 1 mass {1.2 * 0.01 ** 3}", f"set type 1 mass {2700 * 0.01 ** 3}"))
+
+
+def test_closed_solid_box_conserves_momentum_and_energy():
+    lmp = new_lammps()
+    try:
+        commands(lmp, solid_box())
+        lmp.command("run 0")
+        _, p0, e0, pscale = totals(lmp)
+        lmp.command("run 500")
+        _, p1, e1, _ = totals(lmp)
+        np.testing.assert_allclose(p1, p0, rtol=0, atol=1e-11 * pscale)
+        assert abs(e1 - e0) <= 1e-11 * abs(e0)
+        assert e0 > 0
+    finally:
+        lmp.close()
+
+
+def test_solid_one_and_two_ranks_agree(tmp_path):
+    text = solid_box(n=8) + """
+compute s all property/atom sxx syy szz sxy sxz syz
+run 200
+write_dump all custom {out} id x y z vx c_s[1] c_s[4] c_s[6] modify format float %.17g sort id
+"""
+    results = []
+    for nprocs in (1, 2):
+        out = tmp_path / f"solid_{nprocs}.dump"
+        run_lmp(text.replace("{out}", str(out)), tmp_path, nprocs=nprocs, name=f"in.{nprocs}")
+        _, _, cols = sod_report.read_last_snapshot(out)
+        results.append(np.stack([cols[k] for k in ("x", "vx", "c_s[1]", "c_s[4]", "c_s[6]")]))
+    scale = np.abs(results[0]).max(axis=1, keepdims=True)
+    assert np.all(np.abs(results[0] - results[1]) <= 1e-10 * scale)
+    assert np.abs(results[0][3]).max() > 0    # shear stresses did develop
