@@ -49,9 +49,10 @@ AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) :
   // (density, energy, velocity estimate); reverse communication carries
   // the pair rates.  sdev is carried with the atom (exchange, restart) but
   // not yet communicated: no fluid scene needs it.
-  fields_grow = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph",
-                 "dsdev", "omega"};
-  fields_copy = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph", "dsdev", "omega"};
+  fields_grow = {"rmass", "rho",  "drho", "esph",  "desph", "temperature",
+                 "vest",  "sdev", "fsph", "dsdev", "omega"};
+  fields_copy = {"rmass", "rho",  "drho", "esph",  "desph", "temperature",
+                 "vest",  "sdev", "fsph", "dsdev", "omega"};
   fields_comm = {"rho", "esph", "vest"};
   fields_comm_vel = {"rho", "esph", "vest"};
   fields_reverse = {"drho", "desph", "fsph"};
@@ -59,7 +60,8 @@ AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) :
   fields_border_vel = {"rmass", "rho", "esph", "vest"};
   fields_exchange = {"rmass", "rho", "esph", "temperature", "vest", "sdev"};
   fields_restart = {"rmass", "rho", "esph", "temperature", "vest", "sdev"};
-  fields_create = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph", "dsdev", "omega"};
+  fields_create = {"rmass", "rho",  "drho", "esph",  "desph", "temperature",
+                   "vest",  "sdev", "fsph", "dsdev", "omega"};
   fields_data_atom = {"id", "type", "rho", "esph", "rmass", "x"};
   fields_data_vel = {"id", "v"};
 

@@ -173,8 +173,9 @@ void FixSPHRiemann::init()
       beta = (kdim == 1) ? 0.8 : 0.3;
   }
   if (pair->strength() && scheme != EULER)
-    error->all(FLERR, "Fix sph/riemann: materials with strength need scheme euler (kdk does not yet "
-                      "integrate the deviatoric stress)");
+    error->all(FLERR,
+               "Fix sph/riemann: materials with strength need scheme euler (kdk does not yet "
+               "integrate the deviatoric stress)");
   if (!force->newton_pair && comm->me == 0)
     error->warning(FLERR,
                    "Fix sph/riemann: with newton off the pair rates are computed twice "

@@ -41,13 +41,13 @@ using namespace RiemannSPH;
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0),
     continuity_mean(0), solver(ACOUSTIC), viscosity_quadratic(20.0), viscosity_linear(0.5),
-    heat(HEAT_NONE), mechanics_on(1), strength_on(0), comm_phase(0), cut_global(0.0), nmax(0), pressure(nullptr),
-    impedance(nullptr), diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr),
-    impedance_t(nullptr)
+    heat(HEAT_NONE), mechanics_on(1), strength_on(0), comm_phase(0), cut_global(0.0), nmax(0),
+    pressure(nullptr), impedance(nullptr), diameter(nullptr), strain_rate(nullptr),
+    temperature_local(nullptr), impedance_t(nullptr)
 {
   comm_forward = 6;    // viscous pressure of solver mean (1) or deviatoric stress (6)
   comm_reverse = 9;    // strain rate of solver mean (1) or stress and rotation rates (9)
-  restartinfo = 0;    // like eam: pair_style and pair_coeff are given again after read_restart
+  restartinfo = 0;     // like eam: pair_style and pair_coeff are given again after read_restart
   single_enable = 0;
   one_coeff = 1;
   manybody_flag = 0;
@@ -297,8 +297,9 @@ void PairSPHRiemann::init_style()
   }
 
   if (strength_on && (solver != ACOUSTIC || !mechanics_on))
-    error->all(FLERR, "Pair style sph/riemann: materials with strength (G) need solver acoustic "
-                      "and mechanics yes");
+    error->all(FLERR,
+               "Pair style sph/riemann: materials with strength (G) need solver acoustic "
+               "and mechanics yes");
   AtomVecSPHRiemann::instance(lmp)->clear_strength_rates = strength_on;
 
   // the neighbour cutoff follows from the largest particle: 2 h <= 2 D_max,
@@ -732,8 +733,7 @@ void PairSPHRiemann::eval()
         fyi += fy;
         fzi += fz;
         desphi += k * dot(c.traction, du_i) / rmass[i];
-        const double ustar =
-            MEAN_CONTINUITY ? 0.5 * (dot(ui, e) + dot(uj, e)) : dot(c.velocity, e);
+        const double ustar = MEAN_CONTINUITY ? 0.5 * (dot(ui, e) + dot(uj, e)) : dot(c.velocity, e);
         drhoi -= continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw * (dot(ui, e) - ustar);
         const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
         const SymTensor dsi = deviatoric_strain_rate_term(ci, du_i, dr, r);

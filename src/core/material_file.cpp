@@ -112,8 +112,8 @@ namespace {
       }
     }
     if (given.count("Y0") && !given.count("G"))
-      throw MaterialFileError(line, "material '" + mat.name +
-                                  "' has a yield stress Y0 but no shear modulus G");
+      throw MaterialFileError(
+          line, "material '" + mat.name + "' has a yield stress Y0 but no shear modulus G");
     for (const auto &key : spec->second.required)
       if (!given.count(key))
         throw MaterialFileError(line,

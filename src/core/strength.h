@@ -23,10 +23,22 @@ struct Vec3 {
   double x, y, z;
 };
 
-inline Vec3 operator+(const Vec3 &a, const Vec3 &b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline Vec3 operator-(const Vec3 &a, const Vec3 &b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline Vec3 operator*(double s, const Vec3 &a) { return {s * a.x, s * a.y, s * a.z}; }
-inline double dot(const Vec3 &a, const Vec3 &b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 operator+(const Vec3 &a, const Vec3 &b)
+{
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+inline Vec3 operator-(const Vec3 &a, const Vec3 &b)
+{
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline Vec3 operator*(double s, const Vec3 &a)
+{
+  return {s * a.x, s * a.y, s * a.z};
+}
+inline double dot(const Vec3 &a, const Vec3 &b)
+{
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline Vec3 cross(const Vec3 &a, const Vec3 &b)
 {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -94,8 +106,8 @@ inline SolidContact solid_contact(const SolidSide &i, const SolidSide &j, const 
   const double zt = i.impedance_t + j.impedance_t;
   if (zt > 0.0) {
     vt = (1.0 / zt) * (j.impedance_t * vj + i.impedance_t * vi + tj - ti);
-    tt = (1.0 / zt) * (i.impedance_t * tj + j.impedance_t * ti +
-                       (i.impedance_t * j.impedance_t) * (vj - vi));
+    tt = (1.0 / zt) *
+        (i.impedance_t * tj + j.impedance_t * ti + (i.impedance_t * j.impedance_t) * (vj - vi));
   } else {
     vt = 0.5 * (vi + vj);
     tt = 0.5 * (ti + tj);
@@ -130,8 +142,8 @@ inline Vec3 rotation_rate_term(double coefficient, const Vec3 &du, const Vec3 &d
 // RotateDeviator.FollowsTheBody, doc/theory.md).
 inline SymTensor rotate_deviator(const SymTensor &s, const Vec3 &w, double dt)
 {
-  const double l[3][3] = {{1.0, w.z * dt, -w.y * dt}, {-w.z * dt, 1.0, w.x * dt},
-                          {w.y * dt, -w.x * dt, 1.0}};
+  const double l[3][3] = {
+      {1.0, w.z * dt, -w.y * dt}, {-w.z * dt, 1.0, w.x * dt}, {w.y * dt, -w.x * dt, 1.0}};
   const double m[3][3] = {{s.xx, s.xy, s.xz}, {s.xy, s.yy, s.yz}, {s.xz, s.yz, s.zz}};
   double ml[3][3], r[3][3];
   for (int a = 0; a < 3; a++)
@@ -144,7 +156,11 @@ inline SymTensor rotate_deviator(const SymTensor &s, const Vec3 &w, double dt)
       r[a][b] = 0.0;
       for (int k = 0; k < 3; k++) r[a][b] += l[k][a] * ml[k][b];
     }
-  return {r[0][0], r[1][1], r[2][2], 0.5 * (r[0][1] + r[1][0]), 0.5 * (r[0][2] + r[2][0]),
+  return {r[0][0],
+          r[1][1],
+          r[2][2],
+          0.5 * (r[0][1] + r[1][0]),
+          0.5 * (r[0][2] + r[2][0]),
           0.5 * (r[1][2] + r[2][1])};
 }
 

@@ -34,8 +34,8 @@ TEST(SolidContact, FluidLimitIsTheAcousticSolution)
   const SolidSide i = side({1.0, 2.0, 0.5}, 3e5, zero, 2e6, 0.0, e_axis);
   const SolidSide j = side({-0.5, 1.0, 0.2}, 1e5, zero, 3e6, 0.0, e_axis);
   const SolidContact c = solid_contact(i, j, e_axis);
-  const ContactState a = acoustic_contact({dot(i.velocity, e_axis), 3e5, 2e6},
-                                          {dot(j.velocity, e_axis), 1e5, 3e6});
+  const ContactState a =
+      acoustic_contact({dot(i.velocity, e_axis), 3e5, 2e6}, {dot(j.velocity, e_axis), 1e5, 3e6});
   EXPECT_NEAR(dot(c.velocity, e_axis), a.velocity, 1e-12);
   EXPECT_NEAR(-dot(c.traction, e_axis), a.pressure, 1e-6);
   const Vec3 shear = c.traction - dot(c.traction, e_axis) * e_axis;
@@ -50,8 +50,12 @@ TEST(SolidContact, SatisfiesLongitudinalAndTransverseCharacteristics)
   const SolidSide i = side({10.0, -3.0, 4.0}, 2e9, si, 1.7e7, 8.0e6, e_axis);
   const SolidSide j = side({-6.0, 5.0, 1.0}, 1e9, sj, 4.6e7, 2.5e7, e_axis);
   const SolidContact c = solid_contact(i, j, e_axis);
-  auto normal = [&](const Vec3 &v) { return dot(v, e_axis); };
-  auto tangential = [&](const Vec3 &v) { return v - dot(v, e_axis) * e_axis; };
+  auto normal = [&](const Vec3 &v) {
+    return dot(v, e_axis);
+  };
+  auto tangential = [&](const Vec3 &v) {
+    return v - dot(v, e_axis) * e_axis;
+  };
   const double scale = 1e-9 * 2e9;
   EXPECT_NEAR(normal(c.traction) - normal(i.traction),
               i.impedance_l * (normal(c.velocity) - normal(i.velocity)), scale);
@@ -72,9 +76,9 @@ TEST(SolidContact, SymmetricUnderExchange)
   const SolidSide i = side({10.0, -3.0, 4.0}, 2e9, si, 1.7e7, 8.0e6, e_axis);
   const SolidSide j = side({-6.0, 5.0, 1.0}, 1e9, sj, 4.6e7, 2.5e7, e_axis);
   const SolidContact a = solid_contact(i, j, e_axis);
-  const SolidContact b = solid_contact(side({-6.0, 5.0, 1.0}, 1e9, sj, 4.6e7, 2.5e7, minus_e),
-                                       side({10.0, -3.0, 4.0}, 2e9, si, 1.7e7, 8.0e6, minus_e),
-                                       minus_e);
+  const SolidContact b =
+      solid_contact(side({-6.0, 5.0, 1.0}, 1e9, sj, 4.6e7, 2.5e7, minus_e),
+                    side({10.0, -3.0, 4.0}, 2e9, si, 1.7e7, 8.0e6, minus_e), minus_e);
   expect_vec_near(a.velocity, b.velocity, 1e-9);
   expect_vec_near(a.traction, -1.0 * b.traction, 1e-9 * 2e9);
 }

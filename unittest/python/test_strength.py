@@ -113,3 +113,27 @@ write_dump all custom {out} id x y z vx c_s[1] c_s[4] c_s[6] modify format float
     scale = np.abs(results[0]).max(axis=1, keepdims=True)
     assert np.all(np.abs(results[0] - results[1]) <= 1e-10 * scale)
     assert np.abs(results[0][3]).max() > 0    # shear stresses did develop
+
+
+def test_fig4_elastic_plastic_riemann_problem(tmp_path):
+    """Paper Fig. 4 against the linearised exact solution (tools/elastic_plastic_riemann.py):
+    the elastic precursor and the plastic wave within 2 spacings of their exact positions
+    (first-order capturing smears each front over a few particles; the linearisation
+    itself moves them by O(strain) ~ 5 % of a spacing here), L1 of sigma_xx below 0.03 of
+    the 4 GPa jump (two fronts each side smeared over ~5 of 200 particles), falling with N,
+    and the yield surface never exceeded."""
+    import json
+    l1 = []
+    for n in (200, 400):
+        done = subprocess.run([LMP, "-in", "examples/fig4/in.fig4", "-log", "none", "-nocite",
+                               "-var", "N", str(n), "-var", "out", str(tmp_path)], cwd=REPO,
+                              capture_output=True, text=True, timeout=600, env=clean_environment())
+        assert done.returncode == 0, done.stdout[-3000:]
+        r = json.loads((tmp_path / f"fig4_N{n}.json").read_text())
+        dx = 0.1 / n
+        assert abs(r["elastic_front"] - r["elastic_front_exact"]) < 2 * dx
+        assert abs(r["plastic_front"] - r["plastic_front_exact"]) < 2 * dx
+        assert r["max_von_mises_over_y0"] <= 1 + 1e-12
+        l1.append(r["l1_sigma"])
+    assert l1[0] < 0.03
+    assert l1[1] < l1[0]
