@@ -36,12 +36,14 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "input.h"
 #include "memory.h"
 #include "modify.h"
 #include "output.h"
 #include "pair.h"
 #include "pair_sph_riemann.h"
 #include "update.h"
+#include "variable.h"
 
 #include "core/heat_exchange.h"
 #include "core/strength.h"
@@ -62,14 +64,14 @@ static constexpr double BETA_HEAT_LIMIT_CONTACT = 0.5;
 
 /* ----------------------------------------------------------------------
    fix ID group sph/riemann [scheme euler|kdk] [beta B] [beta_heat B] [adapt yes|no]
-                            [from_temperature yes|no]
+                            [from_temperature yes|no] [stress v_xx v_yy v_zz v_xy v_xz v_yz]
                             [energy conservative|paper] [dtmax DT] [tstop T]
 ------------------------------------------------------------------------- */
 
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), scheme(EULER), beta(0.0), beta_heat(0.0), beta_heat_given(0),
     from_temperature(0), energy_set_from_temperature(0), adapt(1), energy_paper(0), dtmax(0.0),
-    tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr)
+    tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr), stress_set(0)
 {
   if (!AtomVecSPHRiemann::instance(lmp))
     error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
@@ -94,6 +96,18 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
       beta_heat = utils::numeric(FLERR, value, false, lmp);
       if (!(beta_heat > 0.0 && beta_heat <= 1.0))
         error->all(FLERR, "Fix sph/riemann: beta_heat must be in (0, 1], not {}", value);
+    } else if (key == "stress") {
+      if (iarg + 7 > narg) utils::missing_cmd_args(FLERR, "fix sph/riemann stress", error);
+      stress_variables.clear();
+      for (int k = 1; k <= 6; k++) {
+        const std::string name = arg[iarg + k];
+        if (!utils::strmatch(name, "^v_"))
+          error->all(FLERR,
+                     "Fix sph/riemann: stress takes six atom-style variables v_NAME, not '{}'",
+                     name);
+        stress_variables.push_back(name.substr(2));
+      }
+      iarg += 5;    // seven words in all
     } else if (key == "from_temperature") {
       from_temperature = utils::logical(FLERR, value, false, lmp);
     } else if (key == "adapt") {
@@ -214,6 +228,10 @@ void FixSPHRiemann::init()
 
 void FixSPHRiemann::setup_pre_force(int /*vflag*/)
 {
+  if (!stress_variables.empty() && !stress_set) {
+    set_initial_stress();
+    stress_set = 1;
+  }
   if (from_temperature && !energy_set_from_temperature) {
     // E = Cv T for every particle (also those outside the group: held temperatures)
     for (int i = 0; i < atom->nlocal; i++)
@@ -319,6 +337,44 @@ void FixSPHRiemann::update_temperature(int i)
                "conduction is unstable (lower beta_heat, now {})",
                atom->tag[i], atom->esph[i], update->ntimestep, beta_heat);
   atom->temperature[i] = atom->esph[i] / pair->material_of_type(atom->type[i]).heat_capacity;
+}
+
+/* ----------------------------------------------------------------------
+   keyword stress: the initial deviatoric stress of the group's particles
+   from six atom-style variables (xx yy zz xy xz yz), at the first run
+------------------------------------------------------------------------- */
+
+void FixSPHRiemann::set_initial_stress()
+{
+  const int nlocal = atom->nlocal;
+  std::vector<double> values(nlocal > 0 ? nlocal : 1);
+  double **sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
+  for (int k = 0; k < 6; k++) {
+    const int ivar = input->variable->find(stress_variables[k].c_str());
+    if (ivar < 0)
+      error->all(FLERR, "Fix sph/riemann: stress variable {} does not exist", stress_variables[k]);
+    if (!input->variable->atomstyle(ivar))
+      error->all(FLERR, "Fix sph/riemann: stress variable {} is not atom-style",
+                 stress_variables[k]);
+    input->variable->compute_atom(ivar, igroup, values.data(), 1, 0);
+    for (int i = 0; i < nlocal; i++)
+      if (atom->mask[i] & groupbit) sdev[i][k] = values[i];
+  }
+  for (int i = 0; i < nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const auto &mat = pair->material_of_type(atom->type[i]);
+    const double trace = sdev[i][0] + sdev[i][1] + sdev[i][2];
+    const double scale = std::fabs(sdev[i][0]) + std::fabs(sdev[i][1]) + std::fabs(sdev[i][2]) +
+        std::fabs(sdev[i][3]) + std::fabs(sdev[i][4]) + std::fabs(sdev[i][5]);
+    if (std::fabs(trace) > 1e-12 * scale)
+      error->one(FLERR, "Fix sph/riemann: initial stress of atom {} is not deviatoric (trace {})",
+                 atom->tag[i], trace);
+    if (!mat.has_strength() && scale > 0.0)
+      error->one(FLERR,
+                 "Fix sph/riemann: atom {} of material '{}' (no shear modulus) cannot carry a "
+                 "deviatoric stress",
+                 atom->tag[i], mat.name);
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -11,6 +11,9 @@
 
 #include "fix.h"
 
+#include <string>
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixSPHRiemann : public Fix {
@@ -68,6 +71,9 @@ class FixSPHRiemann : public Fix {
   void check_state(int i);
   void update_temperature(int i);
   void update_stress(int i, double dt);
+  void set_initial_stress();
+  std::vector<std::string> stress_variables;    // keyword stress: atom-style variables
+  int stress_set;
 };
 
 }    // namespace LAMMPS_NS

@@ -300,3 +300,34 @@ def test_negative_shear_modulus(tmp_path):
     bad.write_text("# UNITS: si\nal linear rho0 2700 K 73e9 G -23e9\n")
     expect_error(BOX + f"pair_style sph/riemann\npair_coeff * * {bad} al", "line 2", "G = -23e9",
                  "must be > 0")
+
+
+def test_initial_stress_must_be_deviatoric():
+    expect_error(BOX + """variable a atom 1e8
+variable z atom 0
+pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials aluminium-elastic
+fix integrate all sph/riemann stress v_a v_a v_a v_z v_z v_z
+run 0""", "not deviatoric")
+
+
+def test_initial_stress_needs_strength():
+    expect_error(BOX + """variable a atom 1e8
+variable b atom -1e8
+variable z atom 0
+pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann stress v_a v_b v_z v_z v_z v_z
+run 0""", "cannot carry a deviatoric stress")
+
+
+def test_initial_stress_variable_missing():
+    expect_error(BOX + """pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials aluminium-elastic
+fix integrate all sph/riemann stress v_a v_b v_c v_d v_e v_f
+run 0""", "stress variable a does not exist")
+
+
+def test_initial_stress_needs_variables():
+    expect_error(BOX + "fix integrate all sph/riemann stress 1 2 3 4 5 6",
+                 "six atom-style variables v_NAME, not '1'")

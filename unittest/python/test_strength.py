@@ -137,3 +137,92 @@ def test_fig4_elastic_plastic_riemann_problem(tmp_path):
         l1.append(r["l1_sigma"])
     assert l1[0] < 0.03
     assert l1[1] < l1[0]
+
+
+ROTATING_BLOCK = """
+units si
+atom_style sph/riemann
+atom_modify map array
+boundary f f f
+region box block -0.02 0.02 -0.02 0.02 -0.02 0.02 units box
+create_box 1 box
+lattice sc 0.001 origin 0.5 0.5 0.5
+region block block -0.01 0.01 -0.01 0.01 -0.01 0.01 units box
+create_atoms 1 region block
+set type 1 sph/rho 2700
+set type 1 sph/e 0
+set type 1 mass 2.7e-6
+variable omega equal 5000.0
+variable vx atom -v_omega*y
+variable vy atom v_omega*x
+velocity all set v_vx v_vy 0
+variable sxx atom 1.0e9
+variable syy atom -0.6e9
+variable szz atom -0.4e9
+variable zero atom 0.0
+pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials aluminium-elastic
+neighbor 0.0003 bin
+fix integrate all sph/riemann stress v_sxx v_syy v_szz v_zero v_zero v_zero
+compute s all property/atom sxx syy szz sxy sxz syz
+variable t equal time
+"""
+
+
+def test_prestressed_body_rotates_its_stress_rigidly(tmp_path):
+    """A pre-stressed aluminium block (S = diag(1, -0.6, -0.4) GPa) spinning at
+    Omega = 5000 1/s about z, set up with fix sph/riemann stress: at its centre
+    (r < 2.5 mm), at t = 0.5 us, before the unloading waves from the free surfaces
+    (7.5 mm away, 6.2 mm/us) arrive, the deviator has turned with the body:
+    S_xy = (S_xx - S_yy) theta, theta = Omega t, to 5 % (the lattice's rotation
+    rate is 1.02 Omega, (A.6) on h = D; the centrifugal stress rho Omega^2 r^2 is
+    below 1e-3 of S), and S:S is unchanged to 1e-3 (the first-order rotation
+    (B.14) changes it by n theta_step^2 ~ 1e-6; the rest allows the smeared
+    precursor of the unloading waves)."""
+    out = tmp_path / "block.dump"
+    text = ROTATING_BLOCK + f"""
+run 0
+fix stop all halt 1 v_t >= 5.0e-7 error continue
+run 10000
+write_dump all custom {out} id x y z c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6] modify format float %.17g
+print "final time $(v_t:%.17g)"
+"""
+    stdout = run_lmp(text, tmp_path)
+    t = float([line for line in stdout.splitlines() if line.startswith("final time")][0].split()[2])
+    _, _, c = sod_report.read_last_snapshot(out)
+    r = np.sqrt(c["x"] ** 2 + c["y"] ** 2 + c["z"] ** 2)
+    centre = r < 0.0025
+    theta = 5000.0 * t
+    sxy = c["c_s[4]"][centre]
+    np.testing.assert_allclose(sxy, (1.0e9 - -0.6e9) * theta, rtol=0.05)
+    invariant = (c["c_s[1]"] ** 2 + c["c_s[2]"] ** 2 + c["c_s[3]"] ** 2
+                 + 2 * (c["c_s[4]"] ** 2 + c["c_s[5]"] ** 2 + c["c_s[6]"] ** 2))[centre]
+    initial = 1.0e18 + 0.36e18 + 0.16e18
+    np.testing.assert_allclose(invariant, initial, rtol=1e-3)
+
+
+def test_solid_restart_continues_the_run(tmp_path):
+    """The deviatoric stress is in the restart file: a continued run repeats the
+    uninterrupted one (to round-off: only the order of sums may change)."""
+    from conftest import per_atom
+    restart = tmp_path / "solid.restart"
+    a = new_lammps()
+    commands(a, solid_box())
+    a.command("compute s all property/atom sxx sxy")
+    a.command("run 50")
+    a.command(f"write_restart {restart}")
+    a.command("run 50")
+    x_a, v_a = per_atom(a, "x"), per_atom(a, "v")
+    a.close()
+    b = new_lammps()
+    b.command(f"read_restart {restart}")
+    b.command("pair_style sph/riemann")
+    b.command("pair_coeff * * parshikov-medin.materials aluminium-elastic")
+    b.command("neighbor 0.003 bin")
+    b.command("neigh_modify every 1 delay 0 check yes")
+    b.command("fix integrate all sph/riemann scheme euler energy conservative")
+    b.command("run 50")
+    x_b, v_b = per_atom(b, "x"), per_atom(b, "v")
+    b.close()
+    np.testing.assert_allclose(x_b, x_a, rtol=0, atol=1e-12 * np.abs(x_a).max())
+    np.testing.assert_allclose(v_b, v_a, rtol=0, atol=1e-10 * np.abs(v_a).max())
