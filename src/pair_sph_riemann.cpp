@@ -41,9 +41,9 @@ using namespace RiemannSPH;
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0),
     continuity_mean(0), solver(ACOUSTIC), viscosity_quadratic(20.0), viscosity_linear(0.5),
-    heat(HEAT_NONE), mechanics_on(1), strength_on(0), comm_phase(0), cut_global(0.0), nmax(0),
-    pressure(nullptr), impedance(nullptr), diameter(nullptr), strain_rate(nullptr),
-    temperature_local(nullptr), impedance_t(nullptr)
+    heat(HEAT_NONE), mechanics_on(1), strength_on(0), interface_slip(0), comm_phase(0),
+    cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr), diameter(nullptr),
+    strain_rate(nullptr), temperature_local(nullptr), impedance_t(nullptr)
 {
   comm_forward = 6;    // viscous pressure of solver mean (1) or deviatoric stress (6)
   comm_reverse = 9;    // strain rate of solver mean (1) or stress and rotation rates (9)
@@ -85,6 +85,7 @@ void PairSPHRiemann::allocate()
    pair_style sph/riemann [kernel 1d|2d|3d] [solver acoustic|exact|mean]
                           [viscosity A B] [growth G] [smoothing ETA]
                           [heat none|cleary|contact] [mechanics yes|no]
+                          [interface bonded|slip]
                           [continuity contact|mean] [continuity_factor C]
 ------------------------------------------------------------------------- */
 
@@ -100,6 +101,7 @@ void PairSPHRiemann::settings(int narg, char **arg)
   viscosity_linear = 0.5;
   heat = HEAT_NONE;
   mechanics_on = 1;
+  interface_slip = 0;
   bool viscosity_given = false;
   int iarg = 0;
   while (iarg < narg) {
@@ -145,6 +147,14 @@ void PairSPHRiemann::settings(int narg, char **arg)
         heat = HEAT_CONTACT;
       else
         error->all(FLERR, "Pair style sph/riemann: heat must be none, cleary or contact, not '{}'",
+                   value);
+    } else if (key == "interface") {
+      if (value == "bonded")
+        interface_slip = 0;
+      else if (value == "slip")
+        interface_slip = 1;
+      else
+        error->all(FLERR, "Pair style sph/riemann: interface must be bonded or slip, not '{}'",
                    value);
     } else if (key == "mechanics") {
       mechanics_on = utils::logical(FLERR, value, false, lmp);
@@ -721,13 +731,23 @@ void PairSPHRiemann::eval()
         const Vec3 ui{vxi, vyi, vzi}, uj{vest[j][0], vest[j][1], vest[j][2]};
         const SymTensor si{sdev[i][0], sdev[i][1], sdev[i][2], sdev[i][3], sdev[i][4], sdev[i][5]};
         const SymTensor sj{sdev[j][0], sdev[j][1], sdev[j][2], sdev[j][3], sdev[j][4], sdev[j][5]};
+        Vec3 ti = stress_vector(pressure[i], si, e), tj = stress_vector(pressure[j], sj, e);
+        double zti = impedance_t[i], ztj = impedance_t[j];
+        const bool slip = interface_slip && type_material[itype] != type_material[type[j]];
+        if (slip) {
+          // free slip (55): no shear stress across a contact of different materials
+          ti = dot(ti, e) * e;
+          tj = dot(tj, e) * e;
+          zti = ztj = 0.0;
+        }
         const SolidContact c =
-            solid_contact({ui, stress_vector(pressure[i], si, e), impedance[i], impedance_t[i]},
-                          {uj, stress_vector(pressure[j], sj, e), impedance[j], impedance_t[j]}, e);
+            solid_contact({ui, ti, impedance[i], zti}, {uj, tj, impedance[j], ztj}, e);
         // F_i = -k sigma*, m_i dE_i = k sigma*.(U_i - U*); j sees the axis -e and the
         // stress vector -sigma*: F_j = -F_i, m_j dE_j = -k sigma*.(U_j - U*)
         const double k = 2.0 * rmass[i] * rmass[j] * dw / (rho[i] * rho[j] * h);
-        const Vec3 du_i = ui - c.velocity, du_j = uj - c.velocity;
+        // across a slipping contact each side keeps its own tangential velocity
+        const Vec3 du_i = slip ? (dot(ui, e) - dot(c.velocity, e)) * e : ui - c.velocity;
+        const Vec3 du_j = slip ? (dot(uj, e) - dot(c.velocity, e)) * e : uj - c.velocity;
         const double fx = -k * c.traction.x, fy = -k * c.traction.y, fz = -k * c.traction.z;
         fxi += fx;
         fyi += fy;

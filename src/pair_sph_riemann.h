@@ -61,6 +61,7 @@ class PairSPHRiemann : public Pair {
   int heat;                      // heat conduction: none, (40) or (46)
   int mechanics_on;              // 0: heat conduction alone, no forces or density rates
   int strength_on;               // some material has a shear modulus: elastic-plastic contacts
+  int interface_slip;            // contacts between different materials carry no shear (55)
   int comm_phase;                // what the pair's own communication carries
   double cut_global;
 

@@ -331,3 +331,8 @@ run 0""", "stress variable a does not exist")
 def test_initial_stress_needs_variables():
     expect_error(BOX + "fix integrate all sph/riemann stress 1 2 3 4 5 6",
                  "six atom-style variables v_NAME, not '1'")
+
+
+def test_bad_interface_keyword():
+    expect_error(BOX + "pair_style sph/riemann interface glued",
+                 "interface must be bonded or slip, not 'glued'")

@@ -226,3 +226,55 @@ def test_solid_restart_continues_the_run(tmp_path):
     b.close()
     np.testing.assert_allclose(x_b, x_a, rtol=0, atol=1e-12 * np.abs(x_a).max())
     np.testing.assert_allclose(v_b, v_a, rtol=0, atol=1e-10 * np.abs(v_a).max())
+
+
+SLIDING = """
+units si
+atom_style sph/riemann
+atom_modify map array
+boundary f f f
+region box block -0.0005 0.0005 -0.011 0.011 -0.0005 0.0005 units box
+create_box 2 box
+lattice sc 0.001 origin 0.5 0.5 0.5
+region column block INF INF -0.01 0.01 INF INF units box
+create_atoms 1 region column
+region top block INF INF 0 INF INF INF units box
+set region top type 2
+set type * sph/rho 2700
+set type * sph/e 0
+set type * mass 2.7    # 1D kernel: mass per unit area, rho dx
+variable vx atom 10.0*(y>0)-10.0*(y<0)
+velocity all set v_vx 0 0
+pair_style sph/riemann kernel 1d interface {interface}
+pair_coeff * * parshikov-medin.materials aluminium-elastic aluminium-elastic-b
+fix integrate all sph/riemann
+run 100
+"""
+
+
+@pytest.mark.parametrize("interface", ["bonded", "slip"])
+def test_interface_between_materials(interface):
+    """A column of particles along y (1D kernel), the upper half of a second
+    material moving at +10 m/s in x, the lower at -10 m/s: every pair lies along
+    y. Bonded, the contact pair feels the tangential traction of (25)-(28),
+    Z_i Z_j/(Z_i + Z_j) (U_j - U_i) per unit area; with free slip (55) no
+    tangential stress crosses the contact: the x force of the first force call
+    is zero on every particle.  (After that the particles slide apart and tilt
+    the pair axis, a geometric coupling that pairwise SPH keeps.)"""
+    from conftest import per_atom
+    lmp = new_lammps()
+    try:
+        commands(lmp, SLIDING.replace("{interface}", interface).replace("run 100", "run 0"))
+        lmp.command("compute f all property/atom fsphx")
+        lmp.command("run 0")
+        ids = np.array(lmp.numpy.extract_atom("id")[:lmp.extract_global("nlocal")])
+        fx = np.array(lmp.numpy.extract_compute("f", 1, 1))[np.argsort(ids)]
+        if interface == "slip":
+            np.testing.assert_array_equal(fx, 0.0)
+        else:
+            z_t = 2700.0 * np.sqrt(23e9 / 2700.0)
+            # two particles feel it, +/- the traction times the 1D kernel factor
+            # 2 m_i m_j |W'| / (rho_i rho_j h) = 2 dx^2 (0.5/dx) / dx = 1 (per unit area)
+            assert np.abs(fx).max() == pytest.approx(0.5 * z_t * 20.0, rel=1e-9)
+    finally:
+        lmp.close()
