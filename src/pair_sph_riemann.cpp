@@ -742,6 +742,8 @@ void PairSPHRiemann::eval()
         }
         const SolidContact c =
             solid_contact({ui, ti, impedance[i], zti}, {uj, tj, impedance[j], ztj}, e);
+        // separate bodies hold no tension: a slipping contact that would pull opens
+        if (slip && dot(c.traction, e) > 0.0) continue;
         // F_i = -k sigma*, m_i dE_i = k sigma*.(U_i - U*); j sees the axis -e and the
         // stress vector -sigma*: F_j = -F_i, m_j dE_j = -k sigma*.(U_j - U*)
         const double k = 2.0 * rmass[i] * rmass[j] * dw / (rho[i] * rho[j] * h);

@@ -552,6 +552,37 @@ def solids_section(tmp):
     return lines
 
 
+def rubber_section(tmp):
+    out = tmp / "rubber"
+    out.mkdir()
+    done = subprocess.run([str(LMP), "-in", "examples/rubber/in.rubber", "-log", "none", "-nocite",
+                           "-var", "out", str(out)], cwd=REPO, capture_output=True, text=True,
+                          timeout=1200)
+    if done.returncode != 0:
+        raise RuntimeError(done.stdout[-3000:])
+    r = json.loads((out / "rubber.json").read_text())
+    os.replace(out / "rubber.png", FIGURES / "rubber.png")
+    loop = LOOP.findall(done.stdout)[-1]
+    return ["## 9. Impact of rubber cylinders (paper Fig. 10): not reproduced", "",
+            "Two rubber rings (outer radius 0.0425 m, inner 0.0275 m, rho0 = 1200 kg/m^3, C0 = "
+            "850 m/s, G = 0.22 MPa) at +/- 50 m/s, 3 rows of particles (~133 per ring), 2D, two "
+            "materials with `interface slip` (separate bodies: no shear, no tension across their "
+            "contact), to 18 ms (examples/rubber/in.rubber, tools/rubber_report.py).", "",
+            "Regenerate: `tools/validate` (alone: `tools/lmp -in examples/rubber/in.rubber`).", "",
+            "| steps | wall s | coefficient of restitution | final KE / initial | rings in one piece |",
+            "|---|---|---|---|---|",
+            f"| {loop[2]} | {float(loop[0]):.2f} | {r['restitution']:.3f} | "
+            f"{r['kinetic_energy_final_fraction']:.2e} | {r['rings_intact']} |", "",
+            "The rings flatten, close their holes and stay together: nearly all kinetic energy "
+            "becomes internal energy, while the paper's rings bounce. The method's numerical bulk "
+            "viscosity is of order rho C0 D = 1200 x 850 x 0.005 = 5e3 Pa s; with G = 0.22 MPa "
+            "the rings' elastic recovery time eta/G is ~20 ms, longer than the whole run, so at "
+            "this resolution the deformation is overdamped (6 rows give a restitution of ~0.02 "
+            "as well). This is the paper's own stated weakness, numerical viscosity, and the "
+            "target of the low-dissipation variant on the roadmap.", "",
+            "![rubber](figures/rubber.png)", ""]
+
+
 def _fig4_reference():
     import elastic_plastic_riemann as epr
     sol = epr.solution(-4e9, 0.0)
@@ -583,6 +614,7 @@ def main(argv=None):
         blast = blast_section(tmp)
         heat = heat_section(tmp)
         solids = solids_section(tmp)
+        solids += rubber_section(tmp)
     lines += contact_section()
     lines += conservation_section()
     lines += stability_section()

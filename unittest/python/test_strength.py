@@ -278,3 +278,57 @@ def test_interface_between_materials(interface):
             assert np.abs(fx).max() == pytest.approx(0.5 * z_t * 20.0, rel=1e-9)
     finally:
         lmp.close()
+
+
+@pytest.mark.parametrize("interface", ["bonded", "slip"])
+def test_separating_bodies_hold_no_tension_with_slip(interface):
+    """Two touching particles of different materials moving apart at 1 m/s: a
+    bonded contact resists (the acoustic solution puts it in tension, sigma* =
+    Z/2 (U_j - U_i) > 0, pulling them together); separate bodies (slip) feel no
+    force at all."""
+    from conftest import per_atom
+    lmp = new_lammps()
+    try:
+        commands(lmp, f"""
+units si
+atom_style sph/riemann
+atom_modify map array
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01 units box
+create_box 2 box
+create_atoms 1 single 0.0 0.0 0.0 units box
+create_atoms 2 single 0.001 0.0 0.0 units box
+set type * sph/rho 2700
+set type * sph/e 0
+set type * mass 2.7
+set type 1 vx -1.0
+set type 2 vx 1.0
+pair_style sph/riemann kernel 1d interface {interface}
+pair_coeff * * parshikov-medin.materials aluminium-elastic aluminium-elastic-b
+fix integrate all sph/riemann
+compute f all property/atom fsphx
+run 0
+""")
+        ids = np.array(lmp.numpy.extract_atom("id")[:2])
+        fx = np.array(lmp.numpy.extract_compute("f", 1, 1))[np.argsort(ids)]
+        if interface == "slip":
+            np.testing.assert_array_equal(fx, 0.0)
+        else:
+            assert fx[0] > 0 and fx[1] < 0    # pulled towards each other
+    finally:
+        lmp.close()
+
+
+def test_rubber_impact_conserves_and_stays_whole(tmp_path):
+    """Fig. 10 (examples/rubber): the run completes, both rings stay in one piece in
+    every frame, and the collision is symmetric (the rings' mean velocities are equal
+    and opposite to round-off).  That the rings do not bounce, unlike the paper's, is
+    measured and documented in doc/validation.md section 9, not asserted."""
+    import json
+    done = subprocess.run([LMP, "-in", "examples/rubber/in.rubber", "-log", "none", "-nocite",
+                           "-var", "out", str(tmp_path)], cwd=REPO, capture_output=True, text=True,
+                          timeout=600, env=clean_environment())
+    assert done.returncode == 0, done.stdout[-3000:]
+    r = json.loads((tmp_path / "rubber.json").read_text())
+    assert r["rings_intact"]
+    ke = np.loadtxt(tmp_path / "rubber_ke.txt")
+    np.testing.assert_allclose(ke[:, 2], -ke[:, 3], rtol=0, atol=1e-9 * 50.0)
