@@ -332,3 +332,19 @@ def test_rubber_impact_conserves_and_stays_whole(tmp_path):
     assert r["rings_intact"]
     ke = np.loadtxt(tmp_path / "rubber_ke.txt")
     np.testing.assert_allclose(ke[:, 2], -ke[:, 3], rtol=0, atol=1e-9 * 50.0)
+
+
+def test_sliding_half_spaces_spread_like_a_viscous_fluid(tmp_path):
+    """Fig. 11 (examples/sliding): with no physical viscosity the velocity still
+    spreads across the contact, and it does so like the first Stokes problem, with
+    one numerical viscosity: the erf profile fits to 1 % of U0 at 32 us, and the
+    fitted nu agrees between 32 and 70 us to 15 % (later the free surfaces of the
+    20-row slab bend the profile)."""
+    import json
+    done = subprocess.run([LMP, "-in", "examples/sliding/in.sliding", "-log", "none", "-nocite",
+                           "-var", "out", str(tmp_path)], cwd=REPO, capture_output=True, text=True,
+                          timeout=600, env=clean_environment())
+    assert done.returncode == 0, done.stdout[-3000:]
+    fits = json.loads((tmp_path / "sliding.json").read_text())
+    assert fits[0]["rms_residual"] < 0.01
+    assert fits[1]["nu"] == pytest.approx(fits[0]["nu"], rel=0.15)
