@@ -82,6 +82,23 @@ void PairSPHRiemann::allocate()
 }
 
 /* ----------------------------------------------------------------------
+   index of a keyword's value among its choices; otherwise an error that
+   names the keyword, the value and the choices
+------------------------------------------------------------------------- */
+
+static int keyword_choice(Error *error, const std::string &key, const std::string &value,
+                          const std::vector<std::string> &choices)
+{
+  for (std::size_t k = 0; k < choices.size(); k++)
+    if (value == choices[k]) return static_cast<int>(k);
+  std::string list;
+  for (std::size_t k = 0; k < choices.size(); k++)
+    list += (k == 0 ? "" : (k + 1 == choices.size() ? " or " : ", ")) + choices[k];
+  error->all(FLERR, "Pair style sph/riemann: {} must be {}, not '{}'", key, list, value);
+  return -1;
+}
+
+/* ----------------------------------------------------------------------
    pair_style sph/riemann [kernel 1d|2d|3d] [solver acoustic|exact|mean]
                           [viscosity A B] [growth G] [smoothing ETA]
                           [heat none|cleary|contact] [mechanics yes|no]
@@ -109,25 +126,10 @@ void PairSPHRiemann::settings(int narg, char **arg)
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/riemann " + key, error);
     const std::string value = arg[iarg + 1];
     if (key == "kernel") {
-      if (value == "1d")
-        kernel_dim = 1;
-      else if (value == "2d")
-        kernel_dim = 2;
-      else if (value == "3d")
-        kernel_dim = 3;
-      else
-        error->all(FLERR, "Pair style sph/riemann: kernel must be 1d, 2d or 3d, not '{}'", value);
+      kernel_dim = 1 + keyword_choice(error, key, value, {"1d", "2d", "3d"});
     } else if (key == "solver") {
-      if (value == "acoustic")
-        solver = ACOUSTIC;
-      else if (value == "exact")
-        solver = EXACT;
-      else if (value == "mean")
-        solver = MEAN;
-      else
-        error->all(FLERR,
-                   "Pair style sph/riemann: unknown solver '{}' (available: acoustic, exact, mean)",
-                   value);
+      // the order of the choices is that of enum Solver
+      solver = keyword_choice(error, key, value, {"acoustic", "exact", "mean"});
     } else if (key == "viscosity") {
       if (iarg + 3 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/riemann viscosity", error);
@@ -139,23 +141,9 @@ void PairSPHRiemann::settings(int narg, char **arg)
                    arg[iarg + 1], arg[iarg + 2]);
       iarg += 1;    // three words in all
     } else if (key == "heat") {
-      if (value == "none")
-        heat = HEAT_NONE;
-      else if (value == "cleary")
-        heat = HEAT_CLEARY;
-      else if (value == "contact")
-        heat = HEAT_CONTACT;
-      else
-        error->all(FLERR, "Pair style sph/riemann: heat must be none, cleary or contact, not '{}'",
-                   value);
+      heat = keyword_choice(error, key, value, {"none", "cleary", "contact"});    // enum Heat
     } else if (key == "interface") {
-      if (value == "bonded")
-        interface_slip = 0;
-      else if (value == "slip")
-        interface_slip = 1;
-      else
-        error->all(FLERR, "Pair style sph/riemann: interface must be bonded or slip, not '{}'",
-                   value);
+      interface_slip = keyword_choice(error, key, value, {"bonded", "slip"});
     } else if (key == "mechanics") {
       mechanics_on = utils::logical(FLERR, value, false, lmp);
     } else if (key == "growth") {
@@ -167,13 +155,7 @@ void PairSPHRiemann::settings(int narg, char **arg)
       if (!(smoothing >= 0.5 && smoothing <= 3.0))
         error->all(FLERR, "Pair style sph/riemann: smoothing must be in [0.5, 3], not {}", value);
     } else if (key == "continuity") {
-      if (value == "contact")
-        continuity_mean = 0;
-      else if (value == "mean")
-        continuity_mean = 1;
-      else
-        error->all(FLERR, "Pair style sph/riemann: continuity must be contact or mean, not '{}'",
-                   value);
+      continuity_mean = keyword_choice(error, key, value, {"contact", "mean"});
     } else if (key == "continuity_factor") {
       continuity_factor = utils::numeric(FLERR, value, false, lmp);
       if (!(continuity_factor > 0.0))

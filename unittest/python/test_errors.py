@@ -126,7 +126,7 @@ def test_missing_pair_coeff():
 
 @pytest.mark.parametrize("style,message", [
     ("sph/riemann kernel 4d", "kernel must be 1d, 2d or 3d, not '4d'"),
-    ("sph/riemann solver hllc", "unknown solver 'hllc' (available: acoustic, exact, mean)"),
+    ("sph/riemann solver hllc", "solver must be acoustic, exact or mean, not 'hllc'"),
     ("sph/riemann growth 0.5", "growth must be >= 1, not 0.5"),
     ("sph/riemann continuity sideways", "continuity must be contact or mean, not 'sideways'"),
     ("sph/riemann continuity_factor -1", "continuity factor must be > 0, not -1"),
