@@ -71,10 +71,10 @@ static constexpr double BETA_HEAT_LIMIT_CONTACT = 0.5;
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), scheme(EULER), beta(0.0), beta_heat(0.0), beta_heat_given(0),
     from_temperature(0), energy_set_from_temperature(0), adapt(1), energy_paper(0), dtmax(0.0),
-    tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr), stress_set(0)
+    tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr), avec(nullptr), stress_set(0)
 {
-  if (!AtomVecSPHRiemann::instance(lmp))
-    error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
+  avec = AtomVecSPHRiemann::instance(lmp);
+  if (!avec) error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
 
   int iarg = 3;
   while (iarg < narg) {
@@ -295,7 +295,7 @@ void FixSPHRiemann::kick(int i, double dt)
   double **v = atom->v;
   double **f = atom->f;
   double **vest = atom->vest;
-  double **fsph = AtomVecSPHRiemann::instance(lmp)->fsph;
+  double **fsph = avec->fsph;
   const double m = atom->rmass[i];
   const double dtm = dt / m;
   double work_correction = 0.0;    // fsph . (vest - mean velocity) / m
@@ -348,7 +348,7 @@ void FixSPHRiemann::set_initial_stress()
 {
   const int nlocal = atom->nlocal;
   std::vector<double> values(nlocal > 0 ? nlocal : 1);
-  double **sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
+  double **sdev = avec->sdev;
   for (int k = 0; k < 6; k++) {
     const int ivar = input->variable->find(stress_variables[k].c_str());
     if (ivar < 0)
@@ -386,20 +386,14 @@ void FixSPHRiemann::update_stress(int i, double dt)
 {
   const auto &mat = pair->material_of_type(atom->type[i]);
   if (!mat.has_strength()) return;
-  auto avec = AtomVecSPHRiemann::instance(lmp);
   double *s = avec->sdev[i];
   const double *ds = avec->dsdev[i];
   const double *w = avec->omega[i];
-  RiemannSPH::SymTensor stress{s[0] + dt * ds[0], s[1] + dt * ds[1], s[2] + dt * ds[2],
-                               s[3] + dt * ds[3], s[4] + dt * ds[4], s[5] + dt * ds[5]};
-  stress = RiemannSPH::rotate_deviator(stress, {w[0], w[1], w[2]}, dt);
+  RiemannSPH::add_voigt(s, dt, RiemannSPH::from_voigt(ds));    // (B.11)
+  RiemannSPH::SymTensor stress =
+      RiemannSPH::rotate_deviator(RiemannSPH::from_voigt(s), {w[0], w[1], w[2]}, dt);
   if (mat.yield_stress > 0.0) stress = RiemannSPH::von_mises_return(stress, mat.yield_stress);
-  s[0] = stress.xx;
-  s[1] = stress.yy;
-  s[2] = stress.zz;
-  s[3] = stress.xy;
-  s[4] = stress.xz;
-  s[5] = stress.yz;
+  RiemannSPH::to_voigt(stress, s);
 }
 
 void FixSPHRiemann::initial_integrate(int /*vflag*/)

@@ -63,6 +63,7 @@ class FixSPHRiemann : public Fix {
   int have_prediction;    // KDK: 'stored' holds the predicted rho, E of the last force call
   double **stored;        // KDK: [0] density, [1] energy (half step or prediction)
   class PairSPHRiemann *pair;
+  class AtomVecSPHRiemann *avec;    // looked up once: kick and update_stress run per atom
 
   void kick(int, double);
   void stable_timestep_set();

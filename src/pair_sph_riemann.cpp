@@ -378,11 +378,12 @@ void PairSPHRiemann::compute_particle_states(int nall)
                  atom->tag[i], rho[i], esph[i], update->ntimestep);
     const EosState s = eos_state(material_of_type(type[i]), rho[i], esph[i]);
     pressure[i] = s.pressure;
-    impedance[i] = rho[i] * s.sound_speed;
-    if (strength_on) {
+    if (strength_on) {    // longitudinal and transverse impedances of (23)-(28)
       const double g = type_shear[type[i]];
       impedance[i] = rho[i] * longitudinal_speed(s.sound_speed, g, rho[i]);
       impedance_t[i] = rho[i] * transverse_speed(g, rho[i]);
+    } else {
+      impedance[i] = rho[i] * s.sound_speed;
     }
     if (heat != HEAT_NONE) temperature_local[i] = esph[i] / type_cv[type[i]];
   }
@@ -646,6 +647,21 @@ void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
   }
 }
 
+/* ----------------------------------------------------------------------
+   one particle's share of a pair in (A.4) (times 2G) and (A.6), with
+   coefficient m_other W'/(rho_other h), du = U - U*, dr towards the other
+------------------------------------------------------------------------- */
+
+static inline void add_stress_rates(double *dsdev, double *omega, double two_g, double coefficient,
+                                    const Vec3 &du, const Vec3 &dr, double r)
+{
+  add_voigt(dsdev, two_g, deviatoric_strain_rate_term(coefficient, du, dr, r));
+  const Vec3 w = rotation_rate_term(coefficient, du, dr, r);
+  omega[0] += w.x;
+  omega[1] += w.y;
+  omega[2] += w.z;
+}
+
 template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER, int HEAT>
 void PairSPHRiemann::eval()
 {
@@ -711,8 +727,7 @@ void PairSPHRiemann::eval()
         const Vec3 e{dx * inv_r, dy * inv_r, dz * inv_r};
         const Vec3 dr{dx, dy, dz};
         const Vec3 ui{vxi, vyi, vzi}, uj{vest[j][0], vest[j][1], vest[j][2]};
-        const SymTensor si{sdev[i][0], sdev[i][1], sdev[i][2], sdev[i][3], sdev[i][4], sdev[i][5]};
-        const SymTensor sj{sdev[j][0], sdev[j][1], sdev[j][2], sdev[j][3], sdev[j][4], sdev[j][5]};
+        const SymTensor si = from_voigt(sdev[i]), sj = from_voigt(sdev[j]);
         Vec3 ti = stress_vector(pressure[i], si, e), tj = stress_vector(pressure[j], sj, e);
         double zti = impedance_t[i], ztj = impedance_t[j];
         const bool slip = interface_slip && type_material[itype] != type_material[type[j]];
@@ -740,18 +755,7 @@ void PairSPHRiemann::eval()
         const double ustar = MEAN_CONTINUITY ? 0.5 * (dot(ui, e) + dot(uj, e)) : dot(c.velocity, e);
         drhoi -= continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw * (dot(ui, e) - ustar);
         const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
-        const SymTensor dsi = deviatoric_strain_rate_term(ci, du_i, dr, r);
-        const double gi = 2.0 * type_shear[itype];
-        dsdev[i][0] += gi * dsi.xx;
-        dsdev[i][1] += gi * dsi.yy;
-        dsdev[i][2] += gi * dsi.zz;
-        dsdev[i][3] += gi * dsi.xy;
-        dsdev[i][4] += gi * dsi.xz;
-        dsdev[i][5] += gi * dsi.yz;
-        const Vec3 wi = rotation_rate_term(ci, du_i, dr, r);
-        omega[i][0] += wi.x;
-        omega[i][1] += wi.y;
-        omega[i][2] += wi.z;
+        add_stress_rates(dsdev[i], omega[i], 2.0 * type_shear[itype], ci, du_i, dr, r);
         if (j_owned_here) {
           f[j][0] -= fx;
           f[j][1] -= fy;
@@ -762,19 +766,7 @@ void PairSPHRiemann::eval()
           desph[j] -= k * dot(c.traction, du_j) / rmass[j];
           drho[j] +=
               continuity_factor * rmass[i] * rho[j] / (rho[i] * h) * dw * (dot(uj, e) - ustar);
-          const Vec3 mdr = -1.0 * dr;
-          const SymTensor dsj = deviatoric_strain_rate_term(cj, du_j, mdr, r);
-          const double gj = 2.0 * type_shear[type[j]];
-          dsdev[j][0] += gj * dsj.xx;
-          dsdev[j][1] += gj * dsj.yy;
-          dsdev[j][2] += gj * dsj.zz;
-          dsdev[j][3] += gj * dsj.xy;
-          dsdev[j][4] += gj * dsj.xz;
-          dsdev[j][5] += gj * dsj.yz;
-          const Vec3 wj = rotation_rate_term(cj, du_j, mdr, r);
-          omega[j][0] += wj.x;
-          omega[j][1] += wj.y;
-          omega[j][2] += wj.z;
+          add_stress_rates(dsdev[j], omega[j], 2.0 * type_shear[type[j]], cj, du_j, -1.0 * dr, r);
         }
       } else if constexpr (MECHANICS) {
         const double inv_r = 1.0 / r;

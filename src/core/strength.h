@@ -49,6 +49,33 @@ struct SymTensor {
   double xx, yy, zz, xy, xz, yz;
 };
 
+// From and to six doubles in the same order (LAMMPS per-atom arrays).
+inline SymTensor from_voigt(const double *v)
+{
+  return {v[0], v[1], v[2], v[3], v[4], v[5]};
+}
+
+inline void to_voigt(const SymTensor &s, double *v)
+{
+  v[0] = s.xx;
+  v[1] = s.yy;
+  v[2] = s.zz;
+  v[3] = s.xy;
+  v[4] = s.xz;
+  v[5] = s.yz;
+}
+
+// v += scale * s
+inline void add_voigt(double *v, double scale, const SymTensor &s)
+{
+  v[0] += scale * s.xx;
+  v[1] += scale * s.yy;
+  v[2] += scale * s.zz;
+  v[3] += scale * s.xy;
+  v[4] += scale * s.xz;
+  v[5] += scale * s.yz;
+}
+
 inline Vec3 apply(const SymTensor &s, const Vec3 &e)
 {
   return {s.xx * e.x + s.xy * e.y + s.xz * e.z, s.xy * e.x + s.yy * e.y + s.yz * e.z,
