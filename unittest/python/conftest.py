@@ -45,6 +45,19 @@ def clean_environment():
     return {k: v for k, v in os.environ.items() if not k.startswith(prefixes)}
 
 
+def run_example(example, out, *args, nprocs=1):
+    """Runs examples/EXAMPLE (as a user would, from the repository root) with its
+    outputs in OUT and extra -var pairs given as 'name', 'value', ...; returns the
+    completed process (the caller checks the return code)."""
+    cmd = [LMP, "-in", f"examples/{example}", "-log", "none", "-nocite", "-var", "out", str(out)]
+    for name, value in zip(args[::2], args[1::2]):
+        cmd += ["-var", name, str(value)]
+    if nprocs > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)] + cmd
+    return subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600,
+                          env=clean_environment())
+
+
 def run_lmp(input_text, tmp_path, nprocs=1, args=(), name="in.test"):
     """Runs the lmp binary on an input; returns its stdout (raises on failure)."""
     path = tmp_path / name

@@ -26,22 +26,18 @@ import pytest
 
 import exact_riemann
 import sod_report
-from conftest import LMP, REPO, clean_environment
+from conftest import LMP, REPO, clean_environment, run_example
 
 LEFT = (1.0, 0.0, 3.0e10, 1.3)
 RIGHT = (1.0, 0.0, 1.0e5, 1.4)
 
 
 def run_blast(tmp_path, *extra):
-    done = subprocess.run([LMP, "-in", "examples/blast/in.blast", "-log", "none", "-nocite",
-                           "-var", "out", str(tmp_path), *extra],
-                          cwd=REPO, capture_output=True, text=True, timeout=600,
-                          env=clean_environment())
-    return done
+    return run_example("blast/in.blast", tmp_path, *extra)    # extra: name, value, ...
 
 
 def test_exact_solver_runs_the_blast_wave(tmp_path):
-    done = run_blast(tmp_path, "-var", "solver", "exact")
+    done = run_blast(tmp_path, "solver", "exact")
     assert done.returncode == 0, done.stdout[-3000:]
     stem = "blast_N200_exact_f2.0"
     errors = json.loads((tmp_path / (stem + ".json")).read_text())
@@ -64,14 +60,14 @@ def test_exact_solver_runs_the_blast_wave(tmp_path):
 
 
 def test_acoustic_solver_fails_the_blast_wave_cleanly(tmp_path):
-    done = run_blast(tmp_path, "-var", "solver", "acoustic")
+    done = run_blast(tmp_path, "solver", "acoustic")
     assert done.returncode == 1
     error = [line for line in done.stdout.splitlines() if line.startswith("ERROR")][0]
     assert "diameter" in error and "growth" in error
 
 
 def test_artificial_viscosity_baseline_runs_the_blast_wave(tmp_path):
-    done = run_blast(tmp_path, "-var", "solver", "mean", "-var", "smoothing", "1.5")
+    done = run_blast(tmp_path, "solver", "mean", "smoothing", "1.5")
     assert done.returncode == 0, done.stdout[-3000:]
     errors = json.loads((tmp_path / "blast_N200_mean_f2.0.json").read_text())
     assert errors["rho"] < 0.05

@@ -22,22 +22,16 @@ Bounds and why:
 """
 
 import json
-import subprocess
 
 import numpy as np
 import pytest
 
 import sod_report
-from conftest import LMP, REPO, clean_environment, run_lmp
+from conftest import run_example, run_lmp
 
 
 def run_heat(tmp_path, *args, nprocs=1):
-    cmd = [LMP, "-in", "examples/heat/in.heat", "-log", "none", "-nocite",
-           "-var", "out", str(tmp_path), *args]
-    if nprocs > 1:
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)] + cmd
-    return subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600,
-                          env=clean_environment())
+    return run_example("heat/in.heat", tmp_path, *args, nprocs=nprocs)    # args: name, value, ...
 
 
 def result(tmp_path, left, right, model, n):
@@ -54,7 +48,7 @@ def pathlib_text(stem, suffix):
 
 @pytest.mark.parametrize("model", ["cleary", "contact"])
 def test_aluminium_aluminium_against_exact_solution(tmp_path, model):
-    done = run_heat(tmp_path, "-var", "model", model)
+    done = run_heat(tmp_path, "model", model)
     assert done.returncode == 0, done.stdout[-3000:]
     errors, _ = result(tmp_path, "aluminium", "aluminium", model, 100)
     assert errors["max"] < 0.01
@@ -72,8 +66,8 @@ def test_convergence_against_the_insulated_rod(tmp_path, right, rho, tend, model
     l2 = []
     ns = (100, 200, 400)
     for n in ns:
-        done = run_heat(tmp_path, "-var", "right", right, "-var", "rho_right", rho,
-                        "-var", "tend", tend, "-var", "N", str(n), "-var", "model", model)
+        done = run_heat(tmp_path, "right", right, "rho_right", rho,
+                        "tend", tend, "N", str(n), "model", model)
         assert done.returncode == 0, done.stdout[-3000:]
         l2.append(result(tmp_path, "aluminium", right, model, n)[0]["rod_l2_K"])
     assert l2[0] > l2[1] > l2[2]
@@ -83,7 +77,7 @@ def test_convergence_against_the_insulated_rod(tmp_path, right, rho, tend, model
 def test_models_coincide_for_equal_diffusivities(tmp_path):
     temps = []
     for model in ("cleary", "contact"):
-        done = run_heat(tmp_path, "-var", "model", model, "-var", "beta_heat", "0.3")
+        done = run_heat(tmp_path, "model", model, "beta_heat", "0.3")
         assert done.returncode == 0
         temps.append(result(tmp_path, "aluminium", "aluminium", model, 100)[1]["c_T"])
     np.testing.assert_allclose(temps[0], temps[1], rtol=1e-12)
@@ -93,19 +87,19 @@ def test_one_and_two_ranks_agree(tmp_path):
     dumps = []
     for nprocs in (1, 2):
         out = tmp_path / str(nprocs)
-        done = run_heat(out, "-var", "right", "lead", "-var", "rho_right", "11350",
-                        "-var", "tend", "1", nprocs=nprocs)
+        done = run_heat(out, "right", "lead", "rho_right", "11350",
+                        "tend", "1", nprocs=nprocs)
         assert done.returncode == 0, done.stdout[-3000:]
         dumps.append(result(out, "aluminium", "lead", "contact", 100)[1]["c_T"])
     np.testing.assert_allclose(dumps[0], dumps[1], rtol=1e-12)
 
 
 def test_stable_at_the_limit_and_reported_beyond(tmp_path):
-    ok = run_heat(tmp_path, "-var", "right", "china", "-var", "rho_right", "2500", "-var", "tend",
-                  "10", "-var", "beta_heat", "0.5")
+    ok = run_heat(tmp_path, "right", "china", "rho_right", "2500", "tend",
+                  "10", "beta_heat", "0.5")
     assert ok.returncode == 0
     assert result(tmp_path, "aluminium", "china", "contact", 100)[0]["max"] < 0.1
-    bad = run_heat(tmp_path, "-var", "beta_heat", "0.6", "-var", "model", "cleary")
+    bad = run_heat(tmp_path, "beta_heat", "0.6", "model", "cleary")
     assert bad.returncode == 1
     assert "above the measured stability limit 0.5" in bad.stdout
     error = [line for line in bad.stdout.splitlines() if line.startswith("ERROR")][0]

@@ -19,14 +19,13 @@ Bounds and why:
 
 import json
 import re
-import subprocess
 
 import numpy as np
 import pytest
 
 import exact_riemann
 import sod_report
-from conftest import LMP, REPO, clean_environment
+from conftest import run_example
 
 LEFT = (1500.0, 0.0, 3.0e4, 3.0)
 RIGHT = (1200.0, 0.0, 1.0e4, 3.0)
@@ -34,11 +33,7 @@ X0 = 0.05
 
 
 def run_sod(tmp_path, n, continuity="contact", scheme="euler"):
-    done = subprocess.run([LMP, "-in", "examples/sod/in.sod", "-log", "none", "-nocite",
-                           "-var", "N", str(n), "-var", "out", str(tmp_path),
-                           "-var", "continuity", continuity, "-var", "scheme", scheme],
-                          cwd=REPO, capture_output=True, text=True, timeout=600,
-                          env=clean_environment())
+    done = run_example("sod/in.sod", tmp_path, "N", n, "continuity", continuity, "scheme", scheme)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     printed = dict(re.findall(r"^L1 (\w+) (\S+)$", done.stdout, re.M))
     stem = tmp_path / f"sod_N{n}_{scheme}_{continuity}"

@@ -18,13 +18,12 @@ uniaxial strain, 400 particles of 0.25 mm, t = 5 us):
   deviatoric stress goes to ghosts, its rates come back).
 """
 
-import subprocess
 
 import numpy as np
 import pytest
 
 import sod_report
-from conftest import (LMP, REPO, clean_environment, commands, gas_box_commands, new_lammps,
+from conftest import (commands, gas_box_commands, new_lammps, run_example,
                       run_lmp, totals)
 
 K, G, RHO, Y0 = 73e9, 23e9, 2700.0, 0.3e9
@@ -34,10 +33,7 @@ T_END, DX = 5e-6, 0.1 / 400
 
 
 def run_bar(tmp_path, v, mat):
-    done = subprocess.run([LMP, "-in", "examples/solid-bar/in.bar", "-log", "none", "-nocite",
-                           "-var", "out", str(tmp_path), "-var", "v", str(v), "-var", "mat", mat],
-                          cwd=REPO, capture_output=True, text=True, timeout=600,
-                          env=clean_environment())
+    done = run_example("solid-bar/in.bar", tmp_path, "v", v, "mat", mat)
     assert done.returncode == 0, done.stdout[-3000:]
     _, _, cols = sod_report.read_last_snapshot(tmp_path / f"bar_{mat}_v{v}.dump")
     order = np.argsort(cols["x"])
@@ -125,9 +121,7 @@ def test_fig4_elastic_plastic_riemann_problem(tmp_path):
     import json
     l1 = []
     for n in (200, 400):
-        done = subprocess.run([LMP, "-in", "examples/fig4/in.fig4", "-log", "none", "-nocite",
-                               "-var", "N", str(n), "-var", "out", str(tmp_path)], cwd=REPO,
-                              capture_output=True, text=True, timeout=600, env=clean_environment())
+        done = run_example("fig4/in.fig4", tmp_path, "N", n)
         assert done.returncode == 0, done.stdout[-3000:]
         r = json.loads((tmp_path / f"fig4_N{n}.json").read_text())
         dx = 0.1 / n
@@ -324,9 +318,7 @@ def test_rubber_impact_conserves_and_stays_whole(tmp_path):
     and opposite to round-off).  That the rings do not bounce, unlike the paper's, is
     measured and documented in doc/validation.md section 9, not asserted."""
     import json
-    done = subprocess.run([LMP, "-in", "examples/rubber/in.rubber", "-log", "none", "-nocite",
-                           "-var", "out", str(tmp_path)], cwd=REPO, capture_output=True, text=True,
-                          timeout=600, env=clean_environment())
+    done = run_example("rubber/in.rubber", tmp_path)
     assert done.returncode == 0, done.stdout[-3000:]
     r = json.loads((tmp_path / "rubber.json").read_text())
     assert r["rings_intact"]
@@ -341,9 +333,7 @@ def test_sliding_half_spaces_spread_like_a_viscous_fluid(tmp_path):
     fitted nu agrees between 32 and 70 us to 15 % (later the free surfaces of the
     20-row slab bend the profile)."""
     import json
-    done = subprocess.run([LMP, "-in", "examples/sliding/in.sliding", "-log", "none", "-nocite",
-                           "-var", "out", str(tmp_path)], cwd=REPO, capture_output=True, text=True,
-                          timeout=600, env=clean_environment())
+    done = run_example("sliding/in.sliding", tmp_path)
     assert done.returncode == 0, done.stdout[-3000:]
     fits = json.loads((tmp_path / "sliding.json").read_text())
     assert fits[0]["rms_residual"] < 0.01
