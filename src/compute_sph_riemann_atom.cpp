@@ -56,7 +56,7 @@ void ComputeSPHRiemannAtom::compute_peratom()
     if (mask[i] & groupbit) {
       const auto state =
           RiemannSPH::eos_state(pair->material_of_type(atom->type[i]), atom->rho[i], atom->esph[i]);
-      values[i][0] = state.pressure;
+      values[i][0] = pair->particle_pressure(i);
       values[i][1] = state.sound_speed;
       values[i][2] = pair->particle_diameter(i);
     } else {

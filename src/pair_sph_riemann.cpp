@@ -41,9 +41,9 @@ using namespace RiemannSPH;
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0),
     continuity_mean(0), solver(ACOUSTIC), viscosity_quadratic(20.0), viscosity_linear(0.5),
-    heat(HEAT_NONE), mechanics_on(1), strength_on(0), interface_slip(0), comm_phase(0),
-    cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr), diameter(nullptr),
-    strain_rate(nullptr), temperature_local(nullptr), impedance_t(nullptr)
+    heat(HEAT_NONE), mechanics_on(1), strength_on(0), interface_slip(0), plane_stress_on(0),
+    comm_phase(0), cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr),
+    diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr), impedance_t(nullptr)
 {
   comm_forward = 6;    // viscous pressure of solver mean (1) or deviatoric stress (6)
   comm_reverse = 9;    // strain rate of solver mean (1) or stress and rotation rates (9)
@@ -103,6 +103,8 @@ static int keyword_choice(Error *error, const std::string &key, const std::strin
                           [viscosity A B] [growth G] [smoothing ETA]
                           [heat none|cleary|contact] [mechanics yes|no]
                           [interface bonded|slip]
+                          [interface/pair MAT_A MAT_B bonded|slip] ...
+                          [plane strain|stress]
                           [continuity contact|mean] [continuity_factor C]
 ------------------------------------------------------------------------- */
 
@@ -119,6 +121,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
   heat = HEAT_NONE;
   mechanics_on = 1;
   interface_slip = 0;
+  interface_pairs.clear();
+  plane_stress_on = 0;
   bool viscosity_given = false;
   int iarg = 0;
   while (iarg < narg) {
@@ -144,6 +148,20 @@ void PairSPHRiemann::settings(int narg, char **arg)
       heat = keyword_choice(error, key, value, {"none", "cleary", "contact"});    // enum Heat
     } else if (key == "interface") {
       interface_slip = keyword_choice(error, key, value, {"bonded", "slip"});
+    } else if (key == "interface/pair") {
+      if (iarg + 4 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/riemann interface/pair", error);
+      const std::string a = arg[iarg + 1], b = arg[iarg + 2];
+      if (a == b)
+        error->all(FLERR,
+                   "Pair style sph/riemann: interface/pair {} {}: a material is always bonded to "
+                   "itself (give the second body its own material name)",
+                   a, b);
+      interface_pairs.push_back(
+          {{a, b}, keyword_choice(error, key, arg[iarg + 3], {"bonded", "slip"})});
+      iarg += 2;    // four words in all
+    } else if (key == "plane") {
+      plane_stress_on = keyword_choice(error, key, value, {"strain", "stress"});
     } else if (key == "mechanics") {
       mechanics_on = utils::logical(FLERR, value, false, lmp);
     } else if (key == "growth") {
@@ -294,6 +312,42 @@ void PairSPHRiemann::init_style()
                "and mechanics yes");
   AtomVecSPHRiemann::instance(lmp)->clear_strength_rates = strength_on;
 
+  if (plane_stress_on) {
+    if (domain->dimension != 2 || kernel_dim != 2)
+      error->all(FLERR, "Pair style sph/riemann: plane stress needs a 2d simulation and kernel");
+    for (int itype = 1; itype <= atom->ntypes; itype++)
+      if (!material_of_type(itype).has_strength())
+        error->all(FLERR,
+                   "Pair style sph/riemann: plane stress needs a shear modulus G of every "
+                   "material (a thin fluid sheet carries no in-plane pressure); atom type {} is "
+                   "material '{}'",
+                   itype, material_of_type(itype).name);
+  }
+
+  // free slip (55) per pair of atom types: the default for different materials,
+  // then the interface/pair choices by material name
+  const int ntypes = atom->ntypes;
+  type_pair_slip.assign((ntypes + 1) * (ntypes + 1), 0);
+  for (int itype = 1; itype <= ntypes; itype++)
+    for (int jtype = 1; jtype <= ntypes; jtype++)
+      type_pair_slip[itype * (ntypes + 1) + jtype] =
+          interface_slip && type_material[itype] != type_material[jtype];
+  for (const auto &choice : interface_pairs) {
+    const int ma = find_material(materials, choice.first.first);
+    const int mb = find_material(materials, choice.first.second);
+    for (const auto &name : {choice.first.first, choice.first.second})
+      if (find_material(materials, name) < 0)
+        error->all(FLERR,
+                   "Pair style sph/riemann: interface/pair names material '{}', which is "
+                   "not in {}",
+                   name, materials_file);
+    for (int itype = 1; itype <= ntypes; itype++)
+      for (int jtype = 1; jtype <= ntypes; jtype++)
+        if ((type_material[itype] == ma && type_material[jtype] == mb) ||
+            (type_material[itype] == mb && type_material[jtype] == ma))
+          type_pair_slip[itype * (ntypes + 1) + jtype] = choice.second;
+  }
+
   // the neighbour cutoff follows from the largest particle: 2 h <= 2 D_max,
   // with room for the largest particle to grow by 'growth' during the run
   double dmax_local = 0.0;
@@ -359,8 +413,17 @@ double PairSPHRiemann::sound_speed(int i) const
 {
   const Material &mat = material_of_type(atom->type[i]);
   const double c = eos_state(mat, atom->rho[i], atom->esph[i]).sound_speed;
-  // solids: the longitudinal wave speed C^l limits the step
-  return mat.has_strength() ? longitudinal_speed(c, mat.shear_modulus, atom->rho[i]) : c;
+  // solids: the longitudinal wave speed C^l (of a plate in plane stress) limits the step
+  if (!mat.has_strength()) return c;
+  return plane_stress_on ? plate_speed(c, mat.shear_modulus, atom->rho[i])
+                         : longitudinal_speed(c, mat.shear_modulus, atom->rho[i]);
+}
+
+// the pressure of (22): the EOS, or S^zz where plane stress holds sigma^zz = 0
+double PairSPHRiemann::particle_pressure(int i) const
+{
+  if (plane_stress_on) return AtomVecSPHRiemann::instance(lmp)->sdev[i][2];
+  return eos_state(material_of_type(atom->type[i]), atom->rho[i], atom->esph[i]).pressure;
 }
 
 /* ----------------------------------------------------------------------
@@ -372,6 +435,7 @@ void PairSPHRiemann::compute_particle_states(int nall)
   const double *rho = atom->rho;
   const double *esph = atom->esph;
   const int *type = atom->type;
+  const double *const *sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
   for (int i = 0; i < nall; i++) {
     if (!(rho[i] > 0.0) || !std::isfinite(esph[i]))
       error->one(FLERR, "Pair style sph/riemann: atom {} has density {} and energy {} at step {}",
@@ -380,7 +444,12 @@ void PairSPHRiemann::compute_particle_states(int nall)
     pressure[i] = s.pressure;
     if (strength_on) {    // longitudinal and transverse impedances of (23)-(28)
       const double g = type_shear[type[i]];
-      impedance[i] = rho[i] * longitudinal_speed(s.sound_speed, g, rho[i]);
+      if (plane_stress_on) {    // the thin plate: sigma^zz = -P + S^zz = 0
+        pressure[i] = sdev[i][2];
+        impedance[i] = rho[i] * plate_speed(s.sound_speed, g, rho[i]);
+      } else {
+        impedance[i] = rho[i] * longitudinal_speed(s.sound_speed, g, rho[i]);
+      }
       impedance_t[i] = rho[i] * transverse_speed(g, rho[i]);
     } else {
       impedance[i] = rho[i] * s.sound_speed;
@@ -427,12 +496,11 @@ void PairSPHRiemann::compute(int eflag, int vflag)
     memory->create(diameter, nmax, "pair:diameter");
   }
   const int nall = atom->nlocal + atom->nghost;
-  compute_particle_states(nall);
-
-  if (strength_on) {    // ghosts need their deviatoric stress
+  if (strength_on) {    // ghosts need their deviatoric stress (and, in plane stress, P = S^zz)
     comm_phase = 1;
     comm->forward_comm(this, 6);
   }
+  compute_particle_states(nall);
   const bool viscous =
       mechanics_on && solver == MEAN && (viscosity_quadratic > 0.0 || viscosity_linear > 0.0);
   switch (kernel_dim) {
@@ -457,7 +525,26 @@ void PairSPHRiemann::compute(int eflag, int vflag)
     comm_phase = 1;
     comm->reverse_comm(this, 9);
   }
+  if (plane_stress_on) apply_plane_stress();
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   plane stress: the 2D loop gave the plane-strain deviatoric rate; add the
+   thinning of the plate that keeps sigma^zz = 0 (core/strength.h)
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::apply_plane_stress()
+{
+  double **dsdev = AtomVecSPHRiemann::instance(lmp)->dsdev;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    const Material &mat = material_of_type(atom->type[i]);
+    const double c = eos_state(mat, atom->rho[i], atom->esph[i]).sound_speed;
+    const SymTensor rate =
+        plane_stress_rate(from_voigt(dsdev[i]), atom->rho[i] * c * c, mat.shear_modulus);
+    to_voigt(rate, dsdev[i]);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -682,6 +769,7 @@ void PairSPHRiemann::eval()
   double *drho = atom->drho;
   double *desph = atom->desph;
   const int nlocal = atom->nlocal;
+  [[maybe_unused]] const int ntypes = atom->ntypes;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -730,7 +818,7 @@ void PairSPHRiemann::eval()
         const SymTensor si = from_voigt(sdev[i]), sj = from_voigt(sdev[j]);
         Vec3 ti = stress_vector(pressure[i], si, e), tj = stress_vector(pressure[j], sj, e);
         double zti = impedance_t[i], ztj = impedance_t[j];
-        const bool slip = interface_slip && type_material[itype] != type_material[type[j]];
+        const bool slip = type_pair_slip[itype * (ntypes + 1) + type[j]];
         if (slip) {
           // free slip (55): no shear stress across a contact of different materials
           ti = dot(ti, e) * e;

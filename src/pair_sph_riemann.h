@@ -36,6 +36,8 @@ class PairSPHRiemann : public Pair {
   }
   double particle_diameter(int i) const;
   double sound_speed(int i) const;
+  double particle_pressure(int i) const;
+  int plane_stress() const { return plane_stress_on; }
   int heat_model() const { return heat; }
   int mechanics() const { return mechanics_on; }
   double smoothing_factor() const { return smoothing; }
@@ -61,8 +63,12 @@ class PairSPHRiemann : public Pair {
   int heat;                      // heat conduction: none, (40) or (46)
   int mechanics_on;              // 0: heat conduction alone, no forces or density rates
   int strength_on;               // some material has a shear modulus: elastic-plastic contacts
-  int interface_slip;            // contacts between different materials carry no shear (55)
-  int comm_phase;                // what the pair's own communication carries
+  int interface_slip;            // default for contacts of different materials: no shear (55)
+  int plane_stress_on;           // 2D solids: thin plate, sigma^zz = 0 (P = S^zz)
+  // interface/pair: per pair of materials, slip (1) or bonded (0), overriding interface
+  std::vector<std::pair<std::pair<std::string, std::string>, int>> interface_pairs;
+  std::vector<char> type_pair_slip;    // (ntypes+1)^2: free slip (55) between the two types
+  int comm_phase;                      // what the pair's own communication carries
   double cut_global;
 
   std::vector<RiemannSPH::Material> materials;
@@ -82,6 +88,7 @@ class PairSPHRiemann : public Pair {
   void read_materials(const std::string &file);
   void choose_skin(double dmax);
   void compute_particle_states(int nall);
+  void apply_plane_stress();
   template <int DIM> void compute_diameters(int nall);
   template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER, int HEAT> void eval();
   template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER> void eval_heat_dispatch();

@@ -214,6 +214,40 @@ inline double transverse_speed(double shear_modulus, double rho)
   return std::sqrt(shear_modulus / rho);
 }
 
+// Plane stress (a thin plate in the xy plane, sigma^zz = 0, issue 3).  The
+// 2D pair loop gives the deviatoric rate of plane strain, in which the zz
+// entry is 2 G (0 - e/3) with e = eps_xx + eps_yy the in-plane dilatation
+// rate.  The plate thins or thickens at the rate eps_zz that keeps sigma^zz
+// constant, -K (e + eps_zz) + 2 G (eps_zz - (e + eps_zz)/3) = 0 with
+// sigma^zz = -P + S^zz, i.e. eps_zz = -(K - 2G/3) / (K + 4G/3) e; its
+// deviatoric part 2 G eps_zz (e_z (x) e_z - I/3) is added to the rate.
+// K = rho c^2 of the EOS.  With P = S^zz (kept by the caller) sigma^zz
+// stays 0 and the in-plane response is the plate's: sigma_xx rate =
+// 4G (K + G/3) / (K + 4G/3) eps_xx under eps_yy = 0 (test PlaneStress.*).
+inline SymTensor plane_stress_rate(const SymTensor &plane_strain_rate, double bulk_modulus,
+                                   double shear_modulus)
+{
+  const double two_g = 2.0 * shear_modulus;
+  if (!(two_g > 0.0)) return plane_strain_rate;
+  const double dilatation = -3.0 * plane_strain_rate.zz / two_g;    // e
+  const double eps_zz =
+      -(bulk_modulus - two_g / 3.0) / (bulk_modulus + 2.0 * two_g / 3.0) * dilatation;
+  SymTensor r = plane_strain_rate;
+  r.xx -= two_g * eps_zz / 3.0;
+  r.yy -= two_g * eps_zz / 3.0;
+  r.zz += 2.0 * two_g * eps_zz / 3.0;
+  return r;
+}
+
+// Longitudinal wave speed in a thin plate, sqrt(E / (rho (1 - nu^2))) =
+// sqrt(4 G (K + G/3) / ((K + 4G/3) rho)), with K = rho c^2.
+inline double plate_speed(double bulk_speed, double shear_modulus, double rho)
+{
+  const double k = rho * bulk_speed * bulk_speed;
+  const double g = shear_modulus;
+  return std::sqrt(4.0 * g * (k + g / 3.0) / ((k + 4.0 * g / 3.0) * rho));
+}
+
 }    // namespace RiemannSPH
 
 #endif

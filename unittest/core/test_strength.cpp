@@ -228,3 +228,42 @@ TEST(WaveSpeeds, LongitudinalAndTransverse)
               1e-9);
   EXPECT_NEAR(transverse_speed(g, rho), std::sqrt(g / rho), 1e-12);
 }
+
+// The plane-strain rate of an in-plane velocity gradient (what the 2D pair
+// loop gives), 2 G times the deviator of eps with eps_zz = 0.
+static SymTensor plane_strain_deviator_rate(double exx, double eyy, double exy, double g)
+{
+  const double e = exx + eyy;
+  return {2 * g * (exx - e / 3), 2 * g * (eyy - e / 3), 2 * g * (-e / 3), 2 * g * exy, 0, 0};
+}
+
+TEST(PlaneStress, KeepsSigmaZzZero)
+{
+  // with P = S^zz, the rate of sigma^zz = -P + S^zz is zero by construction;
+  // the physical check is that the pressure rate -K (e + eps_zz) of the
+  // thinning plate equals the rate of S^zz
+  const double k = 73e9, g = 23e9;
+  const double exx = 3.0e3, eyy = -1.2e3, exy = 0.7e3;
+  const SymTensor r = plane_stress_rate(plane_strain_deviator_rate(exx, eyy, exy, g), k, g);
+  const double e = exx + eyy;
+  const double eps_zz = (3 * r.zz / (2 * g) + e) / 2;    // from S^zz rate = 2G (2 eps_zz - e)/3
+  const double pressure_rate = -k * (e + eps_zz);
+  EXPECT_NEAR(pressure_rate, r.zz, 1e-9 * std::fabs(r.zz));
+  EXPECT_NEAR(r.xx + r.yy + r.zz, 0.0, 1e-6);    // still a deviator
+  EXPECT_DOUBLE_EQ(r.xy, 2 * g * exy);           // shear unchanged
+}
+
+TEST(PlaneStress, PlateModulusAndPoissonContraction)
+{
+  // uniaxial in-plane strain: sigma_xx rate = E/(1 - nu^2) eps_xx, sigma_yy rate =
+  // nu E/(1 - nu^2) eps_xx (closed forms of plane-stress elasticity)
+  const double k = 73e9, g = 23e9, exx = 1.0e3;
+  const double young = 9 * k * g / (3 * k + g), nu = (3 * k - 2 * g) / (2 * (3 * k + g));
+  const SymTensor r = plane_stress_rate(plane_strain_deviator_rate(exx, 0, 0, g), k, g);
+  const double p_rate = r.zz;    // P = S^zz
+  EXPECT_NEAR(-p_rate + r.xx, young / (1 - nu * nu) * exx, 1e-9 * young * exx);
+  EXPECT_NEAR(-p_rate + r.yy, nu * young / (1 - nu * nu) * exx, 1e-9 * young * exx);
+  const double rho = 2700;
+  EXPECT_NEAR(plate_speed(std::sqrt(k / rho), g, rho), std::sqrt(young / (rho * (1 - nu * nu))),
+              1e-9);
+}

@@ -1,0 +1,159 @@
+"""Thin plates: pair_style sph/riemann ... plane stress (sigma^zz = 0, P = S^zz and
+the plate's thinning rate added to the deviatoric rate, core/strength.h), against
+plane strain (the 2D default), and the rotating disc of the paper's Fig. 12.
+
+Bounds and why:
+- a 2D aluminium strip, periodic across, two halves colliding at -/+ 1 m/s
+  (uniaxial in-plane strain): the front runs at the plate speed
+  sqrt(E / (rho (1 - nu^2))) = 5149 m/s in plane stress and at C^l = 6196 m/s in
+  plane strain, within one particle spacing over the run (the two differ by 10
+  spacings); the plateau sigma_xx = -rho C U (acoustic impedance of the contact
+  solution) within 0.1 % as the 1D bar; the lateral stress sigma_yy/sigma_xx is
+  nu = 0.357 (plane stress) or lambda/(lambda + 2G) = 0.556 (plane strain), both
+  within 1 % (the in-plane and the lateral stress come from different discrete
+  equations, (A.4) and the EOS on (14): measured 0.2 %); sigma_zz is 0 in plane
+  stress, exactly.
+- the rotating disc at t = 0: the rotating-disc stresses (Timoshenko & Goodier)
+  balance the centripetal acceleration.  They are quadratic in x, y, so on the
+  square lattice the SPH divergence of (31) is exact up to the lattice sum of the
+  kernel (47), g = sum_j D^2 |W'(r_j)| x_j^2 / (h r_j) = 1.0131 at h = D (computed
+  here from (47), not from the code): interior particles (support inside the disc)
+  accelerate at g Omega^2 r towards the axis, to 1e-9.
+- the disc conserves linear momentum (zero) and total energy to round-off over a
+  run; its angular momentum decays (the paper's Fig. 12 finding, reproduced and
+  documented; the contact solution's tangential part damps rigid rotation).
+"""
+
+import numpy as np
+import pytest
+from lammps import LMP_STYLE_ATOM, LMP_STYLE_GLOBAL, LMP_TYPE_ARRAY, LMP_TYPE_SCALAR
+
+from conftest import commands, new_lammps, per_atom, totals
+
+K, G, RHO = 73e9, 23e9, 2700.0
+NU = (3 * K - 2 * G) / (2 * (3 * K + G))
+YOUNG = 9 * K * G / (3 * K + G)
+C_PLATE = np.sqrt(YOUNG / (RHO * (1 - NU ** 2)))
+C_L = np.sqrt((K + 4 * G / 3) / RHO)
+LAME = K - 2 * G / 3
+
+
+def strip_commands(mode, n=200, rows=4, v=1.0, tend=5e-6):
+    dx = 0.1 / n
+    return f"""
+units si
+dimension 2
+atom_style sph/riemann
+boundary f p p
+atom_modify map array
+region box block -0.01 0.11 0 {rows * dx} -0.5 0.5 units box
+create_box 1 box
+lattice sq {dx} origin 0.5 0.5 0
+region bar block 0 0.1 INF INF INF INF units box
+create_atoms 1 region bar
+set type 1 sph/rho {RHO}
+set type 1 sph/e 0
+set type 1 mass {RHO * dx * dx}
+variable vx atom {v}*(x<0.05)-{v}*(x>=0.05)
+velocity all set v_vx 0 0
+pair_style sph/riemann plane {mode}
+pair_coeff * * parshikov-medin.materials aluminium-elastic
+fix integrate all sph/riemann tstop {tend}
+compute s all property/atom sxx syy szz
+compute eos all sph/riemann/atom
+variable t equal time
+fix stop all halt 1 v_t >= {tend * (1 - 1e-12)} error continue
+run 100000
+"""
+
+
+def local_compute(lmp, name):
+    n = lmp.extract_global("nlocal")
+    ids = np.array(lmp.numpy.extract_atom("id")[:n])
+    data = np.array(lmp.numpy.extract_compute(name, LMP_STYLE_ATOM, LMP_TYPE_ARRAY)[:n])
+    return data[np.argsort(ids)]
+
+
+@pytest.mark.parametrize("mode, speed, lateral",
+                         [("stress", C_PLATE, NU), ("strain", C_L, LAME / (LAME + 2 * G))])
+def test_plate_and_plane_strain_waves(mode, speed, lateral):
+    n, v, tend = 200, 1.0, 5e-6
+    dx = 0.1 / n
+    lmp = new_lammps()
+    try:
+        commands(lmp, strip_commands(mode, n=n, v=v, tend=tend))
+        x = per_atom(lmp, "x")[:, 0]
+        vx = per_atom(lmp, "v")[:, 0]
+        s = local_compute(lmp, "s")
+        p = local_compute(lmp, "eos")[:, 0]
+    finally:
+        lmp.close()
+    right = x > 0.05
+    front = x[right][vx[right] > -0.5 * v].max()
+    assert abs((front - 0.05) / tend - speed) < dx / tend
+    centre = np.abs(x - 0.05) < 0.01
+    sxx, syy, szz = -p + s[:, 0], -p + s[:, 1], -p + s[:, 2]
+    np.testing.assert_allclose(sxx[centre], -RHO * speed * v, rtol=1e-3)
+    assert np.mean(syy[centre] / sxx[centre]) == pytest.approx(lateral, rel=1e-2)
+    if mode == "stress":
+        assert np.all(szz == 0.0)
+    else:
+        assert np.mean(szz[centre] / sxx[centre]) == pytest.approx(lateral, rel=1e-2)
+
+
+def disc_commands(d):
+    text = open("examples/disc/in.disc").read().split("\nrun             0")[0]
+    return (f"variable out string /tmp\n" +
+            text.replace("variable        d index 2.55e-3", f"variable        d index {d}"))
+
+
+def kernel_lattice_gradient_factor():
+    """sum over the square lattice (spacing D = h) of D^2 |W'| x^2/(h r), kernel (47)."""
+    total = 0.0
+    for i in range(-3, 4):
+        for j in range(-3, 4):
+            r = np.hypot(i, j)
+            if r == 0 or r >= 2:
+                continue
+            dw = (-3 + 2.25 * r) * r if r < 1 else -0.75 * (2 - r) ** 2
+            total += -dw / (0.7 * np.pi) * i * i / r
+    return total
+
+
+def test_rotating_disc_stresses_balance_the_centripetal_acceleration():
+    d, omega, b = 5.1e-3, 3.0e3, 0.1
+    lmp = new_lammps()
+    try:
+        commands(lmp, disc_commands(d))
+        lmp.command("compute f all property/atom fsphx fsphy")
+        lmp.command("run 0")
+        x = per_atom(lmp, "x")[:, :2]
+        m = per_atom(lmp, "rmass")
+        f = local_compute(lmp, "f")
+    finally:
+        lmp.close()
+    r = np.hypot(x[:, 0], x[:, 1])
+    interior = r < b - 2.5 * d
+    assert interior.sum() > 700
+    g = kernel_lattice_gradient_factor()
+    assert g == pytest.approx(1.0131, abs=1e-4)
+    np.testing.assert_allclose(f[interior] / m[interior, None], -g * omega ** 2 * x[interior],
+                               rtol=0, atol=1e-9 * omega ** 2 * b)
+
+
+def test_rotating_disc_conserves_momentum_and_energy_and_spins_down():
+    lmp = new_lammps()
+    try:
+        commands(lmp, disc_commands(5.1e-3))
+        lmp.command("run 0")
+        _, p0, e0, pscale = totals(lmp)
+        l0 = lmp.extract_compute("lz", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR)
+        lmp.command("fix stop all halt 1 v_t >= 0.33e-3 error continue")
+        lmp.command("run 100000")
+        _, p1, e1, _ = totals(lmp)
+        l1 = lmp.extract_compute("lz", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR)
+    finally:
+        lmp.close()
+    np.testing.assert_allclose(p1, p0, rtol=0, atol=1e-11 * pscale)
+    assert abs(e1 - e0) <= 1e-11 * abs(e0)
+    assert 0.0 < l1 < l0
