@@ -38,33 +38,10 @@ C_L = np.sqrt((K + 4 * G / 3) / RHO)
 LAME = K - 2 * G / 3
 
 
-def strip_commands(mode, n=200, rows=4, v=1.0, tend=5e-6):
-    dx = 0.1 / n
-    return f"""
-units si
-dimension 2
-atom_style sph/riemann
-boundary f p p
-atom_modify map array
-region box block -0.01 0.11 0 {rows * dx} -0.5 0.5 units box
-create_box 1 box
-lattice sq {dx} origin 0.5 0.5 0
-region bar block 0 0.1 INF INF INF INF units box
-create_atoms 1 region bar
-set type 1 sph/rho {RHO}
-set type 1 sph/e 0
-set type 1 mass {RHO * dx * dx}
-variable vx atom {v}*(x<0.05)-{v}*(x>=0.05)
-velocity all set v_vx 0 0
-pair_style sph/riemann plane {mode}
-pair_coeff * * parshikov-medin.materials aluminium-elastic
-fix integrate all sph/riemann tstop {tend}
-compute s all property/atom sxx syy szz
-compute eos all sph/riemann/atom
-variable t equal time
-fix stop all halt 1 v_t >= {tend * (1 - 1e-12)} error continue
-run 100000
-"""
+def strip_commands(mode, n=200, v=1.0, tend=5e-6):
+    text = open("examples/plate-wave/in.strip").read().split("\nshell")[0]
+    return (f"variable mode string {mode}\nvariable N string {n}\nvariable v string {v}\n"
+            f"variable tend string {tend}\n" + text)
 
 
 def local_compute(lmp, name):
