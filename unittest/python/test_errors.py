@@ -336,3 +336,55 @@ def test_initial_stress_needs_variables():
 def test_bad_interface_keyword():
     expect_error(BOX + "pair_style sph/riemann interface glued",
                  "interface must be bonded or slip, not 'glued'")
+
+
+def test_interface_pair_of_one_material():
+    expect_error(BOX + "pair_style sph/riemann interface/pair steel-cube steel-cube slip",
+                 "interface/pair steel-cube steel-cube", "always bonded to itself")
+
+
+def test_interface_pair_bad_mode():
+    expect_error(BOX + "pair_style sph/riemann interface/pair steel-cube steel-plate glued",
+                 "interface/pair must be bonded or slip, not 'glued'")
+
+
+def test_interface_pair_unknown_material():
+    expect_error(BOX + """pair_style sph/riemann interface/pair steel-cube unobtainium slip
+pair_coeff * * parshikov-medin.materials steel-cube
+fix integrate all sph/riemann
+run 0""", "interface/pair names material 'unobtainium'", "parshikov-medin.materials")
+
+
+def test_interface_pair_missing_arguments():
+    expect_error(BOX + "pair_style sph/riemann interface/pair steel-cube steel-plate",
+                 "interface/pair")
+
+
+def test_plane_stress_needs_2d():
+    expect_error(BOX + """pair_style sph/riemann plane stress
+pair_coeff * * parshikov-medin.materials aluminium-elastic
+fix integrate all sph/riemann
+run 0""", "plane stress needs a 2d simulation")
+
+
+def test_plane_stress_needs_strength_materials():
+    expect_error("""
+units si
+dimension 2
+atom_style sph/riemann
+region box block 0 0.04 0 0.04 -0.5 0.5 units box
+create_box 1 box
+lattice sq 0.01 origin 0.5 0.5 0.0
+create_atoms 1 box
+set type 1 sph/rho 2700
+set type 1 sph/e 0
+set type 1 mass 0.27
+pair_style sph/riemann plane stress
+pair_coeff * * parshikov-medin.materials aluminium-linear
+fix integrate all sph/riemann
+run 0""", "plane stress needs a shear modulus G", "aluminium-linear")
+
+
+def test_bad_plane_keyword():
+    expect_error(BOX + "pair_style sph/riemann plane strange",
+                 "plane must be strain or stress, not 'strange'")

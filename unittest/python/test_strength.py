@@ -239,26 +239,33 @@ set type * sph/e 0
 set type * mass 2.7    # 1D kernel: mass per unit area, rho dx
 variable vx atom 10.0*(y>0)-10.0*(y<0)
 velocity all set v_vx 0 0
-pair_style sph/riemann kernel 1d interface {interface}
+pair_style sph/riemann kernel 1d {interface}
 pair_coeff * * parshikov-medin.materials aluminium-elastic aluminium-elastic-b
 fix integrate all sph/riemann
 run 100
 """
 
 
-@pytest.mark.parametrize("interface", ["bonded", "slip"])
-def test_interface_between_materials(interface):
+PAIR = "interface/pair aluminium-elastic-b aluminium-elastic"
+
+
+@pytest.mark.parametrize("keywords, interface", [
+    ("interface bonded", "bonded"), ("interface slip", "slip"), ("", "bonded"),
+    (f"{PAIR} slip", "slip"), (f"interface slip {PAIR} bonded", "bonded"),
+    (f"interface bonded {PAIR} slip", "slip")])
+def test_interface_between_materials(keywords, interface):
     """A column of particles along y (1D kernel), the upper half of a second
     material moving at +10 m/s in x, the lower at -10 m/s: every pair lies along
     y. Bonded, the contact pair feels the tangential traction of (25)-(28),
     Z_i Z_j/(Z_i + Z_j) (U_j - U_i) per unit area; with free slip (55) no
     tangential stress crosses the contact: the x force of the first force call
-    is zero on every particle.  (After that the particles slide apart and tilt
+    is zero on every particle. interface/pair (materials in either order)
+    overrides the interface default.  (After that the particles slide apart and tilt
     the pair axis, a geometric coupling that pairwise SPH keeps.)"""
     from conftest import per_atom
     lmp = new_lammps()
     try:
-        commands(lmp, SLIDING.replace("{interface}", interface).replace("run 100", "run 0"))
+        commands(lmp, SLIDING.replace("{interface}", keywords).replace("run 100", "run 0"))
         lmp.command("compute f all property/atom fsphx")
         lmp.command("run 0")
         ids = np.array(lmp.numpy.extract_atom("id")[:lmp.extract_global("nlocal")])
