@@ -24,13 +24,13 @@ import json
 import numpy as np
 import pytest
 
-from conftest import new_lammps, per_atom, run_example
+from conftest import REPO, new_lammps, per_atom, run_example
 
 Y0 = {1: 0.5e9, 2: 1.9e9}
 
 
 def impact_setup(angle):
-    text = open("examples/impact/in.impact").read().split("\nrun             0")[0]
+    text = open(REPO / "examples/impact/in.impact").read().split("\nrun             0")[0]
     return f"variable angle string {angle}\n" + text
 
 

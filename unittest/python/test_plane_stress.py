@@ -28,7 +28,7 @@ import numpy as np
 import pytest
 from lammps import LMP_STYLE_ATOM, LMP_STYLE_GLOBAL, LMP_TYPE_ARRAY, LMP_TYPE_SCALAR
 
-from conftest import commands, new_lammps, per_atom, totals
+from conftest import REPO, commands, new_lammps, per_atom, totals
 
 K, G, RHO = 73e9, 23e9, 2700.0
 NU = (3 * K - 2 * G) / (2 * (3 * K + G))
@@ -39,7 +39,7 @@ LAME = K - 2 * G / 3
 
 
 def strip_commands(mode, n=200, v=1.0, tend=5e-6):
-    text = open("examples/plate-wave/in.strip").read().split("\nshell")[0]
+    text = open(REPO / "examples/plate-wave/in.strip").read().split("\nshell")[0]
     return (f"variable mode string {mode}\nvariable N string {n}\nvariable v string {v}\n"
             f"variable tend string {tend}\n" + text)
 
@@ -79,7 +79,7 @@ def test_plate_and_plane_strain_waves(mode, speed, lateral):
 
 
 def disc_commands(d):
-    text = open("examples/disc/in.disc").read().split("\nrun             0")[0]
+    text = open(REPO / "examples/disc/in.disc").read().split("\nrun             0")[0]
     return (f"variable out string /tmp\n" +
             text.replace("variable        d index 2.55e-3", f"variable        d index {d}"))
 
@@ -134,3 +134,30 @@ def test_rotating_disc_conserves_momentum_and_energy_and_spins_down():
     np.testing.assert_allclose(p1, p0, rtol=0, atol=1e-11 * pscale)
     assert abs(e1 - e0) <= 1e-11 * abs(e0)
     assert 0.0 < l1 < l0
+
+
+def test_rotating_disc_one_and_two_ranks_agree(tmp_path):
+    """Plane stress takes P = S^zz of ghosts too: 1 and 2 ranks agree to round-off.
+    create_atoms numbers the particles by rank, so they are matched by their
+    initial positions."""
+    import sod_report
+    from conftest import run_lmp
+    text = disc_commands(5.1e-3) + """
+variable x0 atom x
+variable y0 atom y
+fix initial all store/state 0 v_x0 v_y0
+run 0
+run 300
+write_dump all custom {out} id f_initial[1] f_initial[2] x y vx vy c_s[1] c_s[3] c_s[4] modify format float %.17g sort id
+"""
+    results = []
+    for nprocs in (1, 2):
+        out = tmp_path / f"disc_{nprocs}.dump"
+        run_lmp(text.replace("{out}", str(out)), tmp_path, nprocs=nprocs, name=f"in.{nprocs}")
+        _, _, cols = sod_report.read_last_snapshot(out)
+        order = np.lexsort((np.floor(np.asarray(cols["f_initial[2]"]) / 5.1e-3),
+                            np.floor(np.asarray(cols["f_initial[1]"]) / 5.1e-3)))
+        results.append(np.stack([np.asarray(cols[k])[order] for k in
+                                 ("x", "y", "vx", "vy", "c_s[1]", "c_s[3]", "c_s[4]")]))
+    scale = np.abs(results[0]).max(axis=1, keepdims=True)
+    assert np.all(np.abs(results[0] - results[1]) <= 1e-10 * scale)
