@@ -26,9 +26,7 @@ constexpr int nproperties = sizeof(property_names) / sizeof(property_names[0]);
 
 /* ---------------------------------------------------------------------- */
 
-AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) :
-    AtomVec(lmp), sdev(nullptr), fsph(nullptr), dsdev(nullptr), omega(nullptr),
-    clear_strength_rates(0)
+AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) : AtomVec(lmp), sdev(nullptr), fsph(nullptr)
 {
   molecular = Atom::ATOMIC;
   mass_type = PER_ATOM;
@@ -42,17 +40,13 @@ AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) :
 
   add_field("sdev", &sdev, 6);
   add_field("fsph", &fsph, 3);
-  add_field("dsdev", &dsdev, 6);
-  add_field("omega", &omega, 3);
 
   // Forward communication carries what the pair loop reads of ghosts
   // (density, energy, velocity estimate); reverse communication carries
   // the pair rates.  sdev is carried with the atom (exchange, restart) but
   // not yet communicated: no fluid scene needs it.
-  fields_grow = {"rmass", "rho",  "drho", "esph",  "desph", "temperature",
-                 "vest",  "sdev", "fsph", "dsdev", "omega"};
-  fields_copy = {"rmass", "rho",  "drho", "esph",  "desph", "temperature",
-                 "vest",  "sdev", "fsph", "dsdev", "omega"};
+  fields_grow = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph"};
+  fields_copy = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph"};
   fields_comm = {"rho", "esph", "vest"};
   fields_comm_vel = {"rho", "esph", "vest"};
   fields_reverse = {"drho", "desph", "fsph"};
@@ -60,8 +54,7 @@ AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) :
   fields_border_vel = {"rmass", "rho", "esph", "vest"};
   fields_exchange = {"rmass", "rho", "esph", "temperature", "vest", "sdev"};
   fields_restart = {"rmass", "rho", "esph", "temperature", "vest", "sdev"};
-  fields_create = {"rmass", "rho",  "drho", "esph",  "desph", "temperature",
-                   "vest",  "sdev", "fsph", "dsdev", "omega"};
+  fields_create = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph"};
   fields_data_atom = {"id", "type", "rho", "esph", "rmass", "x"};
   fields_data_vel = {"id", "v"};
 
@@ -118,10 +111,6 @@ void AtomVecSPHRiemann::force_clear(int n, size_t nbytes)
   memset(&drho[n], 0, nbytes);
   memset(&desph[n], 0, nbytes);
   memset(&fsph[n][0], 0, 3 * nbytes);
-  if (clear_strength_rates) {
-    memset(&dsdev[n][0], 0, 6 * nbytes);
-    memset(&omega[n][0], 0, 3 * nbytes);
-  }
 }
 
 /* ----------------------------------------------------------------------
@@ -154,8 +143,6 @@ void AtomVecSPHRiemann::data_atom_post(int ilocal)
   drho[ilocal] = desph[ilocal] = 0.0;
   for (int k = 0; k < 6; k++) sdev[ilocal][k] = 0.0;
   for (int k = 0; k < 3; k++) fsph[ilocal][k] = 0.0;
-  for (int k = 0; k < 6; k++) dsdev[ilocal][k] = 0.0;
-  for (int k = 0; k < 3; k++) omega[ilocal][k] = 0.0;
   temperature[ilocal] = 0.0;
 }
 

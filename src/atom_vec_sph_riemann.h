@@ -27,11 +27,8 @@ class AtomVecSPHRiemann : public AtomVec {
   void write_data(FILE *, int, double **) override;
 
   // per-atom fields that LAMMPS's Atom class does not have
-  double **sdev;               // deviatoric stress S: xx, yy, zz, xy, xz, yz (tension positive)
-  double **fsph;               // force of pair sph/riemann alone (for the energy-consistent update)
-  double **dsdev;              // rate of the deviatoric stress (A.4), strength model
-  double **omega;              // rotation rate (A.6), strength model
-  int clear_strength_rates;    // set by the pair style when materials have strength
+  double **sdev;    // deviatoric stress S: xx, yy, zz, xy, xz, yz (tension positive)
+  double **fsph;    // force of pair sph/riemann alone (for the energy-consistent update)
 
   // the atom style of this LAMMPS instance, or nullptr when it is another one
   static AtomVecSPHRiemann *instance(class LAMMPS *);

@@ -387,8 +387,8 @@ void FixSPHRiemann::update_stress(int i, double dt)
   const auto &mat = pair->material_of_type(atom->type[i]);
   if (!mat.has_strength()) return;
   double *s = avec->sdev[i];
-  const double *ds = avec->dsdev[i];
-  const double *w = avec->omega[i];
+  const double *ds = pair->stress_rate(i);
+  const double *w = ds + 6;
   RiemannSPH::add_voigt(s, dt, RiemannSPH::from_voigt(ds));    // (B.11)
   RiemannSPH::SymTensor stress =
       RiemannSPH::rotate_deviator(RiemannSPH::from_voigt(s), {w[0], w[1], w[2]}, dt);

@@ -43,7 +43,8 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     continuity_mean(0), solver(ACOUSTIC), viscosity_quadratic(20.0), viscosity_linear(0.5),
     heat(HEAT_NONE), mechanics_on(1), strength_on(0), interface_slip(0), plane_stress_on(0),
     comm_phase(0), cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr),
-    diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr), impedance_t(nullptr)
+    diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr), impedance_t(nullptr),
+    stress_rates(nullptr)
 {
   comm_forward = 6;    // viscous pressure of solver mean (1) or deviatoric stress (6)
   comm_reverse = 9;    // strain rate of solver mean (1) or stress and rotation rates (9)
@@ -63,6 +64,7 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(strain_rate);
   memory->destroy(temperature_local);
   memory->destroy(impedance_t);
+  memory->destroy(stress_rates);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -310,7 +312,6 @@ void PairSPHRiemann::init_style()
     error->all(FLERR,
                "Pair style sph/riemann: materials with strength (G) need solver acoustic "
                "and mechanics yes");
-  AtomVecSPHRiemann::instance(lmp)->clear_strength_rates = strength_on;
 
   if (plane_stress_on) {
     if (domain->dimension != 2 || kernel_dim != 2)
@@ -474,28 +475,51 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
   }
 }
 
+/* ----------------------------------------------------------------------
+   per-atom work arrays of owned and ghost particles; a scene allocates only
+   those of the physics it uses (the strain rate of solver mean, the
+   temperature of heat, the transverse impedance and the stress rates of
+   strength)
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::grow_per_atom_arrays()
+{
+  const bool grow = atom->nmax > nmax;
+  if (grow) nmax = atom->nmax;
+  auto vector = [&](double *&array, bool needed, const char *name) {
+    if (!needed)
+      memory->destroy(array);
+    else if (grow || !array)
+      memory->grow(array, nmax, name);
+  };
+  vector(pressure, true, "pair:pressure");
+  vector(impedance, true, "pair:impedance");
+  vector(diameter, true, "pair:diameter");
+  vector(strain_rate, mechanics_on && solver == MEAN, "pair:strain_rate");
+  vector(temperature_local, heat != HEAT_NONE, "pair:temperature");
+  vector(impedance_t, strength_on, "pair:impedance_t");
+  if (!strength_on)
+    memory->destroy(stress_rates);
+  else if (grow || !stress_rates)
+    memory->grow(stress_rates, nmax, STRESS_RATE_COLUMNS, "pair:stress_rates");
+}
+
+double PairSPHRiemann::memory_usage()
+{
+  double columns = 3.0 + (strain_rate ? 1 : 0) + (temperature_local ? 1 : 0) +
+      (impedance_t ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0);
+  return Pair::memory_usage() + columns * nmax * sizeof(double);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairSPHRiemann::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  if (atom->nmax > nmax) {
-    nmax = atom->nmax;
-    memory->destroy(pressure);
-    memory->destroy(impedance);
-    memory->destroy(diameter);
-    memory->destroy(strain_rate);
-    memory->destroy(temperature_local);
-    memory->destroy(impedance_t);
-    memory->create(impedance_t, nmax, "pair:impedance_t");
-    memory->create(strain_rate, nmax, "pair:strain_rate");
-    memory->create(temperature_local, nmax, "pair:temperature");
-    memory->create(pressure, nmax, "pair:pressure");
-    memory->create(impedance, nmax, "pair:impedance");
-    memory->create(diameter, nmax, "pair:diameter");
-  }
+  grow_per_atom_arrays();
   const int nall = atom->nlocal + atom->nghost;
+  if (strength_on) memset(&stress_rates[0][0], 0, sizeof(double) * STRESS_RATE_COLUMNS * nall);
   if (strength_on) {    // ghosts need their deviatoric stress (and, in plane stress, P = S^zz)
     comm_phase = 1;
     comm->forward_comm(this, 6);
@@ -536,14 +560,14 @@ void PairSPHRiemann::compute(int eflag, int vflag)
 
 void PairSPHRiemann::apply_plane_stress()
 {
-  double **dsdev = AtomVecSPHRiemann::instance(lmp)->dsdev;
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
+    double *dsdev = stress_rates[i];
     const Material &mat = material_of_type(atom->type[i]);
     const double c = eos_state(mat, atom->rho[i], atom->esph[i]).sound_speed;
     const SymTensor rate =
-        plane_stress_rate(from_voigt(dsdev[i]), atom->rho[i] * c * c, mat.shear_modulus);
-    to_voigt(rate, dsdev[i]);
+        plane_stress_rate(from_voigt(dsdev), atom->rho[i] * c * c, mat.shear_modulus);
+    to_voigt(rate, dsdev);
   }
 }
 
@@ -711,12 +735,9 @@ int PairSPHRiemann::pack_reverse_comm(int n, int first, double *buf)
     for (int k = 0; k < n; k++) buf[k] = strain_rate[first + k];
     return n;
   }
-  auto avec = AtomVecSPHRiemann::instance(lmp);
   int m = 0;
-  for (int k = first; k < first + n; k++) {
-    for (int c = 0; c < 6; c++) buf[m++] = avec->dsdev[k][c];
-    for (int c = 0; c < 3; c++) buf[m++] = avec->omega[k][c];
-  }
+  for (int k = first; k < first + n; k++)
+    for (int c = 0; c < STRESS_RATE_COLUMNS; c++) buf[m++] = stress_rates[k][c];
   return m;
 }
 
@@ -726,12 +747,9 @@ void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
     for (int k = 0; k < n; k++) strain_rate[list_[k]] += buf[k];
     return;
   }
-  auto avec = AtomVecSPHRiemann::instance(lmp);
   int m = 0;
-  for (int k = 0; k < n; k++) {
-    for (int c = 0; c < 6; c++) avec->dsdev[list_[k]][c] += buf[m++];
-    for (int c = 0; c < 3; c++) avec->omega[list_[k]][c] += buf[m++];
-  }
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < STRESS_RATE_COLUMNS; c++) stress_rates[list_[k]][c] += buf[m++];
 }
 
 /* ----------------------------------------------------------------------
@@ -739,14 +757,14 @@ void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
    coefficient m_other W'/(rho_other h), du = U - U*, dr towards the other
 ------------------------------------------------------------------------- */
 
-static inline void add_stress_rates(double *dsdev, double *omega, double two_g, double coefficient,
-                                    const Vec3 &du, const Vec3 &dr, double r)
+static inline void add_stress_rates(double *rates, double two_g, double coefficient, const Vec3 &du,
+                                    const Vec3 &dr, double r)
 {
-  add_voigt(dsdev, two_g, deviatoric_strain_rate_term(coefficient, du, dr, r));
+  add_voigt(rates, two_g, deviatoric_strain_rate_term(coefficient, du, dr, r));
   const Vec3 w = rotation_rate_term(coefficient, du, dr, r);
-  omega[0] += w.x;
-  omega[1] += w.y;
-  omega[2] += w.z;
+  rates[6] += w.x;
+  rates[7] += w.y;
+  rates[8] += w.z;
 }
 
 template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER, int HEAT>
@@ -761,8 +779,7 @@ void PairSPHRiemann::eval()
   double *const *const f = atom->f;
   double *const *const fsph = avec->fsph;
   [[maybe_unused]] const double *const *const sdev = avec->sdev;
-  [[maybe_unused]] double *const *const dsdev = avec->dsdev;
-  [[maybe_unused]] double *const *const omega = avec->omega;
+  [[maybe_unused]] double *const *const rates = stress_rates;
   const double *rmass = atom->rmass;
   const double *rho = atom->rho;
   const int *type = atom->type;
@@ -843,7 +860,7 @@ void PairSPHRiemann::eval()
         const double ustar = MEAN_CONTINUITY ? 0.5 * (dot(ui, e) + dot(uj, e)) : dot(c.velocity, e);
         drhoi -= continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw * (dot(ui, e) - ustar);
         const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
-        add_stress_rates(dsdev[i], omega[i], 2.0 * type_shear[itype], ci, du_i, dr, r);
+        add_stress_rates(rates[i], 2.0 * type_shear[itype], ci, du_i, dr, r);
         if (j_owned_here) {
           f[j][0] -= fx;
           f[j][1] -= fy;
@@ -854,7 +871,7 @@ void PairSPHRiemann::eval()
           desph[j] -= k * dot(c.traction, du_j) / rmass[j];
           drho[j] +=
               continuity_factor * rmass[i] * rho[j] / (rho[i] * h) * dw * (dot(uj, e) - ustar);
-          add_stress_rates(dsdev[j], omega[j], 2.0 * type_shear[type[j]], cj, du_j, -1.0 * dr, r);
+          add_stress_rates(rates[j], 2.0 * type_shear[type[j]], cj, du_j, -1.0 * dr, r);
         }
       } else if constexpr (MECHANICS) {
         const double inv_r = 1.0 / r;

@@ -38,6 +38,11 @@ class PairSPHRiemann : public Pair {
   double sound_speed(int i) const;
   double particle_pressure(int i) const;
   int plane_stress() const { return plane_stress_on; }
+  // strength: (A.4) deviatoric stress rate (6, Voigt) and (A.6) rotation rate (3) of owned
+  // particle i from the last force call
+  static constexpr int STRESS_RATE_COLUMNS = 9;
+  const double *stress_rate(int i) const { return stress_rates[i]; }
+  double memory_usage() override;
   int heat_model() const { return heat; }
   int mechanics() const { return mechanics_on; }
   double smoothing_factor() const { return smoothing; }
@@ -80,6 +85,7 @@ class PairSPHRiemann : public Pair {
   double *strain_rate;               // solver mean: (1/rho) d rho/dt of (6), for the viscosity (53)
   double *temperature_local;         // heat: T = E / Cv of owned and ghost particles
   double *impedance_t;               // strength: rho C^t (impedance holds rho C^l)
+  double **stress_rates;             // strength: dS/dt (A.4) and omega (A.6), STRESS_RATE_COLUMNS
   std::vector<double> type_gamma;    // solver exact: gamma of each atom type
   std::vector<double> type_cv, type_lambda;    // heat: Cv and lambda of each atom type
   std::vector<double> type_shear;              // strength: G of each atom type
@@ -89,6 +95,7 @@ class PairSPHRiemann : public Pair {
   void choose_skin(double dmax);
   void compute_particle_states(int nall);
   void apply_plane_stress();
+  void grow_per_atom_arrays();
   template <int DIM> void compute_diameters(int nall);
   template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER, int HEAT> void eval();
   template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER> void eval_heat_dispatch();
