@@ -400,6 +400,7 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
 {
   const bool strength = pair->strength();
   const bool heat_on = pair->heat_model() != PairSPHRiemann::HEAT_NONE;
+  const bool transport = pair->transport();
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double **x = atom->x;
@@ -412,12 +413,14 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
       double vold[3] = {v[i][0], v[i][1], v[i][2]};
+      double shift[3] = {0.0, 0.0, 0.0};
+      if (transport) pair->transport_correction(i, shift);
       kick(i, dt);
       if (strength) update_stress(i, dt);
       check_state(i);
       if (heat_on) update_temperature(i);
       for (int k = 0; k < 3; k++) {
-        x[i][k] += 0.5 * dt * (vold[k] + v[i][k]);    // (B.16)
+        x[i][k] += dt * (0.5 * (vold[k] + v[i][k]) + shift[k]);    // (B.16)
         vest[i][k] = v[i][k];
       }
     }
@@ -425,12 +428,14 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
     const double dth = 0.5 * dt;
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
+      double shift[3] = {0.0, 0.0, 0.0};
+      if (transport) pair->transport_correction(i, shift);
       kick(i, dth);    // half kick: U, E, rho at n+1/2
       check_state(i);
       if (heat_on) update_temperature(i);
       const double dtm = dth / atom->rmass[i];
       for (int k = 0; k < 3; k++) {
-        x[i][k] += dt * v[i][k];
+        x[i][k] += dt * (v[i][k] + shift[k]);
         vest[i][k] = v[i][k] + dtm * f[i][k];    // predicted U^{n+1}
       }
       // keep the half-step values, predict E and rho at n+1 for the force call

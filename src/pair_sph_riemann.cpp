@@ -42,9 +42,9 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0),
     continuity_mean(0), solver(ACOUSTIC), viscosity_quadratic(20.0), viscosity_linear(0.5),
     heat(HEAT_NONE), mechanics_on(1), strength_on(0), interface_slip(0), plane_stress_on(0),
-    comm_phase(0), cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr),
-    diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr), impedance_t(nullptr),
-    stress_rates(nullptr)
+    transport_contact(0), comm_phase(0), cut_global(0.0), nmax(0), pressure(nullptr),
+    impedance(nullptr), diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr),
+    impedance_t(nullptr), stress_rates(nullptr), transport_sums(nullptr)
 {
   comm_forward = 6;    // viscous pressure of solver mean (1) or deviatoric stress (6)
   comm_reverse = 9;    // strain rate of solver mean (1) or stress and rotation rates (9)
@@ -65,6 +65,7 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(temperature_local);
   memory->destroy(impedance_t);
   memory->destroy(stress_rates);
+  memory->destroy(transport_sums);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -125,6 +126,7 @@ void PairSPHRiemann::settings(int narg, char **arg)
   interface_slip = 0;
   interface_pairs.clear();
   plane_stress_on = 0;
+  transport_contact = 0;
   bool viscosity_given = false;
   int iarg = 0;
   while (iarg < narg) {
@@ -162,6 +164,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
       interface_pairs.push_back(
           {{a, b}, keyword_choice(error, key, arg[iarg + 3], {"bonded", "slip"})});
       iarg += 2;    // four words in all
+    } else if (key == "transport") {
+      transport_contact = keyword_choice(error, key, value, {"particle", "contact"});
     } else if (key == "plane") {
       plane_stress_on = keyword_choice(error, key, value, {"strain", "stress"});
     } else if (key == "mechanics") {
@@ -313,6 +317,13 @@ void PairSPHRiemann::init_style()
                "Pair style sph/riemann: materials with strength (G) need solver acoustic "
                "and mechanics yes");
 
+  if (transport_contact) {
+    if (!mechanics_on || solver == MEAN || strength_on || continuity_mean)
+      error->all(FLERR,
+                 "Pair style sph/riemann: transport contact needs solver acoustic or exact, "
+                 "continuity contact and fluids (no shear modulus), with mechanics yes");
+  }
+
   if (plane_stress_on) {
     if (domain->dimension != 2 || kernel_dim != 2)
       error->all(FLERR, "Pair style sph/riemann: plane stress needs a 2d simulation and kernel");
@@ -420,6 +431,14 @@ double PairSPHRiemann::sound_speed(int i) const
                          : longitudinal_speed(c, mat.shear_modulus, atom->rho[i]);
 }
 
+// transport contact: the kernel-weighted mean of the contact velocities of owned particle i
+// less its velocity estimate (zero for a particle without neighbours)
+void PairSPHRiemann::transport_correction(int i, double *correction) const
+{
+  const double *sum = transport_sums[i];
+  for (int k = 0; k < 3; k++) correction[k] = sum[3] > 0.0 ? sum[k] / sum[3] : 0.0;
+}
+
 // the pressure of (22): the EOS, or S^zz where plane stress holds sigma^zz = 0
 double PairSPHRiemann::particle_pressure(int i) const
 {
@@ -502,12 +521,16 @@ void PairSPHRiemann::grow_per_atom_arrays()
     memory->destroy(stress_rates);
   else if (grow || !stress_rates)
     memory->grow(stress_rates, nmax, STRESS_RATE_COLUMNS, "pair:stress_rates");
+  if (!transport_contact)
+    memory->destroy(transport_sums);
+  else if (grow || !transport_sums)
+    memory->grow(transport_sums, nmax, 4, "pair:transport_sums");
 }
 
 double PairSPHRiemann::memory_usage()
 {
   double columns = 3.0 + (strain_rate ? 1 : 0) + (temperature_local ? 1 : 0) +
-      (impedance_t ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0);
+      (impedance_t ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) + (transport_sums ? 4 : 0);
   return Pair::memory_usage() + columns * nmax * sizeof(double);
 }
 
@@ -520,6 +543,7 @@ void PairSPHRiemann::compute(int eflag, int vflag)
   grow_per_atom_arrays();
   const int nall = atom->nlocal + atom->nghost;
   if (strength_on) memset(&stress_rates[0][0], 0, sizeof(double) * STRESS_RATE_COLUMNS * nall);
+  if (transport_contact) memset(&transport_sums[0][0], 0, sizeof(double) * 4 * nall);
   if (strength_on) {    // ghosts need their deviatoric stress (and, in plane stress, P = S^zz)
     comm_phase = 1;
     comm->forward_comm(this, 6);
@@ -548,6 +572,10 @@ void PairSPHRiemann::compute(int eflag, int vflag)
   if (strength_on && force->newton_pair) {    // stress and rotation rates of ghosts to owners
     comm_phase = 1;
     comm->reverse_comm(this, 9);
+  }
+  if (transport_contact && force->newton_pair) {    // transport sums of ghosts to owners
+    comm_phase = 2;
+    comm->reverse_comm(this, 4);
   }
   if (plane_stress_on) apply_plane_stress();
   if (vflag_fdotr) virial_fdotr_compute();
@@ -736,6 +764,11 @@ int PairSPHRiemann::pack_reverse_comm(int n, int first, double *buf)
     return n;
   }
   int m = 0;
+  if (comm_phase == 2) {
+    for (int k = first; k < first + n; k++)
+      for (int c = 0; c < 4; c++) buf[m++] = transport_sums[k][c];
+    return m;
+  }
   for (int k = first; k < first + n; k++)
     for (int c = 0; c < STRESS_RATE_COLUMNS; c++) buf[m++] = stress_rates[k][c];
   return m;
@@ -748,6 +781,11 @@ void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
     return;
   }
   int m = 0;
+  if (comm_phase == 2) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 4; c++) transport_sums[list_[k]][c] += buf[m++];
+    return;
+  }
   for (int k = 0; k < n; k++)
     for (int c = 0; c < STRESS_RATE_COLUMNS; c++) stress_rates[list_[k]][c] += buf[m++];
 }
@@ -895,6 +933,27 @@ void PairSPHRiemann::eval()
                                   {pj.velocity_r, pj.pressure, pj.impedance});
         }
         const GasPairTerms t = gas_pair_terms<form>(pi, pj, star, h, dw, continuity_factor);
+        if (transport_contact) {
+          // the contact point's velocity: U* along the axis, the pair mean across it
+          const double w = kernel_value<DIM>(r, h);
+          const double jump = star.velocity - 0.5 * (pi.velocity_r + pj.velocity_r);
+          const double cx = jump * ex;
+          const double cy = jump * ey;
+          const double cz = jump * ez;
+          const double wi = rmass[j] / rho[j] * w, wj = rmass[i] / rho[i] * w;
+          double *ti_sum = transport_sums[i];
+          ti_sum[0] += wi * cx;
+          ti_sum[1] += wi * cy;
+          ti_sum[2] += wi * cz;
+          ti_sum[3] += wi;
+          if (j_owned_here) {
+            double *tj_sum = transport_sums[j];
+            tj_sum[0] += wj * cx;
+            tj_sum[1] += wj * cy;
+            tj_sum[2] += wj * cz;
+            tj_sum[3] += wj;
+          }
+        }
 
         const double fx = t.force_r * ex, fy = t.force_r * ey, fz = t.force_r * ez;
         fxi += fx;

@@ -43,6 +43,8 @@ class PairSPHRiemann : public Pair {
   static constexpr int STRESS_RATE_COLUMNS = 9;
   const double *stress_rate(int i) const { return stress_rates[i]; }
   double memory_usage() override;
+  int transport() const { return transport_contact; }
+  void transport_correction(int i, double *correction) const;
   int heat_model() const { return heat; }
   int mechanics() const { return mechanics_on; }
   double smoothing_factor() const { return smoothing; }
@@ -70,6 +72,7 @@ class PairSPHRiemann : public Pair {
   int strength_on;               // some material has a shear modulus: elastic-plastic contacts
   int interface_slip;            // default for contacts of different materials: no shear (55)
   int plane_stress_on;           // 2D solids: thin plate, sigma^zz = 0 (P = S^zz)
+  int transport_contact;         // particles move with the mean of their contact velocities
   // interface/pair: per pair of materials, slip (1) or bonded (0), overriding interface
   std::vector<std::pair<std::pair<std::string, std::string>, int>> interface_pairs;
   std::vector<char> type_pair_slip;    // (ntypes+1)^2: free slip (55) between the two types
@@ -86,6 +89,7 @@ class PairSPHRiemann : public Pair {
   double *temperature_local;         // heat: T = E / Cv of owned and ghost particles
   double *impedance_t;               // strength: rho C^t (impedance holds rho C^l)
   double **stress_rates;             // strength: dS/dt (A.4) and omega (A.6), STRESS_RATE_COLUMNS
+  double **transport_sums;           // transport contact: sum w U* (3) and sum w (1)
   std::vector<double> type_gamma;    // solver exact: gamma of each atom type
   std::vector<double> type_cv, type_lambda;    // heat: Cv and lambda of each atom type
   std::vector<double> type_shear;              // strength: G of each atom type

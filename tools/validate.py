@@ -39,9 +39,11 @@ LOOP = re.compile(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+)
 
 
 def run_sod(out, n, scheme="euler", continuity="contact"):
+    transport = "contact" if continuity.endswith("-transport") else "particle"
     done = subprocess.run([str(LMP), "-in", "examples/sod/in.sod", "-log", "none", "-nocite",
                            "-var", "N", str(n), "-var", "out", str(out), "-var", "scheme", scheme,
-                           "-var", "continuity", continuity],
+                           "-var", "continuity", continuity.replace("-transport", ""),
+                           "-var", "transport", transport],
                           cwd=REPO, capture_output=True, text=True, timeout=1200)
     if done.returncode != 0:
         raise RuntimeError(done.stdout[-3000:])
@@ -72,7 +74,8 @@ def sod_plateaus(stem, t):
 
 
 def sod_section(tmp, ns):
-    variants = [("euler", "contact"), ("euler", "mean"), ("kdk", "contact")]
+    variants = [("euler", "contact"), ("euler", "mean"), ("kdk", "contact"),
+                ("euler", "contact-transport")]
     results = {v: [run_sod(tmp, n, *v) for n in ns] for v in variants}
     lines = ["## 1. Riemann problem in a perfect gas (paper Fig. 3)", "",
              "P1 = 3e4 Pa, rho1 = 1500 kg/m^3 | P2 = 1e4 Pa, rho2 = 1200 kg/m^3, U = 0, gamma = 3, "
@@ -85,7 +88,9 @@ def sod_section(tmp, ns):
              "Regenerate: `tools/validate` (one case: `tools/lmp -in examples/sod/in.sod -var N 200`).", "",
              "![Sod N=200](figures/sod_N200.png)", ""]
     for (scheme, cont), rows in results.items():
-        label = f"scheme {scheme}, continuity {cont}" + (" (the paper's method)" if (scheme, cont) == ("euler", "contact") else "")
+        label = (f"scheme {scheme}, continuity {cont}".replace("contact-transport", "contact, "
+                                                               "transport contact") +
+                 (" (the paper's method)" if (scheme, cont) == ("euler", "contact") else ""))
         lines += [f"### {label}", "",
                   "| N | steps | wall s | L1 rho | L1 u | L1 p | L1 e |", "|---|---|---|---|---|---|---|"]
         for n, r in zip(ns, rows):
@@ -116,7 +121,13 @@ def sod_section(tmp, ns):
               "standard SPH equation (6), contact solution kept in momentum and energy) keeps them "
               "consistent and recovers the shocked state, at the price of small oscillations at the "
               "contact. The second-order kdk integrator does not lower the error: the spatial error "
-              "dominates, and kdk needs beta <= 0.3 (section 5).", ""]
+              "dominates, and kdk needs beta <= 0.3 (section 5).", "",
+              "**transport contact** keeps (14) and moves each particle with its velocity plus the "
+              "kernel-weighted mean of the pair corrections U*^R - (U_i^R + U_j^R)/2 along each pair "
+              "axis (doc/theory.md section 13). In 1D this keeps the spacing of two particles equal "
+              "to the mean of their volumes, as in a Lagrangian Godunov scheme: the shocked plateau "
+              "takes the Rankine-Hugoniot density (table above) and the L1 errors fall with N "
+              "instead of levelling off.", ""]
     plot_convergence(FIGURES / "sod_convergence.png", ns, results)
     lines += ["![Sod convergence](figures/sod_convergence.png)", ""]
     first = results[("euler", "contact")][0]

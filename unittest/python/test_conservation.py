@@ -18,10 +18,15 @@ STEPS = 1000
 ROUNDOFF = 1e-11
 
 
+@pytest.mark.parametrize("transport", ["particle", "contact"])
 @pytest.mark.parametrize("scheme", ["euler", "kdk"])
 @pytest.mark.parametrize("newton", ["on", "off"])
-def test_closed_box_conserves_mass_momentum_energy(lmp, scheme, newton):
-    commands(lmp, gas_box_commands(newton=newton, scheme=scheme))
+def test_closed_box_conserves_mass_momentum_energy(lmp, scheme, newton, transport):
+    """Also with transport contact: the particle positions do not enter the
+    energy balance of a pair (doc/theory.md), so moving them with the contact
+    velocities keeps the conservation to round-off."""
+    commands(lmp, gas_box_commands(newton=newton, scheme=scheme,
+                                   extra_pair=f"transport {transport}"))
     lmp.command("run 0")
     m0, p0, e0, pscale = totals(lmp)
     lmp.command(f"run {STEPS}")

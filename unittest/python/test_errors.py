@@ -388,3 +388,19 @@ run 0""", "plane stress needs a shear modulus G", "aluminium-linear")
 def test_bad_plane_keyword():
     expect_error(BOX + "pair_style sph/riemann plane strange",
                  "plane must be strain or stress, not 'strange'")
+
+
+@pytest.mark.parametrize("pair_options, material", [
+    ("solver mean transport contact", "gas-gamma1.4"),
+    ("continuity mean transport contact", "gas-gamma1.4"),
+    ("transport contact", "aluminium-elastic")])
+def test_transport_contact_needs_a_contact_solver_and_fluids(pair_options, material):
+    expect_error(BOX + f"""pair_style sph/riemann {pair_options}
+pair_coeff * * parshikov-medin.materials {material}
+fix integrate all sph/riemann
+run 0""", "transport contact needs solver acoustic or exact")
+
+
+def test_bad_transport_keyword():
+    expect_error(BOX + "pair_style sph/riemann transport fast",
+                 "transport must be particle or contact, not 'fast'")

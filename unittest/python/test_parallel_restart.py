@@ -32,9 +32,10 @@ def read_dump(path):
     return data[np.argsort(data[:, 0])]
 
 
-@pytest.mark.parametrize("scheme", ["euler", "kdk"])
-def test_one_and_two_ranks_agree(tmp_path, scheme):
-    text = gas_box_commands(n=8, scheme=scheme) + f"""
+@pytest.mark.parametrize("scheme, transport", [("euler", "particle"), ("kdk", "particle"),
+                                               ("euler", "contact")])
+def test_one_and_two_ranks_agree(tmp_path, scheme, transport):
+    text = gas_box_commands(n=8, scheme=scheme, extra_pair=f"transport {transport}") + f"""
 compute state all property/atom rho esph
 run 200
 write_dump all custom {{out}} id x y z vx vy vz c_state[1] c_state[2] modify format float %.17g

@@ -15,6 +15,12 @@ Bounds and why:
   ~1.5 % low at every resolution.  With the standard continuity equation
   (`continuity mean`) the Rankine-Hugoniot state is recovered: post-shock
   density within 0.5 % of the exact value.
+- `transport contact` (particles move with the kernel mean of their contact
+  velocity corrections) keeps (14) and the spacing consistent in 1D: the
+  shocked density and pressure within 0.5 % of Rankine-Hugoniot (as for
+  `continuity mean`; the paper's method is 1-2 % off), and the L1 density
+  error keeps falling: by at least 1.4x per doubling of N from 400 to 1600
+  (observed order 0.6; the paper's method falls by 1.2x and 1.17x).
 """
 
 import json
@@ -32,11 +38,13 @@ RIGHT = (1200.0, 0.0, 1.0e4, 3.0)
 X0 = 0.05
 
 
-def run_sod(tmp_path, n, continuity="contact", scheme="euler"):
-    done = run_example("sod/in.sod", tmp_path, "N", n, "continuity", continuity, "scheme", scheme)
+def run_sod(tmp_path, n, continuity="contact", scheme="euler", transport="particle"):
+    done = run_example("sod/in.sod", tmp_path, "N", n, "continuity", continuity, "scheme", scheme,
+                       "transport", transport)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     printed = dict(re.findall(r"^L1 (\w+) (\S+)$", done.stdout, re.M))
-    stem = tmp_path / f"sod_N{n}_{scheme}_{continuity}"
+    tag = continuity + ("-transport" if transport == "contact" else "")
+    stem = tmp_path / f"sod_N{n}_{scheme}_{tag}"
     errors = json.loads(stem.with_suffix(".json").read_text())
     assert set(printed) == {"rho", "u", "p", "e"}
     for q in printed:
@@ -112,3 +120,18 @@ def test_kdk_scheme_runs_the_shock_tube(tmp_path):
     errors, _ = run_sod(tmp_path, 200, scheme="kdk")
     for q in ("rho", "u", "p", "e"):
         assert errors[q] < 0.05, (q, errors[q])
+
+
+def test_transport_contact_recovers_the_shocked_state_and_converges(tmp_path):
+    runs = {n: run_sod(tmp_path, n, transport="contact") for n in (400, 800, 1600)}
+    errors, columns = runs[800]
+    t = errors["t"]
+    wave = exact_riemann.wave_pattern(LEFT, RIGHT)
+    contact = X0 + wave["u_star"] * t
+    shock = X0 + wave["right"][1] * t
+    dx = 0.1 / 800
+    rho_shocked, p_shocked = plateau_values(columns, t, contact + 20 * dx, shock - 10 * dx)
+    assert rho_shocked == pytest.approx(wave["rho_star_r"], rel=5e-3)
+    assert p_shocked == pytest.approx(wave["p_star"], rel=5e-3)
+    l1 = [runs[n][0]["rho"] for n in (400, 800, 1600)]
+    assert l1[0] / l1[1] > 1.4 and l1[1] / l1[2] > 1.4, l1
