@@ -191,6 +191,63 @@ def shock_tube_section(tmp):
               "rarefaction is smeared as well. This is the main accuracy limitation of the paper's "
               "method found so far.", "",
               "![shock2d](figures/shock2d.png)", ""]
+    lines += shock_tube_variants(tmp)
+    return lines
+
+
+def shock_tube_variants(tmp):
+    """The star-state plateaus of in.shock2d (s = 1) for smoothing and transport variants, and
+    the kernel's gradient moment on a stretched lattice (tools/kernel_moments.py)."""
+    import bench
+    import kernel_moments
+    dat = bench.shock_dat(os.environ["LAMMPS_SOURCE_DIR"])
+    aspects = [0.625, 0.8, 1.0, 1.25, 1.67]
+    lines = ["### Why the 2D plateaus are off: the kernel on a stretched lattice", "",
+             "The flow is quasi-1D (`fix setforce NULL 0 0`): the rows keep their spacing d while "
+             "the spacing along x becomes a d, with a = rho0/rho (a = 1.67 on the left plateau, "
+             "0.625 on the right one). D = sqrt(m/rho) (B.1) is the geometric mean of the two "
+             "spacings, so with the paper's h = D the kernel sees a stretched neighbourhood. The "
+             "SPH gradient of a linear field on such a lattice is g times the exact one (g from "
+             "kernel (47) by tools/kernel_moments.py; 1 = consistent):", "",
+             "| smoothing | " + " | ".join(f"a = {a:g}" for a in aspects) + " |",
+             "|---|" + "---|" * len(aspects)]
+    for smoothing in (1.0, 1.5, 2.0):
+        lines.append(f"| {smoothing:g} | " + " | ".join(
+            f"{kernel_moments.gradient_moment(a, smoothing):.4f}" for a in aspects) + " |")
+    lines += ["", "At h = D the expanded left plateau (a = 1.67) sees gradients ~15-20 % too small "
+              "(its expansion rate, hence its density, lags), while with smoothing 1.5-2 the "
+              "moment stays within 2 % of 1. The runs below (s = 1, growth 4, examples/"
+              "lammps-shock-tube/in.shock2d with -var smoothing, -var transport, -var continuity) "
+              "give the mean density error of the two star-state plateaus against the exact "
+              "solution:", "",
+              "| smoothing | continuity | transport | wall s | L1 rho | left plateau | right plateau |",
+              "|---|---|---|---|---|---|---|"]
+    for smoothing in ("1.0", "1.5", "2.0"):
+        for continuity, transport in (("contact", "particle"), ("mean", "particle"),
+                                      ("contact", "contact")):
+            out = tmp / f"shock2d_{smoothing}_{continuity}_{transport}"
+            out.mkdir(parents=True)
+            done = subprocess.run(
+                [str(LMP), "-in", "examples/lammps-shock-tube/in.shock2d", "-log", "none",
+                 "-nocite", "-var", "growth", "4", "-var", "smoothing", smoothing, "-var",
+                 "continuity", continuity, "-var", "transport", transport, "-var", "out",
+                 str(out)], cwd=REPO, capture_output=True, text=True, timeout=600)
+            if done.returncode != 0:
+                raise RuntimeError(done.stdout[-3000:])
+            _, _, c = sod_report.read_last_snapshot(out / "riemann.dump")
+            x, rho = np.asarray(c["x"]), np.asarray(c["c_state[1]"])
+            l1, _, _ = bench.shock_l1(x, rho, 1.0, dat)
+            left, right = bench.shock_plateaus(x, rho, 1.0)
+            wall = float(LOOP.findall(done.stdout)[-1][0])
+            lines.append(f"| {smoothing} | {continuity} | {transport} | {wall:.3f} | {l1:.4f} | "
+                         f"{left:+.2%} | {right:+.2%} |")
+    lines += ["", "With h = D no variant gets the left plateau right (the kernel moment); with "
+              "smoothing 1.5, where the moment is near 1 at both plateaus' stretch, the consistent "
+              "continuity (`mean`) gets both plateaus within about 1 %, and `transport contact` "
+              "removes part of the (14) deficit and has the lowest L1. A kernel-gradient "
+              "correction (a per-particle renormalisation matrix, symmetrised over the pair to keep "
+              "conservation) would make h = D consistent on stretched lattices: the next step for "
+              "accuracy in 2D/3D, not yet implemented.", ""]
     return lines
 
 
