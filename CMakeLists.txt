@@ -19,6 +19,14 @@ endif()
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "The src/ folder of the LAMMPS source tree the plugin is loaded into")
 set(LAMMPS_SIZES "smallbig" CACHE STRING "LAMMPS integer sizes of the host build: smallbig, bigbig or smallsmall")
 option(RIEMANN_SPH_TESTS "Build the unit tests" ON)
+# full: every pair-loop specialisation; gas: gas dynamics only, without the strength (ELASTIC)
+# and heat-conduction specialisations of the pair loop (pair_style sph/riemann then stops
+# with an error on a scene that needs them); tools/bench compares the two on gas scenes
+set(RIEMANN_SPH_PHYSICS "full" CACHE STRING "Physics compiled into the pair loop: full or gas")
+set_property(CACHE RIEMANN_SPH_PHYSICS PROPERTY STRINGS full gas)
+if(NOT RIEMANN_SPH_PHYSICS MATCHES "^(full|gas)$")
+  message(FATAL_ERROR "RIEMANN_SPH_PHYSICS must be full or gas, not '${RIEMANN_SPH_PHYSICS}'")
+endif()
 
 # ---- physics core: no LAMMPS dependency ------------------------------------
 add_library(riemann_sph_core STATIC src/core/material_file.cpp)
@@ -40,6 +48,9 @@ if(LAMMPS_SOURCE_DIR)
     src/compute_sph_riemann_atom.cpp)
   target_include_directories(riemannsphplugin PRIVATE ${LAMMPS_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(riemannsphplugin PRIVATE LAMMPS_${sizes})
+  if(RIEMANN_SPH_PHYSICS STREQUAL "gas")
+    target_compile_definitions(riemannsphplugin PRIVATE RIEMANN_SPH_GAS_ONLY)
+  endif()
   target_link_libraries(riemannsphplugin PRIVATE riemann_sph_core MPI::MPI_CXX)
   target_compile_options(riemannsphplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
   # The plugin is closed on 'clear' before the atom style is deleted: keep it mapped.

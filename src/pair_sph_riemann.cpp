@@ -36,6 +36,15 @@
 using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
+// cmake -D RIEMANN_SPH_PHYSICS=gas defines RIEMANN_SPH_GAS_ONLY: the pair loop is then
+// compiled for gas dynamics only, without the strength (ELASTIC) and heat specialisations
+// (tools/bench measures what the full build costs a gas scene against it)
+#ifdef RIEMANN_SPH_GAS_ONLY
+static constexpr bool STRENGTH_AND_HEAT_COMPILED = false;
+#else
+static constexpr bool STRENGTH_AND_HEAT_COMPILED = true;
+#endif
+
 /* ---------------------------------------------------------------------- */
 
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
@@ -312,6 +321,11 @@ void PairSPHRiemann::init_style()
     error->all(FLERR,
                "Pair style sph/riemann: materials with strength (G) need solver acoustic "
                "and mechanics yes");
+  if (!STRENGTH_AND_HEAT_COMPILED && (strength_on || heat != HEAT_NONE || !mechanics_on))
+    error->all(FLERR,
+               "Pair style sph/riemann: this build has the strength/heat paths compiled out "
+               "(RIEMANN_SPH_PHYSICS=gas); {} needs a build with RIEMANN_SPH_PHYSICS=full",
+               strength_on ? "a material with strength (G)" : "heat conduction");
 
   if (plane_stress_on) {
     if (domain->dimension != 2 || kernel_dim != 2)
@@ -581,15 +595,18 @@ template <int DIM> void PairSPHRiemann::eval_dispatch()
   const int solver = mechanics_on ? (strength_on ? ELASTIC : this->solver) : NO_MECHANICS;
   // solver mean is standard SPH: the continuity form makes no difference there
   if (solver == ELASTIC) {
-    if (newton)
-      continuity_mean ? eval_heat_dispatch<DIM, 1, 1, ELASTIC>()
-                      : eval_heat_dispatch<DIM, 1, 0, ELASTIC>();
-    else
-      continuity_mean ? eval_heat_dispatch<DIM, 0, 1, ELASTIC>()
-                      : eval_heat_dispatch<DIM, 0, 0, ELASTIC>();
+    if constexpr (STRENGTH_AND_HEAT_COMPILED) {
+      if (newton)
+        continuity_mean ? eval_heat_dispatch<DIM, 1, 1, ELASTIC>()
+                        : eval_heat_dispatch<DIM, 1, 0, ELASTIC>();
+      else
+        continuity_mean ? eval_heat_dispatch<DIM, 0, 1, ELASTIC>()
+                        : eval_heat_dispatch<DIM, 0, 0, ELASTIC>();
+    }
   } else if (solver == NO_MECHANICS) {
-    newton ? eval_heat_dispatch<DIM, 1, 0, NO_MECHANICS>()
-           : eval_heat_dispatch<DIM, 0, 0, NO_MECHANICS>();
+    if constexpr (STRENGTH_AND_HEAT_COMPILED)
+      newton ? eval_heat_dispatch<DIM, 1, 0, NO_MECHANICS>()
+             : eval_heat_dispatch<DIM, 0, 0, NO_MECHANICS>();
   } else if (solver == MEAN) {
     newton ? eval_heat_dispatch<DIM, 1, 0, MEAN>() : eval_heat_dispatch<DIM, 0, 0, MEAN>();
   } else if (solver == EXACT) {
@@ -612,7 +629,10 @@ template <int DIM> void PairSPHRiemann::eval_dispatch()
 template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER>
 void PairSPHRiemann::eval_heat_dispatch()
 {
-  if constexpr (SOLVER == NO_MECHANICS) {
+  if constexpr (!STRENGTH_AND_HEAT_COMPILED) {
+    // init_style refuses heat models in this build
+    eval<DIM, NEWTON_PAIR, MEAN_CONTINUITY, SOLVER, HEAT_NONE>();
+  } else if constexpr (SOLVER == NO_MECHANICS) {
     // init_style refuses mechanics no without a heat model
     heat == HEAT_CLEARY ? eval<DIM, NEWTON_PAIR, 0, SOLVER, HEAT_CLEARY>()
                         : eval<DIM, NEWTON_PAIR, 0, SOLVER, HEAT_CONTACT>();
