@@ -15,17 +15,27 @@ doc/performance.md with its figures doc/figures/perf_*.png:
    lattice spacings s = 4, 2, 1, 0.5, 0.25 for sph/idealgas
    (examples/lammps-shock-tube/in.shock2d.idealgas) and four sph/riemann
    variants (acoustic/exact solver, euler/kdk scheme, contact/mean continuity),
-   a Pareto plot, the error ratio at equal wall time and the observed orders.
+   a Pareto plot, the error ratio at equal wall time and the observed orders;
+5. the 3D elastic solid box (examples/solid-box/in.solidbox) and heat box
+   (examples/heat-box/in.heatbox), as the gas box;
+6. scene specialisation: the gas box and shock2d with the full plugin and a
+   gas-only build (cmake -D RIEMANN_SPH_PHYSICS=gas, built once into
+   $RIEMANN_SPH_CACHE/plugin-gas-only-*), alternating;
+7. flops per pair interaction (by hand and by callgrind, tools/flops.py) against
+   the machine's peak;
+8. an elastic bar (examples/elastic-bar) against LAMMPS's pair_style smd/ulsph:
+   throughput, neighbours, and error against cost at several resolutions.
 
 Run it through the wrapper, which sets up the environment (tools/env.sh):
 
-    tools/bench            # default, about 3 minutes on 2 cores (under 4)
+    tools/bench            # default, about 6 minutes on 2 cores (under 8)
     tools/bench --quick    # about a minute, fewer steps and repeats, s = 2, 1 only
     tools/bench --full     # adds 1e6 particles, a larger Sod tube and s = 0.125
 """
 
 import argparse
 import dataclasses
+import fcntl
 import math
 import datetime
 import hashlib
@@ -45,11 +55,16 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "tools"))
 import convergence  # noqa: E402  (tools/ sibling modules)
 import exact_riemann  # noqa: E402
+import flops  # noqa: E402
 import sod_report  # noqa: E402
 DOC = REPO / "doc" / "performance.md"
 FIGURES = REPO / "doc" / "figures"
 
 GASBOX_INPUT = REPO / "examples" / "gas-box" / "in.gasbox"
+SOLIDBOX_INPUT = REPO / "examples" / "solid-box" / "in.solidbox"
+HEATBOX_INPUT = REPO / "examples" / "heat-box" / "in.heatbox"
+BAR_INPUT = REPO / "examples" / "elastic-bar" / "in.bar"
+BAR_ULSPH_INPUT = REPO / "examples" / "elastic-bar" / "in.bar.ulsph"
 SOD_INPUT = REPO / "examples" / "sod" / "in.sod"
 RIEMANN_SHOCK_INPUT = REPO / "examples" / "lammps-shock-tube" / "in.shock2d"
 LAMMPS_SHOCK_INPUT = Path("examples/PACKAGES/sph/shock_tube/shock2d.lmp")  # in LAMMPS_SOURCE_DIR
@@ -72,6 +87,42 @@ GAS_MIN_STEPS = 20
 GAS_MAX_STEPS = 2000
 BYTES_PER_PARTICLE_GUESS = 2500   # to skip gas boxes that would not fit in memory
 BACKGROUND_LIMIT = 0.25           # other processes' load (cores) that marks a run as shared
+TARGET_SPECIALISATION = 1.05      # full plugin / gas-only plugin loop time on gas scenes
+
+# the scenes of the throughput tables (sections 1 and 5): (key, title, input, mode field of
+# the particle-steps per run)
+SCENES = (
+    ("gas", "3D gas box", GASBOX_INPUT, "gas_work"),
+    ("solid", "3D elastic solid box", SOLIDBOX_INPUT, "solid_work"),
+    ("heat", "3D heat-conduction box", HEATBOX_INPUT, "heat_work"),
+)
+
+# scene specialisation (section 6): the gas-only plugin (cmake -D RIEMANN_SPH_PHYSICS=gas)
+GAS_ONLY_DEFINE = "RIEMANN_SPH_PHYSICS=gas"
+VARIANT_GAS_N = 22                # the gas box of the comparison
+EVAL_SYMBOLS = r"PairSPHRiemann::eval<"
+
+# flops per pair (section 7): callgrind on these small runs (no neighbour-list rebuild)
+FLOP_CASES = (
+    ("acoustic", "gas ACOUSTIC", GASBOX_INPUT, r"PairSPHRiemann::eval<3, 1, 0, 0, 0>\(\)",
+     "PairSPHRiemann::eval<3, 1, 0, 0, 0>", "gas"),
+    ("elastic", "solid ELASTIC", SOLIDBOX_INPUT, r"PairSPHRiemann::eval<3, 1, 0, 4, 0>\(\)",
+     "PairSPHRiemann::eval<3, 1, 0, 4, 0>", "solid"),
+)
+FLOP_N = 8
+FLOP_STEPS = 3
+
+# the elastic bar against smd/ulsph (section 8), as examples/elastic-bar
+BAR_L = 0.1
+BAR_NY = 4
+BAR_V = 1.0
+BAR_RHO = 2700.0
+BAR_K = 73e9
+BAR_G = 23e9
+BAR_CL = math.sqrt((BAR_K + 4.0 * BAR_G / 3.0) / BAR_RHO)
+BAR_STRESS = -BAR_RHO * BAR_CL * BAR_V          # the plateau sigma_xx behind the fronts
+BAR_STYLES = (("riemann", "sph/riemann", BAR_INPUT, "riemann_N%d.dump", "v_sigma"),
+              ("ulsph", "smd/ulsph (LAMMPS)", BAR_ULSPH_INPUT, "ulsph_N%d.dump", "c_stress[1]"))
 
 # error against cost (section 4): LAMMPS's shock tube at lattice spacing s
 SHOCK_LEFT = (1.0, 0.0, 1.0, 1.4)       # rho, u, p, gamma (x < 1)
@@ -123,14 +174,25 @@ class Mode:
     retries: int         # extra runs of a case whose best run shared the machine
     pareto_spacings: tuple   # lattice spacings of the error-against-cost study
     pareto_repeats: int      # runs per (method, spacing)
+    scene_sizes: tuple = (10, 22, 46)   # N of the N^3 solid and heat boxes
+    solid_work: float = 2.0e6           # particle-steps per solid-box run
+    heat_work: float = 4.0e6            # ... per heat-box run
+    scene_repeats: int = 3
+    variant_rounds: int = 5             # alternating full / gas-only rounds
+    variant_work: float = 3.0e6         # particle-steps per gas-box run of the comparison
+    bar_sizes: tuple = (50, 100, 200, 400)  # particles along the elastic bar
+    bar_repeats: int = 3
 
 
 MODES = {
-    "quick": Mode("quick", (10, 22, 46), 1.0e6, (200, 800, 3200), 1, 3, 1, (2.0, 1.0), 1),
+    "quick": Mode("quick", (10, 22, 46), 1.0e6, (200, 800, 3200), 1, 3, 1, (2.0, 1.0), 1,
+                  scene_sizes=(22,), solid_work=0.5e6, heat_work=1.0e6, scene_repeats=1,
+                  variant_rounds=2, variant_work=0.5e6, bar_sizes=(50, 100), bar_repeats=1),
     "default": Mode("default", (10, 22, 46), 6.0e6, (200, 800, 3200), 3, 3, 3,
                     (4.0, 2.0, 1.0, 0.5, 0.25), 3),
     "full": Mode("full", (10, 22, 46, 100), 6.0e6, (200, 800, 3200, 12800), 3, 3, 3,
-                 (4.0, 2.0, 1.0, 0.5, 0.25, 0.125), 3),
+                 (4.0, 2.0, 1.0, 0.5, 0.25, 0.125), 3, scene_sizes=(10, 22, 46, 100),
+                 bar_sizes=(50, 100, 200, 400, 800)),
 }
 
 
@@ -335,19 +397,34 @@ def gas_steps(n, work):
     return min(GAS_MAX_STEPS, max(GAS_MIN_STEPS, int(round(work / n ** 3))))
 
 
-def bench_gasbox(runner, mode, skipped):
-    results = {}   # (n, nprocs) -> Run
+def bench_box(runner, skipped, input_path, prefix, sizes, work, repeats, retries, title):
+    """N^3 boxes of an examples/*-box input on 1 and 2 ranks: (n, nprocs) -> Run."""
+    results = {}
     avail = mem_available_bytes()
-    for n in mode.gas_sizes:
+    for n in sizes:
         need = n ** 3 * BYTES_PER_PARTICLE_GUESS
         if avail is not None and need > 0.5 * avail:
-            skipped.append("gas box N = %d (%d particles): needs about %.1f GB, %.1f GB available"
-                           % (n, n ** 3, need / 1e9, avail / 1e9))
+            skipped.append("%s N = %d (%d particles): needs about %.1f GB, %.1f GB available"
+                           % (title, n, n ** 3, need / 1e9, avail / 1e9))
             continue
-        args = ["-in", GASBOX_INPUT, "-var", "n", n, "-var", "steps", gas_steps(n, mode.gas_work)]
-        cases = {(n, p): ("gasbox_n%d_np%d" % (n, p), p, args, REPO) for p in RANKS}
-        results.update(runner.best_of(mode.repeats, mode.retries, cases))
+        args = ["-in", input_path, "-var", "n", n, "-var", "steps", gas_steps(n, work)]
+        cases = {(n, p): ("%s_n%d_np%d" % (prefix, n, p), p, args, REPO) for p in RANKS}
+        results.update(runner.best_of(repeats, retries, cases))
     return results
+
+
+def bench_gasbox(runner, mode, skipped):
+    return bench_box(runner, skipped, GASBOX_INPUT, "gasbox", mode.gas_sizes, mode.gas_work,
+                     mode.repeats, mode.retries, "gas box")
+
+
+def bench_scenes(runner, mode, skipped):
+    """The solid and heat boxes (section 5): scene key -> {(n, nprocs): Run}."""
+    out = {}
+    for key, title, path, work in SCENES[1:]:
+        out[key] = bench_box(runner, skipped, path, key + "box", mode.scene_sizes,
+                             getattr(mode, work), mode.scene_repeats, mode.retries, title)
+    return out
 
 
 def bench_sod(runner, mode):
@@ -587,6 +664,351 @@ def orders(points, attr="l1"):
 
 
 # ----------------------------------------------------------------------------
+# scene specialisation: the gas-only plugin (section 6)
+
+def cmake_cache_value(build, name):
+    """A variable of a CMake build folder's CMakeCache.txt, or None."""
+    try:
+        for line in (Path(build) / "CMakeCache.txt").read_text().splitlines():
+            if line.startswith(name + ":"):
+                return line.split("=", 1)[1]
+    except OSError:
+        pass
+    return None
+
+
+def main_build_dir():
+    return Path(os.environ.get("RIEMANN_SPH_BUILD", REPO / "build"))
+
+
+def gas_only_build_dir():
+    """The gas-only build's own folder, outside the checkout and one per checkout."""
+    cache = Path(os.environ.get("RIEMANN_SPH_CACHE", Path.home() / ".cache" / "riemann-sph"))
+    key = hashlib.sha1(str(REPO).encode()).hexdigest()[:10]
+    return cache / ("plugin-gas-only-%s" % key)
+
+
+@dataclasses.dataclass(frozen=True)
+class VariantBuild:
+    library: Path
+    folder: Path
+    seconds: float       # configure + build time of this call
+    rebuilt: bool        # something was compiled (sources changed since the last build)
+    configure: list      # the cmake configure command
+
+
+def build_gas_only(lammps_src=None):
+    """Configure (the first time) and build the gas-only plugin (cmake -D
+    RIEMANN_SPH_PHYSICS=gas) in gas_only_build_dir(); ninja recompiles only what changed
+    since the last call. LAMMPS_SOURCE_DIR is that of the main build (its CMakeCache.txt),
+    so both plugins are built against the same LAMMPS. A lock file serialises concurrent
+    calls (tools/bench and the test suite)."""
+    lammps_src = (lammps_src or cmake_cache_value(main_build_dir(), "LAMMPS_SOURCE_DIR")
+                  or str(Path(os.environ.get("LAMMPS_SOURCE_DIR", "")) / "src"))
+    folder = gas_only_build_dir()
+    folder.mkdir(parents=True, exist_ok=True)
+    configure = ["cmake", "-S", str(REPO), "-B", str(folder), "-G", "Ninja",
+                 "-D", "CMAKE_BUILD_TYPE=Release", "-D", "LAMMPS_SOURCE_DIR=%s" % lammps_src,
+                 "-D", "RIEMANN_SPH_TESTS=OFF", "-D", GAS_ONLY_DEFINE]
+    start = time.monotonic()
+    with open(folder / ".bench.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (folder / "build.ninja").is_file():
+            done = subprocess.run(configure, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                  text=True)
+            if done.returncode != 0:
+                raise BenchError("configuring the gas-only plugin failed:\n  %s\n%s"
+                                 % (shlex.join(configure), done.stdout[-3000:]))
+        done = subprocess.run(["cmake", "--build", str(folder), "--target", "riemannsphplugin"],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if done.returncode != 0:
+            raise BenchError("building the gas-only plugin in %s failed:\n%s"
+                             % (folder, done.stdout[-3000:]))
+    library = folder / "riemannsphplugin.so"
+    if not library.is_file():
+        raise BenchError("no %s after the gas-only build" % library)
+    return VariantBuild(library, folder, time.monotonic() - start,
+                        "Linking" in done.stdout, configure)
+
+
+def snapshot_library(library, dest):
+    """Copy one plugin library to dest (its own LAMMPS_PLUGIN_PATH folder); its SHA-256."""
+    dest.mkdir(parents=True, exist_ok=True)
+    shutil.copy2(library, dest / library.name)
+    return hashlib.sha256((dest / library.name).read_bytes()).hexdigest()
+
+
+@dataclasses.dataclass
+class VariantCase:
+    """One gas scene run alternately with the full and the gas-only plugin."""
+    key: str
+    title: str
+    full: Run            # fastest run of each, all loop times attached
+    gas: Run
+    pair_ratios: list    # full / gas-only loop time, round by round
+    order: list          # which ran first in each round
+
+    @property
+    def ratio(self):
+        return self.full.loop_time / self.gas.loop_time
+
+    @property
+    def pair_time_ratio(self):
+        return self.full.sections["Pair"]["avg"] / self.gas.sections["Pair"]["avg"]
+
+    @property
+    def median_ratio(self):
+        r = sorted(self.pair_ratios)
+        return r[len(r) // 2] if len(r) % 2 else 0.5 * (r[len(r) // 2 - 1] + r[len(r) // 2])
+
+
+def bench_variants(runner, gas_runner, mode):
+    """The gas box (N = VARIANT_GAS_N) and LAMMPS's shock2d case (in.shock2d) with the full
+    plugin and the gas-only one, alternating: round k runs full then gas-only when k is
+    even, the other way round when it is odd, so that a slow drift of the machine hits
+    both alike. One rank. Returns a list of VariantCase."""
+    out = runner.workdir / "variant_shock"
+    out.mkdir(parents=True, exist_ok=True)
+    n = VARIANT_GAS_N
+    cases = [
+        ("gasbox", "3D gas box, %d particles" % n ** 3,
+         ["-in", GASBOX_INPUT, "-var", "n", n, "-var", "steps", gas_steps(n, mode.variant_work)]),
+        ("shock2d", "LAMMPS's shock2d case (in.shock2d), 2008 particles",
+         ["-in", RIEMANN_SHOCK_INPUT, "-var", "out", out]),
+    ]
+    results = []
+    for key, title, args in cases:
+        runs = {"full": [], "gas": []}
+        order = []
+        for k in range(mode.variant_rounds):
+            first = ("full", "gas") if k % 2 == 0 else ("gas", "full")
+            order.append(first[0])
+            for which in first:
+                r = (runner if which == "full" else gas_runner).run(
+                    "variant_%s_%s_r%d" % (key, which, k), 1, args, REPO)
+                runs[which].append(r)
+        for which in runs:
+            if len({(r.steps, r.atoms) for r in runs[which]}) != 1:
+                raise BenchError("variant %s: repeats disagree on steps/atoms" % key)
+        if (runs["full"][0].steps, runs["full"][0].atoms) != (runs["gas"][0].steps,
+                                                             runs["gas"][0].atoms):
+            raise BenchError("variant %s: the full and the gas-only plugin ran different "
+                             "steps/atoms" % key)
+        best = {}
+        for which, rs in runs.items():
+            best[which] = min(rs, key=lambda r: r.loop_time)
+            best[which].loop_times = [r.loop_time for r in rs]
+        results.append(VariantCase(key, title, best["full"], best["gas"],
+                                   [f.loop_time / g.loop_time
+                                    for f, g in zip(runs["full"], runs["gas"])], order))
+    return results
+
+
+def gas_only_refusal(gas_runner):
+    """The error the gas-only plugin gives the solid box (it must refuse it)."""
+    cmd = gas_runner.command(1, ["-in", SOLIDBOX_INPUT, "-var", "n", 4, "-var", "steps", 1,
+                                 "-log", "none"])
+    env = dict(os.environ, LAMMPS_PLUGIN_PATH=str(gas_runner.plugin_dir))
+    proc = subprocess.run(cmd, cwd=REPO, env=env, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True, errors="replace")
+    errors = [line for line in proc.stdout.splitlines() if line.startswith("ERROR")]
+    if proc.returncode == 0 or not errors or "compiled out" not in errors[0]:
+        raise BenchError("the gas-only plugin did not refuse the solid box:\n  %s\n%s"
+                         % (shlex.join(cmd), "\n".join(proc.stdout.splitlines()[-20:])))
+    return errors[0]
+
+
+# ----------------------------------------------------------------------------
+# flops per pair (section 7)
+
+@dataclasses.dataclass
+class FlopCount:
+    kind: str            # acoustic / elastic (flops.HAND_COUNTS)
+    label: str
+    scene: str           # gas / solid: whose throughput table gives the time per pair
+    function: str        # the demangled eval<> instantiation
+    run: Run             # LAMMPS's output of the run under callgrind
+    calls: int           # eval<> calls
+    listed_pairs: int    # neighbour-list pairs the calls went through
+    inside_pairs: int    # ... inside the kernel support (executed square roots)
+    machine: dict        # executed flops by class (flops.CLASSES)
+    instructions: int    # executed instructions of eval<> itself
+    simd: set            # the arithmetic forms in the compiled function
+    command: list
+    wall_s: float
+
+    @property
+    def machine_total(self):
+        return sum(self.machine.values())
+
+    @property
+    def inside_fraction(self):
+        return self.inside_pairs / self.listed_pairs
+
+    def hand_per_listed(self):
+        out_f, in_f = flops.hand_totals(self.kind)
+        return self.inside_fraction * in_f + (1.0 - self.inside_fraction) * out_f
+
+
+def count_flops(runner):
+    """Each FLOP_CASES eval<> instantiation under callgrind on a small box (FLOP_N^3,
+    FLOP_STEPS steps, one rank, no mpirun): its executed instructions, named by objdump.
+    Returns (list of FlopCount, None) or ([], why not)."""
+    valgrind = shutil.which("valgrind")
+    if valgrind is None or shutil.which("objdump") is None or shutil.which("nm") is None:
+        return [], "valgrind, objdump or nm is not installed"
+    library = runner.plugin_dir / "riemannsphplugin.so"
+    results = []
+    for kind, label, path, symbol, name, scene in FLOP_CASES:
+        start, size, demangled = flops.function_symbol(library, symbol)
+        instructions = flops.disassemble(library, start, size)
+        outfile = runner.workdir / ("callgrind_%s.out" % kind)
+        log = runner.workdir / "logs" / ("callgrind_%s.log" % kind)
+        log.parent.mkdir(parents=True, exist_ok=True)
+        cmd = [valgrind, "--tool=callgrind", "--dump-instr=yes", "--collect-atstart=no",
+               "--toggle-collect=*%s*" % name, "--callgrind-out-file=%s" % outfile,
+               runner.lmp, "-in", str(path), "-var", "n", str(FLOP_N), "-var", "steps",
+               str(FLOP_STEPS), "-log", str(log)]
+        env = dict(os.environ, LAMMPS_PLUGIN_PATH=str(runner.plugin_dir))
+        t0 = time.monotonic()
+        proc = subprocess.run(cmd, cwd=REPO, env=env, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True, errors="replace")
+        wall = time.monotonic() - t0
+        if proc.returncode != 0 or not outfile.is_file():
+            raise BenchError("callgrind run failed (exit status %d):\n  %s\n%s"
+                             % (proc.returncode, shlex.join(cmd), proc.stderr[-3000:]))
+        run = parse_output(proc.stdout, cmd, REPO, wall, log.read_text(errors="replace"))
+        counts, calls = flops.parse_callgrind(outfile.read_text(errors="replace"), name)
+        machine, executed, sqrts, unknown = flops.machine_count(counts, instructions)
+        if unknown or not calls or not sqrts:
+            raise BenchError("callgrind of %s: %d calls, %d square roots, %d executions "
+                             "outside the disassembled function" % (name, calls, sqrts, unknown))
+        if run.neigh_builds != 0:
+            raise BenchError("callgrind of %s: the neighbour list was rebuilt during the run "
+                             "(%d builds), so the pairs per call are not known"
+                             % (name, run.neigh_builds))
+        listed = int(round(calls * run.atoms * run.ave_neighs))
+        results.append(FlopCount(kind, label, scene, demangled, run, calls, listed, sqrts,
+                                 machine, executed, flops.static_mix(instructions), cmd, wall))
+        if runner.verbose:
+            print("  callgrind %-18s %d calls, %d listed pairs, %d inside, %.1f flops/listed "
+                  "pair (hand %.1f), wall %.1f s"
+                  % (label, calls, listed, sqrts, sum(machine.values()) / listed,
+                     results[-1].hand_per_listed(), wall), flush=True)
+    return results, None
+
+
+# ----------------------------------------------------------------------------
+# the elastic bar: sph/riemann against smd/ulsph (section 8)
+
+@dataclasses.dataclass
+class BarPoint:
+    style: str           # riemann / ulsph
+    n: int               # particles along the bar
+    run: Run
+    final_time: float
+    l1: float            # mean |sigma_xx - exact| / |plateau|
+    plateau: float       # mean sigma_xx in the inner half of the plateau / exact - 1
+    front: float         # mean distance of the two half-plateau crossings from the exact
+                         # fronts, in lattice spacings (> 0: ahead)
+    neighbours: float    # particles within 2 dx, per particle (both of a pair count)
+    profile: tuple       # (x, sigma) sorted by x, for the figure
+
+    @property
+    def dx(self):
+        return BAR_L / self.n
+
+    @property
+    def ns_per_neighbour_pair(self):
+        """Pair time (all ranks) per step and kernel-neighbour pair."""
+        pairs = self.run.steps * self.run.atoms * self.neighbours / 2.0
+        return self.run.sections["Pair"]["avg"] * self.run.nprocs / pairs * 1e9
+
+
+def bar_exact(x, t):
+    """Exact sigma_xx of the colliding halves at time t: the plateau between the fronts."""
+    import numpy as np
+    return np.where(np.abs(x - 0.5 * BAR_L) < BAR_CL * t, BAR_STRESS, 0.0)
+
+
+def kernel_neighbours(x, y, z, dx, ly, lz):
+    """Mean number of other particles within 2 dx (periodic in y and z)."""
+    import numpy as np
+    from scipy.spatial import cKDTree
+    base = np.column_stack([x, y, z])
+    images = [base + [0.0, a * ly, b * lz] for a in (-1, 0, 1) for b in (-1, 0, 1)]
+    tree = cKDTree(np.vstack(images))
+    counts = tree.query_ball_point(base, r=2.0 * dx * (1.0 - 1e-9), return_length=True)
+    return float(np.mean(counts) - 1.0)
+
+
+def bar_errors(x, sigma, t, dx):
+    """(L1, plateau error, front error in dx) of one bar profile against bar_exact."""
+    import numpy as np
+    l1 = float(np.mean(np.abs(sigma - bar_exact(x, t))) / abs(BAR_STRESS))
+    reach = BAR_CL * t
+    inner = np.abs(x - 0.5 * BAR_L) < 0.5 * reach
+    plateau = float(sigma[inner].mean() / BAR_STRESS - 1.0)
+    # the half-plateau crossings: columns (mean over the cross-section) along x
+    order = np.argsort(x)
+    xs, ss = x[order], sigma[order]
+    cols = np.round(xs / dx).astype(int)
+    keys, start = np.unique(cols, return_index=True)
+    xc = np.add.reduceat(xs, start) / np.diff(np.append(start, len(xs)))
+    sc = np.add.reduceat(ss, start) / np.diff(np.append(start, len(xs)))
+    half = 0.5 * BAR_STRESS
+    fronts = []
+    for side in (-1, 1):
+        sel = (xc - 0.5 * BAR_L) * side >= 0
+        xs_, ss_ = xc[sel], sc[sel]
+        if side < 0:
+            xs_, ss_ = xs_[::-1], ss_[::-1]
+        # walk from the middle outwards to the first column above half the plateau
+        k = np.argmax(ss_ > half) if np.any(ss_ > half) else None
+        if not k:
+            return l1, plateau, float("nan")
+        a, b = ss_[k - 1], ss_[k]
+        xf = xs_[k - 1] + (half - a) / (b - a) * (xs_[k] - xs_[k - 1])
+        fronts.append(abs(xf - 0.5 * BAR_L) - reach)
+    return l1, plateau, float(np.mean(fronts) / dx)
+
+
+def bench_bar(runner, mode):
+    """examples/elastic-bar in.bar (sph/riemann) and in.bar.ulsph (smd/ulsph) at each of
+    mode.bar_sizes, one rank, the cases interleaved. Returns a list of BarPoint."""
+    cases, outs = {}, {}
+    for n in mode.bar_sizes:
+        for style, _, path, dump, _ in BAR_STYLES:
+            out = runner.workdir / "bar" / ("%s_N%d" % (style, n))
+            out.mkdir(parents=True, exist_ok=True)
+            cases[(style, n)] = ("bar_%s_N%d" % (style, n), 1,
+                                 ["-in", path, "-var", "N", n, "-var", "ny", BAR_NY,
+                                  "-var", "out", out], REPO)
+            outs[(style, n)] = out / (dump % n)
+    best = runner.best_of(mode.bar_repeats, mode.retries, cases)
+    points = []
+    for (style, n), run in sorted(best.items(), key=lambda kv: (kv[0][1], kv[0][0])):
+        column = {s[0]: s[4] for s in BAR_STYLES}[style]
+        try:
+            _, _, cols = sod_report.read_last_snapshot(outs[(style, n)])
+        except (OSError, ValueError) as err:
+            raise BenchError("%s: cannot read %s: %s" % (run.label, outs[(style, n)], err))
+        if run.final_time is None:
+            raise BenchError("%s printed no final time" % run.label)
+        if len(cols["x"]) != run.atoms:
+            raise BenchError("%s: %d particles in the dump, LAMMPS ran %d"
+                             % (run.label, len(cols["x"]), run.atoms))
+        dx = BAR_L / n
+        l1, plateau, front = bar_errors(cols["x"], cols[column], run.final_time, dx)
+        order = cols["x"].argsort()
+        points.append(BarPoint(style, n, run, run.final_time, l1, plateau, front,
+                               kernel_neighbours(cols["x"], cols["y"], cols["z"], dx,
+                                                 BAR_NY * dx, BAR_NY * dx),
+                               (cols["x"][order], cols[column][order])))
+    return points
+
+
+# ----------------------------------------------------------------------------
 # machine and provenance
 
 def cpu_model():
@@ -656,6 +1078,23 @@ def snapshot_plugin(dest):
         shutil.copy2(lib, dest / lib.name)
         digest.update((dest / lib.name).read_bytes())
     return digest.hexdigest()
+
+
+def compiler_description():
+    """The main build's compiler and its Release flags (CMakeCache.txt), e.g. 'g++ 12.2.0,
+    -O3 -DNDEBUG (no -march: x86-64 baseline)'."""
+    build = main_build_dir()
+    cxx = cmake_cache_value(build, "CMAKE_CXX_COMPILER") or "c++"
+    flags = " ".join(f for f in ((cmake_cache_value(build, "CMAKE_CXX_FLAGS") or ""),
+                                 (cmake_cache_value(build, "CMAKE_CXX_FLAGS_RELEASE") or ""))
+                     if f.strip())
+    try:
+        version = subprocess.run([cxx, "-dumpfullversion"], stdout=subprocess.PIPE,
+                                 stderr=subprocess.DEVNULL, text=True).stdout.strip()
+    except OSError:
+        version = ""
+    march = "" if "-march" in flags else " (no -march: the x86-64 baseline, SSE2)"
+    return "%s %s, `%s`%s" % (Path(cxx).name, version, flags.strip(), march)
 
 
 def git_state():
@@ -1250,11 +1689,566 @@ def pareto_section(points, figure, stamp_md, lammps_source, mode):
     return out, met, text
 
 
+# ----------------------------------------------------------------------------
+# sections 5-8
+
+@dataclasses.dataclass
+class Extra:
+    """What sections 5-8 measured."""
+    scenes: dict             # 'solid' / 'heat' -> {(n, nprocs): Run}
+    variants: list           # VariantCase
+    variant_build: VariantBuild
+    variant_sha: str
+    gas_only_refusal: str    # the error the gas-only plugin gives a solid scene
+    instantiations: dict     # 'full' / 'gas' -> number of eval<> instantiations
+    library_bytes: dict      # 'full' / 'gas' -> size of the library
+    flop_counts: list        # FlopCount
+    flop_skip: str           # why there is no machine count, or None
+    cpu: dict                # flops.cpu_facts()
+    compiler: str            # compiler and Release flags of the main build
+    bar: list                # BarPoint
+
+    def runs(self):
+        rs = [r for scene in self.scenes.values() for r in scene.values()]
+        rs += [r for v in self.variants for r in (v.full, v.gas)]
+        rs += [p.run for p in self.bar]
+        return rs
+
+
+def plot_scenes(gas, scenes, prov, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4.4))
+    data = [("gas", gas)] + [(k, scenes[k]) for k in ("solid", "heat") if k in scenes]
+    titles = {k: t for k, t, _, _ in SCENES}
+    for (key, runs), color in zip(data, ("C0", "C1", "C2")):
+        for nprocs, marker, ls in zip(RANKS, "os", ("-", "--")):
+            ns = sorted(n for n, p in runs if p == nprocs)
+            if not ns:
+                continue
+            ax.plot([n ** 3 for n in ns], [runs[(n, nprocs)].particle_steps_per_s for n in ns],
+                    marker=marker, ls=ls, color=color,
+                    label="%s, %d rank%s" % (titles[key], nprocs, "" if nprocs == 1 else "s"))
+            ax2.plot([n ** 3 for n in ns], [runs[(n, nprocs)].ns_per_pair for n in ns],
+                     marker=marker, ls=ls, color=color)
+    for a in (ax, ax2):
+        a.set_xscale("log")
+        a.set_ylim(bottom=0)
+        a.set_xlabel("particles")
+        a.grid(True, which="both", alpha=0.3)
+    ax.set_ylabel("particle-steps / s")
+    ax.set_title("throughput of the 3D scenes")
+    ax.legend(fontsize=7)
+    ax2.set_ylabel("ns of Pair time per listed pair")
+    ax2.set_title("cost per neighbour pair")
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    _footer(fig, prov)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot_bar(points, prov, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4.4))
+    styles = {"riemann": ("C1", "s"), "ulsph": ("C0", "o")}
+    for style, label, _, _, _ in BAR_STYLES:
+        ps = sorted((p for p in points if p.style == style), key=lambda p: p.n)
+        if not ps:
+            continue
+        color, marker = styles[style]
+        ax.plot([p.run.loop_time for p in ps], [p.l1 for p in ps], color=color, marker=marker,
+                label=label)
+        for p in ps:
+            ax.annotate("N=%d" % p.n, (p.run.loop_time, p.l1), textcoords="offset points",
+                        xytext=(4, 4), fontsize=7, color=color)
+        finest = ps[-1]
+        x, s = finest.profile
+        ax2.plot(x * 1e3, s / 1e6, ".", ms=2, color=color, label="%s, N = %d" % (label, finest.n))
+    if points:
+        finest = max(points, key=lambda p: p.n)
+        xs = __import__("numpy").linspace(0.0, BAR_L, 2001)
+        ax2.plot(xs * 1e3, bar_exact(xs, finest.final_time) / 1e6, "k-", lw=1, label="exact")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("loop time, one rank (s)")
+    ax.set_ylabel("L1 of sigma_xx / |plateau|")
+    ax.set_title("error against cost (lower left is better)", fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax2.set_xlabel("x (mm)")
+    ax2.set_ylabel("sigma_xx (MPa)")
+    ax2.set_title("profiles at the finest lattice", fontsize=10)
+    ax2.legend(fontsize=7, loc="center")
+    fig.suptitle("elastic aluminium bar, halves colliding at %g m/s, 3D periodic %dx%d "
+                 "cross-section" % (BAR_V, BAR_NY, BAR_NY), fontsize=11)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    _footer(fig, prov)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def box_table(runs):
+    rows = []
+    for (n, p) in sorted(runs):
+        r = runs[(n, p)]
+        rows.append([n ** 3, p, r.steps, "%.4g" % r.loop_time, fmt_rate(r.particle_steps_per_s),
+                     "%.1f" % r.pairs_per_atom, "%.1f" % r.ns_per_pair,
+                     "%.0f" % r.bytes_per_particle]
+                    + ["%.1f" % r.pct(s) for s in PROFILE] + load_cells(r))
+    return md_table(["particles", "ranks", "steps", "loop time (s)", "particle-steps/s",
+                     "pairs/atom", "ns/pair", "bytes/particle"]
+                    + ["%% %s" % s for s in PROFILE] + LOAD_HEADER, rows)
+
+
+def largest_common(*runsets, nprocs=1):
+    """The largest N run on nprocs in every one of the run sets."""
+    common = set.intersection(*[{n for n, p in rs if p == nprocs} for rs in runsets])
+    return max(common) if common else None
+
+
+def scenes_section(gas, scenes, mode, figure, stamp_md):
+    out = ["## 5. 3D solid and heat-conduction boxes", ""]
+    out.append("The gas box of section 1 with the two other physics of the pair style, on the "
+               "same jittered simple cubic lattice (spacing 0.01 m, periodic), on 1 and 2 MPI "
+               "ranks, 1-rank and 2-rank runs alternating, S = max(%d, min(%d, W / N^3)) steps:"
+               % (GAS_MIN_STEPS, GAS_MAX_STEPS))
+    out.append("")
+    out.append("- solid: `examples/solid-box/in.solidbox -var n N -var steps S`, elastic "
+               "aluminium (material `aluminium-elastic`: EOS (50) with K = 73 GPa, G = 23 GPa, "
+               "no yield; rho = 2700 kg/m^3) with the gas box's 20 m/s random velocity field, "
+               "as solid_box() of unittest/python/test_strength.py: the strength path "
+               "(ELASTIC) of the pair loop, the deviatoric stress and rotation rates, W = %s."
+               % fmt_rate(mode.solid_work) + pair_note(scenes.get("solid", {})))
+    out.append("- heat: `examples/heat-box/in.heatbox -var n N -var steps S`, heat conduction "
+               "alone (`mechanics no heat contact`, eqs. (43), (46)) between aluminium "
+               "(x < L/2, 300 K) and brass (1000 K), the Table-I materials, particles at rest "
+               "(the neighbour list is built once), time step (41) with beta_heat 0.15, "
+               "W = %s." % fmt_rate(mode.heat_work) + pair_note(scenes.get("heat", {})))
+    out.append("")
+    for key, title, _, _ in SCENES[1:]:
+        if key not in scenes:
+            continue
+        out.append("**%s**" % title)
+        out.append("")
+        out.append(box_table(scenes[key]))
+        out.append("")
+    rows = []
+    for key, title, _, _ in SCENES:
+        runs = gas if key == "gas" else scenes.get(key, {})
+        for n in sorted({n for n, _ in runs}):
+            if (n, 1) in runs and (n, 2) in runs:
+                s = runs[(n, 1)].loop_time / runs[(n, 2)].loop_time
+                rows.append([title, n ** 3, "%.4g" % runs[(n, 1)].loop_time,
+                             "%.4g" % runs[(n, 2)].loop_time, "%.2fx" % s, "%.0f%%" % (50 * s)])
+    out.append(md_table(["scene", "particles", "loop time 1 rank (s)", "loop time 2 ranks (s)",
+                         "speed-up", "parallel efficiency"], rows))
+    out.append("")
+    n = largest_common(gas, *scenes.values())
+    if n is not None:
+        g = gas[(n, 1)]
+        rows = []
+        for key, title, _, _ in SCENES:
+            r = g if key == "gas" else scenes[key][(n, 1)]
+            rows.append([title, fmt_rate(r.particle_steps_per_s),
+                         "%.2f" % (r.particle_steps_per_s / g.particle_steps_per_s),
+                         "%.1f" % r.ns_per_pair, "%.2f" % (r.ns_per_pair / g.ns_per_pair),
+                         "%.0f" % r.bytes_per_particle,
+                         "%.2f" % (r.bytes_per_particle / g.bytes_per_particle)])
+        out.append("At %d particles on one rank, against the gas box of the same run:" % n ** 3)
+        out.append("")
+        out.append(md_table(["scene", "particle-steps/s", "ratio to gas", "ns/pair",
+                             "ratio to gas", "bytes/particle", "ratio to gas"], rows))
+        out.append("")
+    same_memory = n is not None and len({round(r.bytes_per_particle) for r in
+                                         [gas[(n, 1)]] + [scenes[k][(n, 1)] for k in scenes]}) == 1
+    out.append("Columns as in section 1 (ns/pair: Pair time summed over ranks per step and "
+               "listed pair; bytes/particle: LAMMPS's average `Per MPI rank memory` over the "
+               "atoms per rank, fixed per-rank overhead and ghosts included).%s"
+               % (" The memory per particle is the same for the three scenes: LAMMPS's figure "
+                  "counts the atom style's arrays, and atom_style sph/riemann holds every field "
+                  "(deviatoric stress, its rate, rotation rate, temperature, ...) whatever the "
+                  "scene uses; the pair style's own per-particle arrays (pressure, impedances, "
+                  "diameter, strain rate, temperature: 6 doubles, 48 bytes per owned or ghost "
+                  "particle) are not in it, since pair sph/riemann reports no memory_usage()."
+                  if same_memory else ""))
+    out.append("")
+    out.append("![3D scenes](figures/%s)" % figure.name)
+    out.append("")
+    out.append("*Figure: %s*" % stamp_md)
+    out.append("")
+    return out, n
+
+
+def variant_analysis(variants):
+    if not variants:
+        return None, "not measured."
+    worst = max(variants, key=lambda v: v.ratio)
+    met = all(v.ratio <= TARGET_SPECIALISATION for v in variants)
+    parts = ["%s: full / gas-only loop time %.3f (%+.1f%%), median of the rounds %.3f, Pair "
+             "time %.3f" % (v.title, v.ratio, 100 * (v.ratio - 1), v.median_ratio,
+                            v.pair_time_ratio) for v in variants]
+    text = "; ".join(parts) + "."
+    if not met:
+        text += (" The worst case, %s, is %.1f%% over the %.0f%% allowed (%.1f%% slower than "
+                 "the gas-only build)."
+                 % (worst.title, 100 * (worst.ratio - TARGET_SPECIALISATION),
+                    100 * (TARGET_SPECIALISATION - 1), 100 * (worst.ratio - 1)))
+        spreads = [max(r.loop_times) / min(r.loop_times) - 1 for v in variants
+                   for r in (v.full, v.gas)]
+        if max(spreads) > worst.ratio - 1:
+            text += (" The repeats of one build spread by up to %.0f%%, more than the "
+                     "difference, so the miss is within the noise of this machine."
+                     % (100 * max(spreads)))
+    return met, text
+
+
+def variant_section(extra, mode, stamp_md):
+    b = extra.variant_build
+    out = ["## 6. Scene specialisation: the full plugin against a gas-only build", ""]
+    cache = os.environ.get("RIEMANN_SPH_CACHE", str(Path.home() / ".cache" / "riemann-sph"))
+    folder = str(b.folder).replace(cache, "$RIEMANN_SPH_CACHE")
+    out.append(
+        "The pair loop is a template specialised at compile time on what the scene uses "
+        "(kernel dimension, newton, continuity form, solver, heat model; "
+        "`PairSPHRiemann::eval_dispatch`). `cmake -D %s` (macro RIEMANN_SPH_GAS_ONLY) builds a "
+        "plugin without the ELASTIC solver and the HEAT_CLEARY / HEAT_CONTACT specialisations; "
+        "pair sph/riemann then stops on a scene that needs them. tools/bench builds it into "
+        "`%s` (outside the checkout, configured once, recompiled by ninja only when the "
+        "sources change; in this run: %s, %.0f s) with the main build's LAMMPS and Release "
+        "flags, copies the library next to the full one (SHA-256 %s...) and runs the same "
+        "gas scenes with both, one rank, alternating in %d rounds (full first in even rounds, "
+        "gas-only first in odd ones). The full plugin has %d `eval<>` instantiations (%.0f kB "
+        "library), the gas-only one %d (%.0f kB)."
+        % (GAS_ONLY_DEFINE, folder, "recompiled" if b.rebuilt else "up to date", b.seconds,
+           extra.variant_sha[:12], mode.variant_rounds, extra.instantiations["full"],
+           extra.library_bytes["full"] / 1024, extra.instantiations["gas"],
+           extra.library_bytes["gas"] / 1024))
+    out.append("")
+    out.append("With the gas-only plugin the solid box (`examples/solid-box/in.solidbox -var n "
+               "4 -var steps 1`) stops with:")
+    out.append("")
+    out.append("```")
+    out.append(extra.gas_only_refusal)
+    out.append("```")
+    out.append("")
+    rows = []
+    for v in extra.variants:
+        rows.append([v.title, v.full.steps, v.full.atoms,
+                     " / ".join("%.4g" % t for t in v.full.loop_times),
+                     " / ".join("%.4g" % t for t in v.gas.loop_times),
+                     "%.4g" % v.full.loop_time, "%.4g" % v.gas.loop_time, "%.3f" % v.ratio,
+                     "%.3f" % v.median_ratio, "%.3f" % v.pair_time_ratio,
+                     "yes" if v.ratio <= TARGET_SPECIALISATION else "no",
+                     "%.2f / %.2f" % (v.full.background, v.gas.background)])
+    out.append(md_table(["case", "steps", "particles", "loop times full (s)",
+                         "loop times gas-only (s)", "min full (s)", "min gas-only (s)",
+                         "ratio of minima", "median ratio of the rounds", "Pair time ratio",
+                         "within %.0f%%" % (100 * (TARGET_SPECIALISATION - 1)),
+                         "other load full / gas-only (cores)"], rows))
+    out.append("")
+    out.append("Cases: `examples/gas-box/in.gasbox -var n %d -var steps %d` and "
+               "`examples/lammps-shock-tube/in.shock2d -var out DIR`. The ratio of minima "
+               "(full / gas-only, > 1: the full build is slower) is the figure of merit, as "
+               "elsewhere the minimum loop time; the median of the round-by-round ratios and "
+               "the ratio of the fastest runs' Pair times are there to show how much of it is "
+               "noise."
+               % (VARIANT_GAS_N, gas_steps(VARIANT_GAS_N, mode.variant_work)))
+    out.append("")
+    out.append("*%s*" % stamp_md)
+    out.append("")
+    return out
+
+
+def flop_rate_source(fc, gas, scenes):
+    """The 1- and 2-rank runs whose ns/pair time the flop count: the largest box."""
+    runs = gas if fc.scene == "gas" else scenes.get(fc.scene, {})
+    n = max((n for n, p in runs if p == 1), default=None)
+    if n is None:
+        return None, None, None
+    return n, runs.get((n, 1)), runs.get((n, 2))
+
+
+def flops_section(extra, gas, scenes, stamp_md):
+    out = ["## 7. Flops per pair interaction against the machine's peak", ""]
+    cpu = extra.cpu
+    vector, scalar, why = flops.peak_flops_per_cycle(cpu)
+    cores = cpu["cores"] or os.cpu_count() or 1
+    ghz = cpu["ghz"]
+    out.append(
+        "**Counting rule**: an add, subtract, multiply, divide or square root of doubles is 1 "
+        "flop; negations, comparisons, abs, min/max, copies and conversions are 0, constants "
+        "the compiler folds (2/3) are 0. Counted two ways: by hand from the source of "
+        "`PairSPHRiemann::eval<>` (src/pair_sph_riemann.cpp) and the inline functions of "
+        "src/core/ it calls (tools/flops.py HAND_COUNTS: source operations, as written), and "
+        "by the machine: callgrind (valgrind) counts how often each instruction of the "
+        "compiled instantiation ran (`--dump-instr=yes`, collection toggled on that "
+        "function only) on a %d^3 box for %d steps (no neighbour-list rebuild, so the "
+        "pairs per call are LAMMPS's `Ave neighs/atom` x atoms), objdump names the "
+        "instructions, and the rule reads: %s. Square roots run once per pair inside the "
+        "kernel support (r = sqrt(rsq)), so their count is the number of interacting pairs. "
+        "The machine count is what the compiler made of the source (%s): common "
+        "subexpressions shared, loop invariants hoisted; it also holds the per-particle work "
+        "of the i loop, spread over its pairs."
+        % (FLOP_N, FLOP_STEPS, flops.MACHINE_RULE, extra.compiler))
+    out.append("")
+    for kind, title in (("acoustic", "gas, ACOUSTIC solver (eval<3, 1, 0, ACOUSTIC, "
+                         "HEAT_NONE>)"), ("elastic", "solid, ELASTIC (eval<3, 1, 0, ELASTIC, "
+                                          "HEAT_NONE>)")):
+        rows = [[what, "every listed pair" if where == "listed" else "inside the support",
+                 a, m, d, s, a + m + d + s] for what, a, m, d, s, where in flops.HAND_COUNTS[kind]]
+        ta, tm, td, ts = flops.hand_by_kind(kind)
+        listed, inside = flops.hand_totals(kind)
+        rows.append(["**total, a pair inside the support**", "", ta, tm, td, ts, inside])
+        rows.append(["**total, a listed pair outside it**", "", "", "", "", "", listed])
+        out.append("Hand count, %s, per pair:" % title)
+        out.append("")
+        out.append(md_table(["operation", "done for", "add/sub", "mul", "div", "sqrt", "flops"],
+                            rows))
+        out.append("")
+    if extra.flop_skip:
+        out.append("Machine count: not made (%s)." % extra.flop_skip)
+        out.append("")
+    rows = []
+    for fc in extra.flop_counts:
+        per_in = {c: fc.machine[c] / fc.inside_pairs for c in flops.CLASSES}
+        rows.append([fc.label, "`%s`" % fc.function.replace("LAMMPS_NS::", ""), fc.calls,
+                     fc.listed_pairs, fc.inside_pairs, "%.3f" % fc.inside_fraction,
+                     " / ".join("%.1f" % per_in[c] for c in flops.CLASSES),
+                     "%.1f" % (fc.machine_total / fc.inside_pairs),
+                     "%.1f" % (fc.machine_total / fc.listed_pairs),
+                     "%.1f" % fc.hand_per_listed(),
+                     "%.1f" % (fc.instructions / fc.listed_pairs),
+                     ", ".join(sorted(fc.simd))])
+    if rows:
+        out.append("Machine count (callgrind):")
+        out.append("")
+        out.append(md_table(["case", "function", "calls", "listed pairs", "pairs inside the "
+                             "support", "fraction inside", "flops per inside pair: add / mul / "
+                             "div / sqrt / fma", "all flops per inside pair",
+                             "flops per listed pair (machine)", "flops per listed pair (hand)",
+                             "instructions per listed pair", "arithmetic forms"], rows))
+        out.append("")
+        out.append("The hand count per listed pair is f x (inside) + (1 - f) x (outside) with "
+                   "the measured fraction f inside the support.")
+        out.append("")
+    # the peak
+    out.append("**Peak** (an assumption from the CPU model, the machine cannot be asked): "
+               "%s, %d cores, clock %s from %s (a virtual machine may run faster or slower "
+               "than it reports). Double-precision flops per cycle and core: %d with the "
+               "widest SIMD (%s), %d for scalar code without FMA, which is what the plugin "
+               "is compiled to (the x86-64 baseline; arithmetic forms in the measured "
+               "functions: %s; packed means 2-lane SSE2)."
+               % (cpu["model"] + (" (family %s)" % cpu["family"] if cpu["family"] else ""),
+                  cores, "%.3f GHz" % ghz if ghz else "unknown", cpu["clock_source"], vector,
+                  why.split("; scalar code: ")[0], scalar,
+                  ", ".join(sorted({k for fc in extra.flop_counts for k in fc.simd}))
+                  or "not measured"))
+    out.append("")
+    rows = []
+    fractions = {}
+    for fc in extra.flop_counts:
+        n, one, two = flop_rate_source(fc, gas, scenes)
+        if one is None or not ghz:
+            continue
+        per_listed = fc.machine_total / fc.listed_pairs
+        for ranks, r in ((1, one), (2, two)):
+            if r is None:
+                continue
+            gflops = per_listed / r.ns_per_pair         # per core (ns/pair is per core)
+            total = gflops * r.nprocs
+            fv = gflops / (ghz * vector)
+            fs = gflops / (ghz * scalar)
+            fractions[(fc.kind, ranks)] = (gflops, fv, fs)
+            rows.append([fc.label, "%s box, %d particles" % (fc.scene, n ** 3), ranks,
+                         "%.1f" % r.ns_per_pair, "%.1f" % per_listed, "%.2f" % gflops,
+                         "%.2f" % total, "%.2f" % (ghz * vector), "%.1f%%" % (100 * fv),
+                         "%.2f" % (ghz * scalar), "%.1f%%" % (100 * fs),
+                         "%.2f" % (fc.instructions / fc.listed_pairs / (r.ns_per_pair * ghz))])
+    if rows:
+        out.append(md_table(["case", "timed on", "ranks", "ns Pair time per listed pair",
+                             "flops per listed pair", "GFLOP/s per core",
+                             "GFLOP/s all ranks", "peak per core, SIMD (GFLOP/s)",
+                             "fraction of SIMD peak", "peak per core, scalar (GFLOP/s)",
+                             "fraction of scalar peak", "instructions per cycle"], rows))
+        out.append("")
+        ipc = max(fc.instructions / fc.listed_pairs / (r.ns_per_pair * ghz)
+                  for fc in extra.flop_counts
+                  for r in [flop_rate_source(fc, gas, scenes)[1]] if r is not None)
+        out.append("GFLOP/s per core = machine flops per listed pair / ns of Pair time per "
+                   "listed pair (section 1 and 5 tables, the largest box; the Pair time also "
+                   "holds the per-particle equation of state and diameters, a few percent). "
+                   "Instructions per cycle: eval<>'s executed instructions per listed pair "
+                   "(callgrind) over the cycles per listed pair at the clock above.%s The pair "
+                   "loop is scalar code with %s per interacting pair (machine count) and "
+                   "gathers of neighbour data; the SIMD peak needs 8-lane FMAs every cycle, "
+                   "out of its reach without vectorising over pairs."
+                   % (" and ".join("%.1f divisions (%s)" % (fc.machine["div"] / fc.inside_pairs,
+                                                            fc.label)
+                                   for fc in extra.flop_counts),
+                      " The highest, %.1f, is more than a core sustains at that clock in "
+                      "integer-and-load heavy code, which suggests that this virtual machine's "
+                      "cores run faster than the %.2f GHz it reports (a turbo clock): the "
+                      "fractions of peak above are then upper bounds." % (ipc, ghz)
+                      if ipc > 4.0 else ""))
+        out.append("")
+    out.append("*%s*" % stamp_md)
+    out.append("")
+    return out, fractions
+
+
+def bar_orders(points, attr):
+    out = {}
+    for style, *_ in BAR_STYLES:
+        ps = sorted((p for p in points if p.style == style), key=lambda p: p.n)
+        if len(ps) >= 2 and all(getattr(p, attr) > 0 for p in ps):
+            out[style] = convergence.fit_order([p.n for p in ps], [getattr(p, attr) for p in ps])
+    return out
+
+
+def bar_equal_time(points):
+    """sph/riemann points inside smd/ulsph's loop-time range: ulsph's L1 at that loop time
+    (log-log interpolation) / riemann's. Returns [(point, l1_ulsph or None, ratio or None)]."""
+    import numpy as np
+    ul = sorted((p for p in points if p.style == "ulsph"), key=lambda p: p.run.loop_time)
+    out = []
+    for p in sorted((p for p in points if p.style == "riemann"), key=lambda p: p.n):
+        t = math.log(p.run.loop_time)
+        if len(ul) >= 2 and math.log(ul[0].run.loop_time) <= t <= math.log(ul[-1].run.loop_time):
+            l1 = float(np.exp(np.interp(t, [math.log(q.run.loop_time) for q in ul],
+                                        [math.log(q.l1) for q in ul])))
+            out.append((p, l1, l1 / p.l1))
+        else:
+            out.append((p, None, None))
+    return out
+
+
+def bar_section(points, figure, stamp_md, mode):
+    out = ["## 8. Elastic solid: sph/riemann against LAMMPS's smd/ulsph", ""]
+    if not points:
+        out += ["Not measured.", ""]
+        return out, None
+    by = {(p.style, p.n): p for p in points}
+    ns = sorted({p.n for p in points})
+    out.append(
+        "Two halves of an elastic aluminium bar (L = %g m, rho = %g kg/m^3, K = %g GPa, "
+        "G = %g GPa, no yield) collide at -/+ %g m/s; 3D, periodic in y and z over %d x %d "
+        "particles (uniaxial strain), free ends. From the contact two elastic fronts run out "
+        "at C^l = sqrt((K + 4G/3)/rho) = %.0f m/s and leave the exact plateau sigma_xx = "
+        "-rho C^l v = %.2f MPa at rest between them; both runs stop when the fronts have run "
+        "L/4 (t = %.4g us), before they reach the free ends. Both styles run in the same "
+        "LAMMPS binary on one rank with the same particles (simple cubic lattice of spacing "
+        "dx = L/N, N = %s along x) and the same kernel support 2 dx, so the same neighbours "
+        "within the kernel (the 'kernel neighbours' column, counted from the final positions "
+        "by tools/bench: other particles within 2 dx)."
+        % (BAR_L, BAR_RHO, BAR_K / 1e9, BAR_G / 1e9, BAR_V, BAR_NY, BAR_NY, BAR_CL,
+           BAR_STRESS / 1e6, 0.25 * BAR_L / BAR_CL * 1e6, ", ".join(str(n) for n in ns)))
+    out.append("")
+    out.append(
+        "- sph/riemann: `examples/elastic-bar/in.bar -var N N -var ny %d -var out DIR`, "
+        "material aluminium-elastic, the contact-Riemann strength path, time step (B.17) with "
+        "beta 0.3, `neighbor 0.3dx`, newton on (half list), the pair cutoff leaves room for "
+        "the particles to grow (growth 1.25)." % BAR_NY)
+    out.append(
+        "- smd/ulsph: `examples/elastic-bar/in.bar.ulsph -var N N -var ny %d -var out DIR`, "
+        "`atom_style smd`, `pair_style smd/ulsph *DENSITY_CONTINUITY *VELOCITY_GRADIENT "
+        "*NO_GRADIENT_CORRECTION` with `*COMMON rho0 c0 Q1 Cp hg` = 2700, sqrt(K/rho0) = "
+        "5200 m/s (so that its K = c0^2 rho0 = 73 GPa), Q1 = 1 (its artificial viscosity, "
+        "the value of LAMMPS's MACHDYN examples; without it the front rings and its L1 "
+        "doubles, measured when this section was written), Cp = 1, hg = 0, `*EOS_LINEAR "
+        "*STRENGTH_LINEAR 23e9` (P = K (rho/rho0 - 1), deviatoric stress rate 2 G dev(D), "
+        "Jaumann), kernel radius dx (`set diameter 2dx`: support r_i + r_j = 2 dx), `fix "
+        "smd/integrate_ulsph`, `fix smd/adjust_dt 0.1` (the examples' safety factor: dt = "
+        "0.1 x 2 r / C^l = 0.2 dx / C^l), `neighbor 0.3dx`, newton off (smd/ulsph adds "
+        "forces to owned atoms only), so LAMMPS's `Ave neighs/atom` counts a pair across "
+        "the periodic y, z boundaries twice." % BAR_NY)
+    out.append(
+        "- Errors against the exact solution at the time each run stopped: L1 = mean over "
+        "the particles of |sigma_xx - exact| / |plateau| (smearing of the two fronts), the "
+        "plateau = mean sigma_xx of the particles within half the front distance of the "
+        "contact / exact - 1, and the front = where the cross-section mean of sigma_xx "
+        "crosses half the plateau, against C^l t, in lattice spacings (> 0: ahead), mean of "
+        "both fronts. sigma_xx is -P + S_xx (`compute sph/riemann/atom`, `compute "
+        "property/atom sxx`) and the xx entry of `compute smd/ulsph/stress`.")
+    out.append("")
+    for style, label, *_ in BAR_STYLES:
+        lines = next((p.run.pair_lines for p in points if p.style == style and p.run.pair_lines),
+                     [])
+        out.append("```")
+        out.append("# %s" % label)
+        out.extend(lines or ["(not found in the log)"])
+        out.append("```")
+        out.append("")
+    rows = []
+    for style, label, *_ in BAR_STYLES:
+        for n in ns:
+            p = by.get((style, n))
+            if p is None:
+                continue
+            r = p.run
+            rows.append([label, n, r.atoms, r.steps, "%.4g" % (p.final_time * 1e6),
+                         " / ".join("%.4g" % t for t in r.loop_times), "%.4g" % r.loop_time,
+                         fmt_rate(r.particle_steps_per_s), "%.3g" % (r.cutoff / p.dx),
+                         "%.1f" % r.ave_neighs, "%.2f" % p.neighbours,
+                         "%.1f" % p.ns_per_neighbour_pair, "%.4f" % p.l1,
+                         "%+.3f" % (100 * p.plateau), "%+.2f" % p.front]
+                        + load_cells(r))
+    out.append(md_table(["style", "N", "particles", "steps", "t (us)", "loop times (s)",
+                         "min loop time (s)", "particle-steps/s", "list cutoff / dx",
+                         "Ave neighs/atom", "kernel neighbours", "ns Pair per kernel pair",
+                         "L1 sigma_xx", "plateau error %", "front error (dx)"] + LOAD_HEADER,
+                        rows))
+    out.append("")
+    rows = []
+    for n in ns:
+        a, b = by.get(("riemann", n)), by.get(("ulsph", n))
+        if a is None or b is None:
+            continue
+        rows.append([n, "%.2f" % (a.run.particle_steps_per_s / b.run.particle_steps_per_s),
+                     "%.2f" % (b.run.loop_time / a.run.loop_time),
+                     "%d / %d" % (a.run.steps, b.run.steps),
+                     "%.2f" % (a.ns_per_neighbour_pair / b.ns_per_neighbour_pair),
+                     "%.2f" % (b.l1 / a.l1), "%.2f" % (a.neighbours / b.neighbours)])
+    out.append(md_table(["N", "particle-steps/s riemann / ulsph", "time to solution "
+                         "T_ulsph / T_riemann (> 1: riemann faster)", "steps riemann / ulsph",
+                         "ns per kernel pair riemann / ulsph", "L1 ulsph / riemann (> 1: "
+                         "riemann more accurate)", "kernel neighbours riemann / ulsph"], rows))
+    out.append("")
+    eq = bar_equal_time(points)
+    inside = [(p, l1, r) for p, l1, r in eq if r is not None]
+    ords = bar_orders(points, "l1")
+    text = ("**At equal wall time**: for each sph/riemann run inside smd/ulsph's loop-time "
+            "range, smd/ulsph's L1 at that time (interpolated in log L1 against log loop "
+            "time) over sph/riemann's: %s."
+            % ("; ".join("N = %d: %.2f" % (p.n, r) for p, _, r in inside) if inside
+               else "no sph/riemann run lies inside that range"))
+    if ords:
+        text += (" Observed order of L1 in N (err ~ N^-p): %s."
+                 % ", ".join("%s %.2f" % ({s[0]: s[1] for s in BAR_STYLES}[k], v)
+                             for k, v in ords.items()))
+    out.append(text)
+    out.append("")
+    out.append("![elastic bar](figures/%s)" % figure.name)
+    out.append("")
+    out.append("*Figure: %s*" % stamp_md)
+    out.append("")
+    return out, (inside, ords)
+
+
 def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, doc_path,
-                   workdir, lammps_source):
+                   workdir, lammps_source, extra):
     mode = prov.mode
     stamp_md = ("Machine: %s, %d cores, %.0f GB. LAMMPS %s. Measured %s. Regenerate: `%s`."
                 % (prov.cpu, prov.cores, prov.mem_gb, prov.version, prov.date, prov.command))
+    scene_lines, scene_n = scenes_section(gas, extra.scenes, mode, figures["scenes"], stamp_md)
+    d_met, d_text = variant_analysis(extra.variants)
+    variant_lines = variant_section(extra, mode, stamp_md)
+    flop_lines, fractions = flops_section(extra, gas, extra.scenes, stamp_md)
+    bar_lines, bar_result = bar_section(extra.bar, figures["bar"], stamp_md, mode)
     a_met, a_ratio, a_tts, a_text = shock_analysis(idealgas, riemann)
     b_met, b_n, b_s, b_text = speedup_analysis(gas)
     pareto_lines, c_met, c_text = pareto_section(points, figures["pareto"], stamp_md,
@@ -1309,6 +2303,52 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
                        "sph/idealgas's time range (target %.0fx not measured)."
                        % TARGET_ERROR_RATIO)
 
+    if scene_n is not None:
+        g = gas[(scene_n, 1)]
+        parts = []
+        for key, title, _, _ in SCENES[1:]:
+            r = extra.scenes[key][(scene_n, 1)]
+            parts.append("the %s at %s particle-steps/s (%.2fx the gas box of the same run; "
+                         "%.1f ns/pair)"
+                         % (title.replace("3D ", ""), fmt_rate(r.particle_steps_per_s),
+                            r.particle_steps_per_s / g.particle_steps_per_s, r.ns_per_pair))
+        summary.append("At %d particles on one rank %s run." % (
+            scene_n ** 3, " and ".join(parts)))
+    if extra.variants:
+        summary.append("The full plugin runs gas scenes %s the gas-only build (ELASTIC and heat "
+                       "specialisations compiled out): loop-time ratio %s (target <= %.2f: "
+                       "%s)." % ("within %.1f%% of" % (100 * (max(v.ratio for v in
+                                                               extra.variants) - 1))
+                                 if max(v.ratio for v in extra.variants) >= 1 else "as fast as",
+                                 ", ".join("%.3f (%s)" % (v.ratio, v.key)
+                                           for v in extra.variants),
+                                 TARGET_SPECIALISATION, "met" if d_met else "missed"))
+    if fractions:
+        summary.append("The pair interaction does %s, %s of the scalar peak and %s of the "
+                       "SIMD peak of a core." % (
+                           " and ".join("%.0f flops per listed pair (%s)" % (
+                               fc.machine_total / fc.listed_pairs, fc.kind)
+                               for fc in extra.flop_counts),
+                           " / ".join("%.0f%%" % (100 * fractions[(fc.kind, 1)][2])
+                                      for fc in extra.flop_counts if (fc.kind, 1) in fractions),
+                           " / ".join("%.1f%%" % (100 * fractions[(fc.kind, 1)][1])
+                                      for fc in extra.flop_counts if (fc.kind, 1) in fractions)))
+    if extra.bar:
+        finest = max(p.n for p in extra.bar)
+        a = next((p for p in extra.bar if p.style == "riemann" and p.n == finest), None)
+        b = next((p for p in extra.bar if p.style == "ulsph" and p.n == finest), None)
+        if a and b:
+            summary.append("On an elastic bar (%d particles, the same kernel neighbours) "
+                           "sph/riemann runs at %.2fx the particle-steps/s of LAMMPS's "
+                           "smd/ulsph, reaches the end time in %.2fx %s loop time, with %.2fx "
+                           "the L1 stress error of smd/ulsph."
+                           % (a.run.atoms, a.run.particle_steps_per_s
+                              / b.run.particle_steps_per_s,
+                              max(b.run.loop_time / a.run.loop_time,
+                                  a.run.loop_time / b.run.loop_time),
+                              "less" if b.run.loop_time >= a.run.loop_time else "more",
+                              a.l1 / b.l1))
+
     out = []
     out.append("# Performance of sph/riemann")
     out.append("")
@@ -1319,7 +2359,7 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
     out.append("## Setup")
     out.append("")
     load_note = contention_note(list(gas.values()) + list(sod.values()) + [idealgas, riemann]
-                                + [p.run for p in points])
+                                + [p.run for p in points] + extra.runs())
     load_note = load_note.replace("{retries}", str(mode.retries))
     out.append(md_table(["item", "value"], [
         ["machine", "%s, %d cores, %.0f GB memory" % (prov.cpu, prov.cores, prov.mem_gb)],
@@ -1329,13 +2369,21 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
             "; the runs load a copy of the library (SHA-256 %s...) taken right after "
             "`tools/build`, so a rebuild during the benchmark does not reach them"
             % prov.plugin_sha[:12])],
+        ["gas-only plugin", "`cmake -D %s` of the same sources in its own folder "
+                            "(section 6), copied likewise (SHA-256 %s...)"
+                            % (GAS_ONLY_DEFINE, extra.variant_sha[:12])],
+        ["compiler", extra.compiler],
         ["date", prov.date],
         ["command", "`%s` (mode %s)" % (prov.command, mode.name)],
         ["MPI", "`mpirun -np P` (Open MPI), 1 OpenMP thread per rank"],
         ["repeats", "%d per gas-box and Sod case, %d per shock-tube case, %d per "
-                    "error-against-cost case (up to %d more while the fastest shared the "
-                    "machine); the minimum loop time is reported"
-                    % (mode.repeats, mode.shock_repeats, mode.pareto_repeats, mode.retries)],
+                    "error-against-cost case, %d per solid/heat-box case, %d per elastic-bar "
+                    "case (up to %d more while the fastest shared the machine), %d alternating "
+                    "rounds of the full / gas-only comparison; the minimum loop time is "
+                    "reported"
+                    % (mode.repeats, mode.shock_repeats, mode.pareto_repeats,
+                       mode.scene_repeats, mode.bar_repeats, mode.retries,
+                       mode.variant_rounds)],
         ["load average (1 min) before / after", "%.2f / %.2f" % (prov.load_before[0],
                                                                 prov.load_after[0])],
         ["benchmark wall time (all runs)", "%.0f s" % prov.wall_s],
@@ -1479,6 +2527,10 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
     out.append("")
 
     out.extend(pareto_lines)
+    out.extend(scene_lines)
+    out.extend(variant_lines)
+    out.extend(flop_lines)
+    out.extend(bar_lines)
 
     # --- targets
     out.append("## Targets")
@@ -1496,6 +2548,10 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
                "wall time on LAMMPS's shock tube (section 4): %s. %s"
                % (TARGET_ERROR_RATIO, verdict(c_met) if c_met is not None else "not measured",
                   c_text))
+    out.append("- (d) the full plugin within %.0f%% of the gas-only build on gas scenes "
+               "(section 6): %s. %s"
+               % (100 * (TARGET_SPECIALISATION - 1),
+                  verdict(d_met) if d_met is not None else "not measured", d_text))
     out.append("")
     out.append("*%s*" % stamp_md)
     out.append("")
@@ -1513,7 +2569,27 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
              + [p.run for p in sorted(points, key=lambda p: (-p.spacing,
                                                             [m.key for m in METHODS]
                                                             .index(p.method)))])
+    cases += ([extra.scenes[k][n] for k in ("solid", "heat") if k in extra.scenes
+               for n in sorted(extra.scenes[k])]
+              + [r for v in extra.variants for r in (v.full, v.gas)]
+              + [p.run for p in sorted(extra.bar, key=lambda p: (p.n, p.style))])
     out.extend(display_command(r, workdir) for r in cases)
+    out.append("```")
+    out.append("")
+    out.append("The gas-only runs (`variant_*_gas`) are the same commands with "
+               "`LAMMPS_PLUGIN_PATH` at the copy of the gas-only plugin. The callgrind runs of "
+               "section 7, without mpirun:")
+    out.append("")
+    out.append("```")
+    for fc in extra.flop_counts:
+        words = [str(w) for w in fc.command]
+        words = [w.replace(str(workdir), "$SCRATCH").replace(
+            os.environ.get("LAMMPS_BINARY_DIR", "\0"), "$LAMMPS_BINARY_DIR").replace(
+            str(REPO) + "/", "") for w in words]
+        words[0] = "valgrind"
+        k = words.index("-log")
+        del words[k:k + 2]
+        out.append(shlex.join(words))
     out.append("```")
     out.append("")
 
@@ -1581,12 +2657,31 @@ def main(argv=None):
             sod = bench_sod(runner, mode)
             idealgas, riemann = bench_shock(runner, mode, lammps_source)
             points = bench_pareto(runner, mode, lammps_source)
+            scenes = bench_scenes(runner, mode, skipped)
+            variant_build = build_gas_only()
+            variant_sha = snapshot_library(variant_build.library, workdir / "plugin-gas")
+            gas_runner = dataclasses.replace(runner, plugin_dir=workdir / "plugin-gas")
+            refusal = gas_only_refusal(gas_runner)
+            variants = bench_variants(runner, gas_runner, mode)
+            flop_counts, flop_skip = count_flops(runner)
+            bar = bench_bar(runner, mode)
+            extra = Extra(
+                scenes=scenes, variants=variants, variant_build=variant_build,
+                variant_sha=variant_sha, gas_only_refusal=refusal,
+                instantiations={k: flops.count_symbols(d / "riemannsphplugin.so", EVAL_SYMBOLS)
+                                for k, d in (("full", runner.plugin_dir),
+                                             ("gas", gas_runner.plugin_dir))},
+                library_bytes={k: (d / "riemannsphplugin.so").stat().st_size
+                               for k, d in (("full", runner.plugin_dir),
+                                            ("gas", gas_runner.plugin_dir))},
+                flop_counts=flop_counts, flop_skip=flop_skip, cpu=flops.cpu_facts(),
+                compiler=compiler_description(), bar=bar)
         except BenchError as err:
             print("tools/bench: a LAMMPS run failed; %s is left unchanged.\n%s"
                   % (DOC.relative_to(REPO), err), file=sys.stderr)
             return 1
     versions = {r.version for r in list(gas.values()) + list(sod.values()) + [idealgas, riemann]
-                + [p.run for p in points]}
+                + [p.run for p in points] + extra.runs()}
     if len(versions) != 1:
         print("tools/bench: runs report different LAMMPS versions %s" % sorted(versions),
               file=sys.stderr)
@@ -1603,13 +2698,17 @@ def main(argv=None):
     figures = {"gasbox": FIGURES / "perf_gasbox_throughput.png",
                "breakdown": FIGURES / "perf_gasbox_breakdown.png",
                "shock": FIGURES / "perf_shocktube.png",
-               "pareto": FIGURES / "perf_pareto.png"}
+               "pareto": FIGURES / "perf_pareto.png",
+               "scenes": FIGURES / "perf_scenes.png",
+               "bar": FIGURES / "perf_elastic_bar.png"}
     plot_gasbox(gas, prov, figures["gasbox"])
     plot_breakdown(gas, prov, figures["breakdown"])
     plot_shock(idealgas, riemann, prov, figures["shock"])
     plot_pareto(points, prov, figures["pareto"])
+    plot_scenes(gas, extra.scenes, prov, figures["scenes"])
+    plot_bar(extra.bar, prov, figures["bar"])
     write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, DOC, workdir,
-                   lammps_source)
+                   lammps_source, extra)
     if not args.quiet:
         print("tools/bench: wrote %s and %s (%.0f s)"
               % (DOC.relative_to(REPO), ", ".join(str(p.relative_to(REPO))

@@ -1,0 +1,56 @@
+"""The gas-only build (cmake -D RIEMANN_SPH_PHYSICS=gas, the scene specialisation
+that tools/bench measures): it runs a gas scene and refuses, with a clear error,
+the scenes whose pair-loop paths it has compiled out (strength, heat).
+
+The build goes to tools/bench's own folder for it ($RIEMANN_SPH_CACHE/plugin-gas-only-*,
+outside the checkout), so it is recompiled only when the sources change (about 20 s
+on 2 cores), and is shared with tools/bench."""
+
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from conftest import LMP, REPO, clean_environment
+
+sys.path.insert(0, str(REPO / "tools"))
+import bench  # noqa: E402
+
+REFUSAL = ("this build has the strength/heat paths compiled out (RIEMANN_SPH_PHYSICS=gas)")
+
+
+@pytest.fixture(scope="module")
+def gas_only_plugin(tmp_path_factory):
+    if shutil.which("ninja") is None or shutil.which("cmake") is None:
+        pytest.fail("cmake and ninja are needed to build the gas-only plugin")
+    main_build = os.environ["LAMMPS_PLUGIN_PATH"]
+    build = bench.build_gas_only(bench.cmake_cache_value(main_build, "LAMMPS_SOURCE_DIR"))
+    folder = tmp_path_factory.mktemp("gas-only-plugin")
+    shutil.copy2(build.library, folder / build.library.name)
+    return folder
+
+
+def run(plugin, example, n=4, steps=2):
+    env = dict(clean_environment(), LAMMPS_PLUGIN_PATH=str(plugin))
+    return subprocess.run([LMP, "-in", "examples/" + example, "-var", "n", str(n), "-var",
+                           "steps", str(steps), "-log", "none", "-nocite"], cwd=REPO,
+                          capture_output=True, text=True, timeout=300, env=env)
+
+
+@pytest.mark.parametrize("example,needs", [
+    ("solid-box/in.solidbox", "a material with strength (G)"),
+    ("heat-box/in.heatbox", "heat conduction"),
+])
+def test_gas_only_build_refuses_strength_and_heat(gas_only_plugin, example, needs):
+    done = run(gas_only_plugin, example)
+    assert done.returncode != 0
+    errors = [line for line in done.stdout.splitlines() if line.startswith("ERROR")]
+    assert errors and REFUSAL in errors[0] and needs in errors[0], done.stdout[-2000:]
+
+
+def test_gas_only_build_runs_a_gas_scene(gas_only_plugin):
+    done = run(gas_only_plugin, "gas-box/in.gasbox")
+    assert done.returncode == 0, done.stdout[-2000:]
+    assert "Loop time of" in done.stdout
