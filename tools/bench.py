@@ -1864,18 +1864,12 @@ def scenes_section(gas, scenes, mode, figure, stamp_md):
         out.append(md_table(["scene", "particle-steps/s", "ratio to gas", "ns/pair",
                              "ratio to gas", "bytes/particle", "ratio to gas"], rows))
         out.append("")
-    same_memory = n is not None and len({round(r.bytes_per_particle) for r in
-                                         [gas[(n, 1)]] + [scenes[k][(n, 1)] for k in scenes]}) == 1
     out.append("Columns as in section 1 (ns/pair: Pair time summed over ranks per step and "
                "listed pair; bytes/particle: LAMMPS's average `Per MPI rank memory` over the "
-               "atoms per rank, fixed per-rank overhead and ghosts included).%s"
-               % (" The memory per particle is the same for the three scenes: LAMMPS's figure "
-                  "counts the atom style's arrays, and atom_style sph/riemann holds every field "
-                  "(deviatoric stress, its rate, rotation rate, temperature, ...) whatever the "
-                  "scene uses; the pair style's own per-particle arrays (pressure, impedances, "
-                  "diameter, strain rate, temperature: 6 doubles, 48 bytes per owned or ghost "
-                  "particle) are not in it, since pair sph/riemann reports no memory_usage()."
-                  if same_memory else ""))
+               "atoms per rank, fixed per-rank overhead and ghosts included; it counts the atom "
+               "style's arrays and what the pair and fix styles report of theirs, so its "
+               "differences between the scenes are the per-particle arrays each scene "
+               "allocates).")
     out.append("")
     out.append("![3D scenes](figures/%s)" % figure.name)
     out.append("")
@@ -1893,6 +1887,11 @@ def variant_analysis(variants):
              "time %.3f" % (v.title, v.ratio, 100 * (v.ratio - 1), v.median_ratio,
                             v.pair_time_ratio) for v in variants]
     text = "; ".join(parts) + "."
+    spread = max(max(r.loop_times) / min(r.loop_times) - 1 for v in variants
+                 for r in (v.full, v.gas))
+    text += (" The repeats of one build and case spread by up to %.1f%%%s."
+             % (100 * spread, ", so differences of that size are noise" if spread > 0.01
+                else ""))
     if not met:
         text += (" The worst case, %s, is %.1f%% over the %.0f%% allowed (%.1f%% slower than "
                  "the gas-only build)."
@@ -2087,14 +2086,14 @@ def flops_section(extra, gas, scenes, stamp_md):
                    "loop is scalar code with %s per interacting pair (machine count) and "
                    "gathers of neighbour data; the SIMD peak needs 8-lane FMAs every cycle, "
                    "out of its reach without vectorising over pairs."
-                   % (" and ".join("%.1f divisions (%s)" % (fc.machine["div"] / fc.inside_pairs,
+                   % (" The highest, %.1f, is more than a core sustains at that clock in "
+                      "code this heavy in loads and divisions, which suggests that this "
+                      "virtual machine's cores run faster than the %.2f GHz it reports (a "
+                      "turbo clock): the fractions of peak above are then upper bounds."
+                      % (ipc, ghz) if ipc > 4.0 else "",
+                      " and ".join("%.1f divisions (%s)" % (fc.machine["div"] / fc.inside_pairs,
                                                             fc.label)
-                                   for fc in extra.flop_counts),
-                      " The highest, %.1f, is more than a core sustains at that clock in "
-                      "integer-and-load heavy code, which suggests that this virtual machine's "
-                      "cores run faster than the %.2f GHz it reports (a turbo clock): the "
-                      "fractions of peak above are then upper bounds." % (ipc, ghz)
-                      if ipc > 4.0 else ""))
+                                   for fc in extra.flop_counts)))
         out.append("")
     out.append("*%s*" % stamp_md)
     out.append("")
@@ -2195,13 +2194,31 @@ def bar_section(points, figure, stamp_md, mode):
                          fmt_rate(r.particle_steps_per_s), "%.3g" % (r.cutoff / p.dx),
                          "%.1f" % r.ave_neighs, "%.2f" % p.neighbours,
                          "%.1f" % p.ns_per_neighbour_pair, "%.4f" % p.l1,
-                         "%+.3f" % (100 * p.plateau), "%+.2f" % p.front]
+                         "%+.3f" % (100 * p.plateau), "%+.2f" % p.front,
+                         "%+.2f" % (p.front * p.dx * 1e3)]
                         + load_cells(r))
     out.append(md_table(["style", "N", "particles", "steps", "t (us)", "loop times (s)",
                          "min loop time (s)", "particle-steps/s", "list cutoff / dx",
                          "Ave neighs/atom", "kernel neighbours", "ns Pair per kernel pair",
-                         "L1 sigma_xx", "plateau error %", "front error (dx)"] + LOAD_HEADER,
-                        rows))
+                         "L1 sigma_xx", "plateau error %", "front error (dx)",
+                         "front error (mm)"] + LOAD_HEADER, rows))
+    fronts = {style: [p.front * p.dx * 1e3 for p in sorted(points, key=lambda p: p.n)
+                      if p.style == style and not math.isnan(p.front)]
+              for style, *_ in BAR_STYLES}
+    out.append("")
+    finest = {style: by.get((style, ns[-1])) for style, *_ in BAR_STYLES}
+    out.append("Plateau error at N = %d: %s. "
+               "The fronts are not where C^l t puts them: %s, over a front travel of %.0f mm; "
+               "an offset that does not shrink with dx is an error of the wave's timing (its "
+               "start from the initial velocity jump, or its speed on this lattice), not of "
+               "the resolution."
+               % (ns[-1], ", ".join("%s %+.3f%%" % ({b[0]: b[1] for b in BAR_STYLES}[k],
+                                                     100 * q.plateau)
+                                    for k, q in finest.items() if q is not None),
+                  "; ".join("%s from %+.2f mm (N = %d) to %+.2f mm (N = %d)"
+                            % ({s[0]: s[1] for s in BAR_STYLES}[style], f[0], ns[0], f[-1],
+                               ns[-1]) for style, f in fronts.items() if len(f) == len(ns)),
+                  0.25 * BAR_L * 1e3))
     out.append("")
     rows = []
     for n in ns:
@@ -2312,8 +2329,8 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
                          "%.1f ns/pair)"
                          % (title.replace("3D ", ""), fmt_rate(r.particle_steps_per_s),
                             r.particle_steps_per_s / g.particle_steps_per_s, r.ns_per_pair))
-        summary.append("At %d particles on one rank %s run." % (
-            scene_n ** 3, " and ".join(parts)))
+        summary.append("At %d particles on one rank %s." % (
+            scene_n ** 3, ", ".join(parts).replace(" at ", " runs at ", 1)))
     if extra.variants:
         summary.append("The full plugin runs gas scenes %s the gas-only build (ELASTIC and heat "
                        "specialisations compiled out): loop-time ratio %s (target <= %.2f: "
