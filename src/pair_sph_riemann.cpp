@@ -638,28 +638,42 @@ template <int DIM> void PairSPHRiemann::eval_dispatch()
   } else if (solver == MEAN) {
     newton ? eval_heat_dispatch<DIM, 1, 0, MEAN>() : eval_heat_dispatch<DIM, 0, 0, MEAN>();
   } else if (solver == EXACT) {
-    if (newton)
-      continuity_mean ? eval_heat_dispatch<DIM, 1, 1, EXACT>()
-                      : eval_heat_dispatch<DIM, 1, 0, EXACT>();
-    else
-      continuity_mean ? eval_heat_dispatch<DIM, 0, 1, EXACT>()
-                      : eval_heat_dispatch<DIM, 0, 0, EXACT>();
+    eval_continuity_dispatch<DIM, EXACT>(newton);
   } else {
-    if (newton)
-      continuity_mean ? eval_heat_dispatch<DIM, 1, 1, ACOUSTIC>()
-                      : eval_heat_dispatch<DIM, 1, 0, ACOUSTIC>();
-    else
-      continuity_mean ? eval_heat_dispatch<DIM, 0, 1, ACOUSTIC>()
-                      : eval_heat_dispatch<DIM, 0, 0, ACOUSTIC>();
+    eval_continuity_dispatch<DIM, ACOUSTIC>(newton);
   }
 }
 
-template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER>
+// the contact solvers: continuity (14) with U* (CONTINUITY_CONTACT), with the pair mean
+// (CONTINUITY_MEAN), or (14) with the particles moved by their contact velocities
+// (CONTINUITY_TRANSPORT, pair_style ... transport contact)
+template <int DIM, int SOLVER> void PairSPHRiemann::eval_continuity_dispatch(int newton)
+{
+  const int mode = transport_contact ? CONTINUITY_TRANSPORT
+                                     : (continuity_mean ? CONTINUITY_MEAN : CONTINUITY_CONTACT);
+  if (newton) {
+    if (mode == CONTINUITY_TRANSPORT)
+      eval_heat_dispatch<DIM, 1, CONTINUITY_TRANSPORT, SOLVER>();
+    else if (mode == CONTINUITY_MEAN)
+      eval_heat_dispatch<DIM, 1, CONTINUITY_MEAN, SOLVER>();
+    else
+      eval_heat_dispatch<DIM, 1, CONTINUITY_CONTACT, SOLVER>();
+  } else {
+    if (mode == CONTINUITY_TRANSPORT)
+      eval_heat_dispatch<DIM, 0, CONTINUITY_TRANSPORT, SOLVER>();
+    else if (mode == CONTINUITY_MEAN)
+      eval_heat_dispatch<DIM, 0, CONTINUITY_MEAN, SOLVER>();
+    else
+      eval_heat_dispatch<DIM, 0, CONTINUITY_CONTACT, SOLVER>();
+  }
+}
+
+template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER>
 void PairSPHRiemann::eval_heat_dispatch()
 {
   if constexpr (!STRENGTH_AND_HEAT_COMPILED) {
     // init_style refuses heat models in this build
-    eval<DIM, NEWTON_PAIR, MEAN_CONTINUITY, SOLVER, HEAT_NONE>();
+    eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_NONE>();
   } else if constexpr (SOLVER == NO_MECHANICS) {
     // init_style refuses mechanics no without a heat model
     heat == HEAT_CLEARY ? eval<DIM, NEWTON_PAIR, 0, SOLVER, HEAT_CLEARY>()
@@ -667,13 +681,13 @@ void PairSPHRiemann::eval_heat_dispatch()
   } else {
     switch (heat) {
       case HEAT_CLEARY:
-        eval<DIM, NEWTON_PAIR, MEAN_CONTINUITY, SOLVER, HEAT_CLEARY>();
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_CLEARY>();
         break;
       case HEAT_CONTACT:
-        eval<DIM, NEWTON_PAIR, MEAN_CONTINUITY, SOLVER, HEAT_CONTACT>();
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_CONTACT>();
         break;
       default:
-        eval<DIM, NEWTON_PAIR, MEAN_CONTINUITY, SOLVER, HEAT_NONE>();
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_NONE>();
     }
   }
 }
@@ -825,11 +839,13 @@ static inline void add_stress_rates(double *rates, double two_g, double coeffici
   rates[8] += w.z;
 }
 
-template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER, int HEAT>
+template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT>
 void PairSPHRiemann::eval()
 {
   constexpr bool MECHANICS = SOLVER != NO_MECHANICS;
-  constexpr ContinuityForm form = MEAN_CONTINUITY ? ContinuityForm::MEAN : ContinuityForm::CONTACT;
+  constexpr ContinuityForm form = CONTINUITY == CONTINUITY_MEAN ? ContinuityForm::MEAN
+                                                                : ContinuityForm::CONTACT;
+  constexpr bool TRANSPORT = CONTINUITY == CONTINUITY_TRANSPORT;
   constexpr HeatModel heat_model = static_cast<HeatModel>(HEAT);
   auto avec = AtomVecSPHRiemann::instance(lmp);
   const double *const *const x = atom->x;
@@ -915,7 +931,8 @@ void PairSPHRiemann::eval()
         fyi += fy;
         fzi += fz;
         desphi += k * dot(c.traction, du_i) / rmass[i];
-        const double ustar = MEAN_CONTINUITY ? 0.5 * (dot(ui, e) + dot(uj, e)) : dot(c.velocity, e);
+        const double ustar = CONTINUITY == CONTINUITY_MEAN ? 0.5 * (dot(ui, e) + dot(uj, e))
+                                                           : dot(c.velocity, e);
         drhoi -= continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw * (dot(ui, e) - ustar);
         const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
         add_stress_rates(rates[i], 2.0 * type_shear[itype], ci, du_i, dr, r);
@@ -953,7 +970,7 @@ void PairSPHRiemann::eval()
                                   {pj.velocity_r, pj.pressure, pj.impedance});
         }
         const GasPairTerms t = gas_pair_terms<form>(pi, pj, star, h, dw, continuity_factor);
-        if (transport_contact) {
+        if constexpr (TRANSPORT) {
           // the contact point's velocity: U* along the axis, the pair mean across it
           const double w = kernel_value<DIM>(r, h);
           const double jump = star.velocity - 0.5 * (pi.velocity_r + pj.velocity_r);

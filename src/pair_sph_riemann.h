@@ -101,9 +101,11 @@ class PairSPHRiemann : public Pair {
   void apply_plane_stress();
   void grow_per_atom_arrays();
   template <int DIM> void compute_diameters(int nall);
-  template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER, int HEAT> void eval();
-  template <int DIM, int NEWTON_PAIR, int MEAN_CONTINUITY, int SOLVER> void eval_heat_dispatch();
+  template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT> void eval();
+  template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER> void eval_heat_dispatch();
   template <int DIM> void eval_dispatch();
+  template <int DIM, int SOLVER> void eval_continuity_dispatch(int newton);
+  enum Continuity { CONTINUITY_CONTACT = 0, CONTINUITY_MEAN = 1, CONTINUITY_TRANSPORT = 2 };
   template <int DIM, int NEWTON_PAIR> void strain_rate_pass();
   template <int DIM> void add_artificial_viscosity();
 };
