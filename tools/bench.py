@@ -2039,9 +2039,8 @@ def flops_section(extra, gas, scenes, stamp_md):
     out.append("**Peak** (an assumption from the CPU model, the machine cannot be asked): "
                "%s, %d cores, clock %s from %s (a virtual machine may run faster or slower "
                "than it reports). Double-precision flops per cycle and core: %d with the "
-               "widest SIMD (%s), %d for scalar code without FMA, which is what the plugin "
-               "is compiled to (the x86-64 baseline; arithmetic forms in the measured "
-               "functions: %s; packed means 2-lane SSE2)."
+               "widest SIMD (%s), %d for scalar code without FMA (arithmetic forms in the "
+               "measured functions as compiled: %s; packed: 2-lane SSE2)."
                % (cpu["model"] + (" (family %s)" % cpu["family"] if cpu["family"] else ""),
                   cores, "%.3f GHz" % ghz if ghz else "unknown", cpu["clock_source"], vector,
                   why.split("; scalar code: ")[0], scalar,
@@ -2155,8 +2154,8 @@ def bar_section(points, figure, stamp_md, mode):
     out.append(
         "- smd/ulsph: `examples/elastic-bar/in.bar.ulsph -var N N -var ny %d -var out DIR`, "
         "`atom_style smd`, `pair_style smd/ulsph *DENSITY_CONTINUITY *VELOCITY_GRADIENT "
-        "*NO_GRADIENT_CORRECTION` with `*COMMON rho0 c0 Q1 Cp hg` = 2700, sqrt(K/rho0) = "
-        "5200 m/s (so that its K = c0^2 rho0 = 73 GPa), Q1 = 1 (its artificial viscosity, "
+        "*NO_GRADIENT_CORRECTION` with `*COMMON rho0 c0 Q1 Cp hg` = %g, sqrt(K/rho0) = "
+        "%.0f m/s (so that its K = c0^2 rho0 = %g GPa), Q1 = 1 (its artificial viscosity, "
         "the value of LAMMPS's MACHDYN examples; without it the front rings and its L1 "
         "doubles, measured when this section was written), Cp = 1, hg = 0, `*EOS_LINEAR "
         "*STRENGTH_LINEAR 23e9` (P = K (rho/rho0 - 1), deviatoric stress rate 2 G dev(D), "
@@ -2164,7 +2163,8 @@ def bar_section(points, figure, stamp_md, mode):
         "smd/integrate_ulsph`, `fix smd/adjust_dt 0.1` (the examples' safety factor: dt = "
         "0.1 x 2 r / C^l = 0.2 dx / C^l), `neighbor 0.3dx`, newton off (smd/ulsph adds "
         "forces to owned atoms only), so LAMMPS's `Ave neighs/atom` counts a pair across "
-        "the periodic y, z boundaries twice." % BAR_NY)
+        "the periodic y, z boundaries twice."
+        % (BAR_NY, BAR_RHO, math.sqrt(BAR_K / BAR_RHO), BAR_K / 1e9))
     out.append(
         "- Errors against the exact solution at the time each run stopped: L1 = mean over "
         "the particles of |sigma_xx - exact| / |plateau| (smearing of the two fronts), the "
@@ -2336,7 +2336,8 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
                        "specialisations compiled out): loop-time ratio %s (target <= %.2f: "
                        "%s)." % ("within %.1f%% of" % (100 * (max(v.ratio for v in
                                                                extra.variants) - 1))
-                                 if max(v.ratio for v in extra.variants) >= 1 else "as fast as",
+                                 if max(v.ratio for v in extra.variants) > 1.0005
+                                 else "as fast as",
                                  ", ".join("%.3f (%s)" % (v.ratio, v.key)
                                            for v in extra.variants),
                                  TARGET_SPECIALISATION, "met" if d_met else "missed"))
