@@ -100,6 +100,7 @@ SCENES = (
 # scene specialisation (section 6): the gas-only plugin (cmake -D RIEMANN_SPH_PHYSICS=gas)
 GAS_ONLY_DEFINE = "RIEMANN_SPH_PHYSICS=gas"
 VARIANT_GAS_N = 22                # the gas box of the comparison
+SHOCK_VARIANT_ROUNDS = 3          # shock2d gets this many times the gas box's rounds
 EVAL_SYMBOLS = r"PairSPHRiemann::eval<"
 
 # flops per pair (section 7): callgrind on these small runs (no neighbour-list rebuild)
@@ -770,17 +771,20 @@ def bench_variants(runner, gas_runner, mode):
     out = runner.workdir / "variant_shock"
     out.mkdir(parents=True, exist_ok=True)
     n = VARIANT_GAS_N
+    # (key, title, args, rounds): shock2d runs for well under 0.1 s, so it gets more rounds
     cases = [
         ("gasbox", "3D gas box, %d particles" % n ** 3,
-         ["-in", GASBOX_INPUT, "-var", "n", n, "-var", "steps", gas_steps(n, mode.variant_work)]),
+         ["-in", GASBOX_INPUT, "-var", "n", n, "-var", "steps", gas_steps(n, mode.variant_work)],
+         mode.variant_rounds),
         ("shock2d", "LAMMPS's shock2d case (in.shock2d), 2008 particles",
-         ["-in", RIEMANN_SHOCK_INPUT, "-var", "out", out]),
+         ["-in", RIEMANN_SHOCK_INPUT, "-var", "out", out],
+         SHOCK_VARIANT_ROUNDS * mode.variant_rounds),
     ]
     results = []
-    for key, title, args in cases:
+    for key, title, args, rounds in cases:
         runs = {"full": [], "gas": []}
         order = []
-        for k in range(mode.variant_rounds):
+        for k in range(rounds):
             first = ("full", "gas") if k % 2 == 0 else ("gas", "full")
             order.append(first[0])
             for which in first:
@@ -1920,11 +1924,13 @@ def variant_section(extra, mode, stamp_md):
         "`%s` (outside the checkout, configured once, recompiled by ninja only when the "
         "sources change; in this run: %s, %.0f s) with the main build's LAMMPS and Release "
         "flags, copies the library next to the full one (SHA-256 %s...) and runs the same "
-        "gas scenes with both, one rank, alternating in %d rounds (full first in even rounds, "
-        "gas-only first in odd ones). The full plugin has %d `eval<>` instantiations (%.0f kB "
+        "gas scenes with both, one rank, alternating in %d rounds (%d for the short shock2d "
+        "case; full first in even rounds, gas-only first in odd ones). The full plugin has %d "
+        "`eval<>` instantiations (%.0f kB "
         "library), the gas-only one %d (%.0f kB)."
         % (GAS_ONLY_DEFINE, folder, "recompiled" if b.rebuilt else "up to date", b.seconds,
-           extra.variant_sha[:12], mode.variant_rounds, extra.instantiations["full"],
+           extra.variant_sha[:12], mode.variant_rounds,
+           SHOCK_VARIANT_ROUNDS * mode.variant_rounds, extra.instantiations["full"],
            extra.library_bytes["full"] / 1024, extra.instantiations["gas"],
            extra.library_bytes["gas"] / 1024))
     out.append("")
