@@ -13,8 +13,9 @@ doc/performance.md with its figures doc/figures/perf_*.png:
    examples/lammps-shock-tube/in.shock2d in the same LAMMPS binary;
 4. error against cost on that shock tube: L1 density error and loop time at
    lattice spacings s = 4, 2, 1, 0.5, 0.25 for sph/idealgas
-   (examples/lammps-shock-tube/in.shock2d.idealgas) and four sph/riemann
-   variants (acoustic/exact solver, euler/kdk scheme, contact/mean continuity),
+   (examples/lammps-shock-tube/in.shock2d.idealgas) and six sph/riemann
+   variants (acoustic/exact solver, euler/kdk scheme, contact/mean continuity,
+   transport contact with smoothing 1 and 1.5),
    a Pareto plot, the error ratio at equal wall time and the observed orders;
 5. the 3D elastic solid box (examples/solid-box/in.solidbox) and heat box
    (examples/heat-box/in.heatbox), as the gas box;
@@ -24,7 +25,9 @@ doc/performance.md with its figures doc/figures/perf_*.png:
 7. flops per pair interaction (by hand and by callgrind, tools/flops.py) against
    the machine's peak;
 8. an elastic bar (examples/elastic-bar) against LAMMPS's pair_style smd/ulsph:
-   throughput, neighbours, and error against cost at several resolutions.
+   throughput, neighbours, and error against cost at several resolutions;
+9. OPENMP: LAMMPS's lj/cut on 1 and 2 ranks against lj/cut/omp on 1 and 2
+   threads, whether a threaded sph/riemann would pay on this machine.
 
 Run it through the wrapper, which sets up the environment (tools/env.sh):
 
@@ -152,6 +155,10 @@ METHODS = (
     Method("kdk", "sph/riemann acoustic kdk", True, (("scheme", "kdk"),)),
     Method("mean", "sph/riemann acoustic euler, continuity mean", True,
            (("continuity", "mean"),)),
+    Method("transport", "sph/riemann acoustic euler, transport contact", True,
+           (("transport", "contact"),)),
+    Method("transport15", "sph/riemann acoustic euler, transport contact, smoothing 1.5", True,
+           (("transport", "contact"), ("smoothing", "1.5"))),
 )
 METHOD = {m.key: m for m in METHODS}
 
@@ -1240,7 +1247,8 @@ def plot_shock(idealgas, riemann, prov, path):
 
 
 MARKERS = {"idealgas": ("k", "o", "-"), "acoustic": ("C0", "s", "-"), "exact": ("C1", "^", "-"),
-           "kdk": ("C2", "D", "--"), "mean": ("C3", "v", ":")}
+           "kdk": ("C2", "D", "--"), "mean": ("C3", "v", ":"), "transport": ("C4", "P", "-"),
+           "transport15": ("C5", "X", "-.")}
 
 
 def pareto_front(points):
@@ -1696,6 +1704,79 @@ def pareto_section(points, figure, stamp_md, lammps_source, mode):
 # ----------------------------------------------------------------------------
 # sections 5-8
 
+# OPENMP (section 9): does a threaded variant pay on this machine? LAMMPS's own lj/cut and its
+# /omp variant (bench/in.lj of the LAMMPS source, 32000 atoms), as MPI ranks against threads
+OPENMP_LJ_INPUT = "bench/in.lj"
+OPENMP_CASES = (("1x1", "lj/cut, 1 rank", 1, ()),
+                ("2x1", "lj/cut, 2 MPI ranks", 2, ()),
+                ("1x1omp", "lj/cut/omp, 1 rank x 1 thread", 1, ("-sf", "omp", "-pk", "omp", "1")),
+                ("1x2omp", "lj/cut/omp, 1 rank x 2 threads", 1, ("-sf", "omp", "-pk", "omp", "2")))
+
+
+def bench_openmp(runner, mode, lammps_source):
+    """LAMMPS's lj/cut benchmark on 1 and 2 ranks and as lj/cut/omp on 1 and 2 threads, the
+    cases interleaved; returns key -> Run."""
+    src = Path(lammps_source) / OPENMP_LJ_INPUT
+    if not src.is_file():
+        raise BenchError("no %s in the LAMMPS source" % src)
+    folder = runner.workdir / "openmp"
+    folder.mkdir(parents=True, exist_ok=True)
+    shutil.copy2(src, folder / "in.lj")
+    cases = {key: ("openmp_" + key, nprocs, ["-in", "in.lj"] + list(extra), folder)
+             for key, _, nprocs, extra in OPENMP_CASES}
+    return runner.best_of(mode.scene_repeats, mode.retries, cases)
+
+
+def openmp_lines(omp, gas, stamp_md):
+    """Section 9 and the sentence of target (e)."""
+    t = {key: omp[key].loop_time for key in omp}
+    mpi = t["1x1"] / t["2x1"]
+    threads = t["1x1"] / t["1x2omp"]
+    thread_cost = t["1x1omp"] / t["1x1"]
+    sp = speedup_case(gas)
+    out = ["## 9. OPENMP: does a threaded variant pay here?", "",
+           "An OPENMP variant of the pair style (LAMMPS's `/omp` suffix) would split the pair "
+           "loop of one rank over threads. Whether that pays is measured on LAMMPS's own, "
+           "well-tuned threaded style in the same binary: `%s` of the LAMMPS source (lj/cut, "
+           "32000 atoms, 100 steps) on 1 and 2 MPI ranks, and with `-sf omp -pk omp T` "
+           "(lj/cut/omp) on 1 rank with T = 1 and 2 threads, interleaved, the minimum of the "
+           "repeats." % OPENMP_LJ_INPUT, ""]
+    rows = []
+    for key, label, nprocs, extra in OPENMP_CASES:
+        r = omp[key]
+        rows.append([label, "%.4g" % r.loop_time, "%.2fx" % (t["1x1"] / r.loop_time),
+                     "%.1f" % r.pct("Pair"), "%.1f" % r.pct("Comm")] + load_cells(r))
+    out.append(md_table(["case", "loop time (s)", "speed-up over 1 rank", "% Pair", "% Comm"]
+                        + LOAD_HEADER, rows))
+    out.append("")
+    verdict_text = ("two threads give %.2fx, two MPI ranks %.2fx" % (threads, mpi))
+    if sp is not None:
+        verdict_text += ("; sph/riemann's own 2-rank speed-up on the gas box is %.2fx (section 1, "
+                         "%d particles)" % (sp[1], sp[0] ** 3))
+    pays = threads > mpi * 1.02
+    both = sorted(n for n, p in gas if p == 1 and (n, 2) in gas)
+    small = ("; the smallest gas box, %d particles, reaches %.0f%% on 2 ranks (section 1)"
+             % (both[0] ** 3, 50 * gas[(both[0], 1)].loop_time / gas[(both[0], 2)].loop_time)
+             if both else "")
+    out.append("On this %d-core machine %s. Threads %s MPI ranks here (lj/cut/omp on one "
+               "thread takes %.2fx the loop time of plain lj/cut), and with MPI already at "
+               "%.0f%% parallel efficiency for sph/riemann there is at most %.0f%% left for "
+               "threads to win on these cores, so an sph/riemann/omp is %s. Threads could pay "
+               "where one rank drives many cores and halo communication dominates (small "
+               "subdomains%s); that needs a many-core machine to measure, which this one is not."
+               % (os.cpu_count() or 1, verdict_text,
+                  "beat" if pays else "do not beat", thread_cost,
+                  50 * (sp[1] if sp else mpi), 100 * (1 - 0.5 * (sp[1] if sp else mpi)),
+                  "worth building" if pays else "not built", small))
+    out.append("")
+    out.append("*%s*" % stamp_md)
+    out.append("")
+    target = ("%s: %s; %s" % ("pays" if pays else "does not pay on this machine", verdict_text,
+                              "an sph/riemann/omp is worth building" if pays else
+                              "no sph/riemann/omp is built (section 9)"))
+    return out, target, omp
+
+
 @dataclasses.dataclass
 class Extra:
     """What sections 5-8 measured."""
@@ -1711,9 +1792,11 @@ class Extra:
     cpu: dict                # flops.cpu_facts()
     compiler: str            # compiler and Release flags of the main build
     bar: list                # BarPoint
+    openmp: dict = None      # section 9: key of OPENMP_CASES -> Run
 
     def runs(self):
         rs = [r for scene in self.scenes.values() for r in scene.values()]
+        rs += list((self.openmp or {}).values())
         rs += [r for v in self.variants for r in (v.full, v.gas)]
         rs += [p.run for p in self.bar]
         return rs
@@ -2555,6 +2638,8 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
     out.extend(variant_lines)
     out.extend(flop_lines)
     out.extend(bar_lines)
+    omp_lines, e_text, _ = openmp_lines(extra.openmp, gas, stamp_md)
+    out.extend(omp_lines)
 
     # --- targets
     out.append("## Targets")
@@ -2576,6 +2661,8 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
                "(section 6): %s. %s"
                % (100 * (TARGET_SPECIALISATION - 1),
                   verdict(d_met) if d_met is not None else "not measured", d_text))
+    out.append("- (e) an OPENMP variant if the measurements show it pays (section 9): %s."
+               % e_text)
     out.append("")
     out.append("*%s*" % stamp_md)
     out.append("")
@@ -2689,6 +2776,7 @@ def main(argv=None):
             variants = bench_variants(runner, gas_runner, mode)
             flop_counts, flop_skip = count_flops(runner)
             bar = bench_bar(runner, mode)
+            openmp = bench_openmp(runner, mode, lammps_source)
             extra = Extra(
                 scenes=scenes, variants=variants, variant_build=variant_build,
                 variant_sha=variant_sha, gas_only_refusal=refusal,
@@ -2699,7 +2787,7 @@ def main(argv=None):
                                for k, d in (("full", runner.plugin_dir),
                                             ("gas", gas_runner.plugin_dir))},
                 flop_counts=flop_counts, flop_skip=flop_skip, cpu=flops.cpu_facts(),
-                compiler=compiler_description(), bar=bar)
+                compiler=compiler_description(), bar=bar, openmp=openmp)
         except BenchError as err:
             print("tools/bench: a LAMMPS run failed; %s is left unchanged.\n%s"
                   % (DOC.relative_to(REPO), err), file=sys.stderr)
