@@ -56,11 +56,17 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static constexpr double BIG = 1.0e300;
-// largest stable beta_heat: 1/2 is the limit of explicit Euler for the 1D three-point
-// heat equation that (40) and (46) become for one material with h = D (doc/theory.md);
-// measured on the paper's Fig. 5 tests: stable at 0.5, unstable at 0.6 (doc/validation.md)
-static constexpr double BETA_HEAT_LIMIT_CLEARY = 0.5;
-static constexpr double BETA_HEAT_LIMIT_CONTACT = 0.5;
+// largest stable beta_heat by kernel dimension: 1/2 is the limit of explicit Euler for the
+// 1D three-point heat equation that (40) and (46) become for one material with h = D
+// (doc/theory.md), measured on the paper's Fig. 5 tests: stable at 0.5, unstable at 0.6; with
+// the 2D and 3D kernels a particle has more neighbours and the limit is lower: aluminium |
+// brass boxes (test_heat.py) are stable at 0.35 (2D) and 0.3 (3D), unstable at 0.4 and 0.35,
+// for both (40) and (46)
+static constexpr double BETA_HEAT_LIMIT[4] = {0.0, 0.5, 0.35, 0.3};
+// defaults: the paper's 0.15 for (40) and 0.35 for (46) where they are stable, below the
+// limit where the paper's 0.35 is not
+static constexpr double BETA_HEAT_CONTACT_DEFAULT[4] = {0.0, 0.35, 0.3, 0.25};
+static constexpr double BETA_HEAT_CLEARY_DEFAULT = 0.15;
 
 /* ----------------------------------------------------------------------
    fix ID group sph/riemann [scheme euler|kdk] [beta B] [beta_heat B] [adapt yes|no]
@@ -200,14 +206,16 @@ void FixSPHRiemann::init()
   // doc/validation.md (section 7) for the Fig. 5 tests
   if (pair->heat_model() != PairSPHRiemann::HEAT_NONE) {
     const bool cleary = pair->heat_model() == PairSPHRiemann::HEAT_CLEARY;
-    const double limit = cleary ? BETA_HEAT_LIMIT_CLEARY : BETA_HEAT_LIMIT_CONTACT;
-    if (!beta_heat_given) beta_heat = cleary ? 0.15 : 0.35;    // the paper's values
+    const int hdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
+    const double limit = BETA_HEAT_LIMIT[hdim];
+    if (!beta_heat_given)
+      beta_heat = cleary ? BETA_HEAT_CLEARY_DEFAULT : BETA_HEAT_CONTACT_DEFAULT[hdim];
     if (beta_heat > limit && comm->me == 0)
       error->warning(
           FLERR,
           "Fix sph/riemann: beta_heat {} is above the measured stability limit {} of heat "
-          "{}; expect the temperatures to oscillate and blow up",
-          beta_heat, limit, cleary ? "cleary" : "contact");
+          "{} with the {}d kernel; expect the temperatures to oscillate and blow up",
+          beta_heat, limit, cleary ? "cleary" : "contact", hdim);
     for (int itype = 1; itype <= atom->ntypes; itype++)
       if (!pair->material_of_type(itype).has_thermal())
         error->all(FLERR, "Fix sph/riemann: atom type {} has no thermal properties", itype);

@@ -19,6 +19,11 @@ Bounds and why:
 - (40) and (46) coincide for equal diffusivities (to round-off).
 - beta_heat 0.5 (the explicit-Euler limit of the three-point scheme) is stable;
   0.6 stops with a negative-temperature error, after a warning.
+- With the 3D kernel a particle has ~30 neighbours, not 2, and the explicit
+  limit is lower (measured on the aluminium | brass box of examples/heat-box:
+  stable at 0.3, unstable at 0.35 for both models; 2D: 0.35 and 0.4): the
+  default beta_heat of a 3D scene runs 2000 steps, the paper's 0.35 for (46)
+  stops with a negative temperature after the warning naming the 3d limit.
 """
 
 import json
@@ -192,3 +197,23 @@ fix integrate free sph/riemann from_temperature yes
     inner = slice(1, -1)    # from the last cold to the first hot particle
     line = 300.0 + (x[inner] - x[1]) / (x[-2] - x[1]) * 100.0
     np.testing.assert_allclose(t[inner], line, atol=1e-6 * 100.0)
+
+
+def heat_box(beta_heat, model="contact"):
+    from conftest import REPO
+    text = (REPO / "examples/heat-box/in.heatbox").read_text()
+    option = f" beta_heat {beta_heat}" if beta_heat else ""
+    return text.replace(" beta_heat 0.15", option)
+
+
+@pytest.mark.parametrize("model", ["contact", "cleary"])
+def test_3d_default_beta_heat_is_stable_and_the_paper_value_is_not(tmp_path, model):
+    out = run_lmp(heat_box(None), tmp_path, args=["-var", "n", "10", "-var", "steps", "2000",
+                                                  "-var", "model", model])
+    assert "Loop time" in out and "WARNING" not in out
+    with pytest.raises(RuntimeError) as bad:
+        run_lmp(heat_box(0.35), tmp_path, args=["-var", "n", "10", "-var", "steps", "2000",
+                                                "-var", "model", model])
+    assert "above the measured stability limit 0.3" in str(bad.value)
+    assert "with the 3d kernel" in str(bad.value)
+    assert "negative temperature" in str(bad.value)
