@@ -1696,6 +1696,26 @@ def pareto_section(points, figure, stamp_md, lammps_source, mode):
         rows.append([method.label] + cells)
     out.append(md_table(["method"] + ["s = %s" % fmt_num(s) for s in spacings], rows))
     out.append("")
+    import kernel_moments
+    riemann_orders = {k: v[0] for k, v in ords.items() if METHOD[k].riemann}
+    fastest = max(riemann_orders, key=riemann_orders.get) if riemann_orders else None
+    out.append("**Why, and what would close the gap.** Two errors of the scheme, not of the "
+               "resolution, hold the plateaus off and stop the error from falling: the density "
+               "deficit of the continuity equation (14) behind the shock (doc/theory.md section "
+               "5; `transport contact` removes most of it in 1D) and, on this quasi-1D flow, the "
+               "kernel's inconsistency at h = D on a lattice the flow stretches along x only "
+               "(its gradient moment is %.2f at the left plateau's stretch of 1.67 against "
+               "%.3f with smoothing 1.5; doc/validation.md section 2, tools/kernel_moments.py). "
+               "Smoothing 1.5 makes the kernel consistent at about twice the pairs; the highest "
+               "observed order of the sph/riemann variants here is %s's, %.2f. A renormalised "
+               "kernel gradient at h = D (a per-particle correction matrix, symmetrised over the "
+               "pair to keep conservation) would give that consistency at the cost of one more "
+               "pass over the pairs, and is the next thing to try."
+               % (kernel_moments.gradient_moment(1.67, 1.0),
+                  kernel_moments.gradient_moment(1.67, 1.5),
+                  METHOD[fastest].label if fastest else "-",
+                  riemann_orders.get(fastest, float("nan"))))
+    out.append("")
     out.append("*%s*" % stamp_md)
     out.append("")
     return out, met, text

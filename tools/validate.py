@@ -38,18 +38,25 @@ SOD_RIGHT = (1200.0, 0.0, 1.0e4, 3.0)
 LOOP = re.compile(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
 
-def run_sod(out, n, scheme="euler", continuity="contact"):
-    transport = "contact" if continuity.endswith("-transport") else "particle"
-    done = subprocess.run([str(LMP), "-in", "examples/sod/in.sod", "-log", "none", "-nocite",
-                           "-var", "N", str(n), "-var", "out", str(out), "-var", "scheme", scheme,
-                           "-var", "continuity", continuity.replace("-transport", ""),
-                           "-var", "transport", transport],
-                          cwd=REPO, capture_output=True, text=True, timeout=1200)
+def run_example(example, **variables):
+    """Runs examples/EXAMPLE from the repository root with -var NAME VALUE for each keyword;
+    returns its screen output, or raises with the output's tail if it fails."""
+    cmd = [str(LMP), "-in", f"examples/{example}", "-log", "none", "-nocite"]
+    for name, value in variables.items():
+        cmd += ["-var", name, str(value)]
+    done = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=1200)
     if done.returncode != 0:
         raise RuntimeError(done.stdout[-3000:])
+    return done.stdout
+
+
+def run_sod(out, n, scheme="euler", continuity="contact"):
+    transport = "contact" if continuity.endswith("-transport") else "particle"
+    stdout = run_example("sod/in.sod", N=n, out=out, scheme=scheme,
+                         continuity=continuity.replace("-transport", ""), transport=transport)
     stem = out / f"sod_N{n}_{scheme}_{continuity}"
     errors = json.loads(stem.with_suffix(".json").read_text())
-    loop = LOOP.findall(done.stdout)[-1]
+    loop = LOOP.findall(stdout)[-1]
     errors.update(loop_time=float(loop[0]), steps=int(loop[2]), stem=str(stem))
     return errors
 
@@ -227,18 +234,13 @@ def shock_tube_variants(tmp):
                                       ("contact", "contact")):
             out = tmp / f"shock2d_{smoothing}_{continuity}_{transport}"
             out.mkdir(parents=True)
-            done = subprocess.run(
-                [str(LMP), "-in", "examples/lammps-shock-tube/in.shock2d", "-log", "none",
-                 "-nocite", "-var", "growth", "4", "-var", "smoothing", smoothing, "-var",
-                 "continuity", continuity, "-var", "transport", transport, "-var", "out",
-                 str(out)], cwd=REPO, capture_output=True, text=True, timeout=600)
-            if done.returncode != 0:
-                raise RuntimeError(done.stdout[-3000:])
+            stdout = run_example("lammps-shock-tube/in.shock2d", growth=4, smoothing=smoothing,
+                                 continuity=continuity, transport=transport, out=out)
             _, _, c = sod_report.read_last_snapshot(out / "riemann.dump")
             x, rho = np.asarray(c["x"]), np.asarray(c["c_state[1]"])
             l1, _, _ = bench.shock_l1(x, rho, 1.0, dat)
             left, right = bench.shock_plateaus(x, rho, 1.0)
-            wall = float(LOOP.findall(done.stdout)[-1][0])
+            wall = float(LOOP.findall(stdout)[-1][0])
             lines.append(f"| {smoothing} | {continuity} | {transport} | {wall:.3f} | {l1:.4f} | "
                          f"{left:+.2%} | {right:+.2%} |")
     lines += ["", "With h = D no variant gets the left plateau right (the kernel moment); with "
@@ -600,12 +602,7 @@ def solids_section(tmp):
     for n in ns:
         out = tmp / f"fig4_{n}"
         out.mkdir()
-        done = subprocess.run([str(LMP), "-in", "examples/fig4/in.fig4", "-log", "none", "-nocite",
-                               "-var", "N", str(n), "-var", "out", str(out)],
-                              cwd=REPO, capture_output=True, text=True, timeout=1200)
-        if done.returncode != 0:
-            raise RuntimeError(done.stdout[-3000:])
-        loop = LOOP.findall(done.stdout)[-1]
+        loop = LOOP.findall(run_example("fig4/in.fig4", N=n, out=out))[-1]
         r = json.loads((out / f"fig4_N{n}.json").read_text())
         l1s.append(r["l1_sigma"])
         lines.append(f"| {n} | {loop[2]} | {float(loop[0]):.3f} | {r['l1_sigma']:.3e} | "
@@ -625,13 +622,9 @@ def rubber_section(tmp):
     for n_rows in (3, 9):    # ~133 and ~1190 particles per ring (the paper: 135 and 1080)
         out = tmp / f"rubber_{n_rows}"
         out.mkdir()
-        done = subprocess.run([str(LMP), "-in", "examples/rubber/in.rubber", "-log", "none",
-                               "-nocite", "-var", "out", str(out), "-var", "rows", str(n_rows)],
-                              cwd=REPO, capture_output=True, text=True, timeout=1200)
-        if done.returncode != 0:
-            raise RuntimeError(done.stdout[-3000:])
+        stdout = run_example("rubber/in.rubber", out=out, rows=n_rows)
         r = json.loads((out / "rubber.json").read_text())
-        loop = LOOP.findall(done.stdout)[-1]
+        loop = LOOP.findall(stdout)[-1]
         rows.append(f"| {n_rows} | {int(loop[3]) // 2} | {loop[2]} | {float(loop[0]):.2f} | "
                     f"{r['restitution']:.3f} | {r['kinetic_energy_final_fraction']:.2e} | "
                     f"{r['rings_intact']} |")
@@ -663,11 +656,7 @@ def rubber_section(tmp):
 def sliding_section(tmp):
     out = tmp / "sliding"
     out.mkdir()
-    done = subprocess.run([str(LMP), "-in", "examples/sliding/in.sliding", "-log", "none",
-                           "-nocite", "-var", "out", str(out)], cwd=REPO, capture_output=True,
-                          text=True, timeout=1200)
-    if done.returncode != 0:
-        raise RuntimeError(done.stdout[-3000:])
+    run_example("sliding/in.sliding", out=out)
     fits = json.loads((out / "sliding.json").read_text())
     os.replace(out / "sliding.png", FIGURES / "sliding.png")
     lines = ["## 10. Numerical viscosity: sliding half-spaces (paper Fig. 11)", "",
@@ -691,7 +680,7 @@ def sliding_section(tmp):
 
 
 def plate_section(tmp):
-    k_mod, g_mod, rho, v, tend, n = 73e9, 23e9, 2700.0, 1.0, 5e-6, 200
+    k_mod, g_mod, rho, v, tend = 73e9, 23e9, 2700.0, 1.0, 5e-6
     nu = (3 * k_mod - 2 * g_mod) / (2 * (3 * k_mod + g_mod))
     lame = k_mod - 2 * g_mod / 3
     exact = {"stress": (np.sqrt(9 * k_mod * g_mod / (3 * k_mod + g_mod) / (rho * (1 - nu ** 2))), nu),
@@ -710,11 +699,7 @@ def plate_section(tmp):
     for mode in ("stress", "strain"):
         out = tmp / f"strip_{mode}"
         out.mkdir()
-        done = subprocess.run([str(LMP), "-in", "examples/plate-wave/in.strip", "-log", "none",
-                               "-nocite", "-var", "mode", mode, "-var", "out", str(out)],
-                              cwd=REPO, capture_output=True, text=True, timeout=600)
-        if done.returncode != 0:
-            raise RuntimeError(done.stdout[-3000:])
+        run_example("plate-wave/in.strip", mode=mode, out=out)
         _, _, c = sod_report.read_last_snapshot(out / f"strip_{mode}.dump")
         x, u = np.asarray(c["x"]), np.asarray(c["vx"])
         p = np.asarray(c["c_eos[1]"])
@@ -731,14 +716,10 @@ def plate_section(tmp):
 
     out = tmp / "disc"
     out.mkdir()
-    done = subprocess.run([str(LMP), "-in", "examples/disc/in.disc", "-log", "none", "-nocite",
-                           "-var", "out", str(out)], cwd=REPO, capture_output=True, text=True,
-                          timeout=1200)
-    if done.returncode != 0:
-        raise RuntimeError(done.stdout[-3000:])
+    stdout = run_example("disc/in.disc", out=out)
     r = json.loads((out / "disc.json").read_text())
     os.replace(out / "disc.png", FIGURES / "disc.png")
-    loops = LOOP.findall(done.stdout)
+    loops = LOOP.findall(stdout)
     wall = sum(float(l[0]) for l in loops)
     steps = sum(int(l[2]) for l in loops)
     lines += ["Rotating disc (Fig. 12): radius 0.1 m, particles of 2.55 mm on a square lattice "
@@ -815,13 +796,9 @@ def impact_section(tmp):
     for angle in (0, 30, 80):
         out = tmp / f"impact_{angle}"
         out.mkdir()
-        done = subprocess.run([str(LMP), "-in", "examples/impact/in.impact", "-log", "none",
-                               "-nocite", "-var", "angle", str(angle), "-var", "out", str(out)],
-                              cwd=REPO, capture_output=True, text=True, timeout=1200)
-        if done.returncode != 0:
-            raise RuntimeError(done.stdout[-3000:])
+        stdout = run_example("impact/in.impact", angle=angle, out=out)
         r = json.loads((out / f"impact_{angle}.json").read_text())
-        loops = LOOP.findall(done.stdout)
+        loops = LOOP.findall(stdout)
         budget = (out / f"impact_{angle}_budget.txt").read_text()
         dp = IMPACT_PRINT.findall(budget)[-1]
         ke, ei, de = IMPACT_ENERGY.findall(budget)[-1]

@@ -104,16 +104,20 @@ def test_sod_waves_and_plateaus(sod_runs):
     assert 0.0 < (p_star - p_shocked) / p_star < 0.03
 
 
-def test_mean_continuity_recovers_the_shocked_state(tmp_path):
-    errors, columns = run_sod(tmp_path, 800, continuity="mean")
+def assert_rankine_hugoniot_plateau(errors, columns, n):
+    """The shocked plateau (between contact and shock) within 0.5 % of the exact state."""
     t = errors["t"]
     wave = exact_riemann.wave_pattern(LEFT, RIGHT)
     contact = X0 + wave["u_star"] * t
     shock = X0 + wave["right"][1] * t
-    dx = 0.1 / 800
+    dx = 0.1 / n
     rho_shocked, p_shocked = plateau_values(columns, t, contact + 20 * dx, shock - 10 * dx)
     assert rho_shocked == pytest.approx(wave["rho_star_r"], rel=5e-3)
     assert p_shocked == pytest.approx(wave["p_star"], rel=5e-3)
+
+
+def test_mean_continuity_recovers_the_shocked_state(tmp_path):
+    assert_rankine_hugoniot_plateau(*run_sod(tmp_path, 800, continuity="mean"), 800)
 
 
 def test_kdk_scheme_runs_the_shock_tube(tmp_path):
@@ -124,14 +128,6 @@ def test_kdk_scheme_runs_the_shock_tube(tmp_path):
 
 def test_transport_contact_recovers_the_shocked_state_and_converges(tmp_path):
     runs = {n: run_sod(tmp_path, n, transport="contact") for n in (400, 800, 1600)}
-    errors, columns = runs[800]
-    t = errors["t"]
-    wave = exact_riemann.wave_pattern(LEFT, RIGHT)
-    contact = X0 + wave["u_star"] * t
-    shock = X0 + wave["right"][1] * t
-    dx = 0.1 / 800
-    rho_shocked, p_shocked = plateau_values(columns, t, contact + 20 * dx, shock - 10 * dx)
-    assert rho_shocked == pytest.approx(wave["rho_star_r"], rel=5e-3)
-    assert p_shocked == pytest.approx(wave["p_star"], rel=5e-3)
+    assert_rankine_hugoniot_plateau(*runs[800], 800)
     l1 = [runs[n][0]["rho"] for n in (400, 800, 1600)]
     assert l1[0] / l1[1] > 1.4 and l1[1] / l1[2] > 1.4, l1
