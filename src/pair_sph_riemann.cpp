@@ -51,9 +51,10 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), kernel_dim(0), growth(1.25), smoothing(1.0), continuity_factor(2.0),
     continuity_mean(0), solver(ACOUSTIC), viscosity_quadratic(20.0), viscosity_linear(0.5),
     heat(HEAT_NONE), mechanics_on(1), strength_on(0), interface_slip(0), plane_stress_on(0),
-    transport_contact(0), comm_phase(0), cut_global(0.0), nmax(0), pressure(nullptr),
-    impedance(nullptr), diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr),
-    impedance_t(nullptr), stress_rates(nullptr), transport_sums(nullptr)
+    transport_contact(0), gradient_correction(0), comm_phase(0), cut_global(0.0), nmax(0),
+    pressure(nullptr), impedance(nullptr), diameter(nullptr), strain_rate(nullptr),
+    temperature_local(nullptr), impedance_t(nullptr), stress_rates(nullptr),
+    transport_sums(nullptr), correction(nullptr)
 {
   comm_forward = 6;    // viscous pressure of solver mean (1) or deviatoric stress (6)
   comm_reverse = 9;    // strain rate of solver mean (1) or stress and rotation rates (9)
@@ -75,6 +76,7 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(impedance_t);
   memory->destroy(stress_rates);
   memory->destroy(transport_sums);
+  memory->destroy(correction);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -136,6 +138,7 @@ void PairSPHRiemann::settings(int narg, char **arg)
   interface_pairs.clear();
   plane_stress_on = 0;
   transport_contact = 0;
+  gradient_correction = 0;
   bool viscosity_given = false;
   int iarg = 0;
   while (iarg < narg) {
@@ -173,6 +176,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
       interface_pairs.push_back(
           {{a, b}, keyword_choice(error, key, arg[iarg + 3], {"bonded", "slip"})});
       iarg += 2;    // four words in all
+    } else if (key == "correction") {
+      gradient_correction = keyword_choice(error, key, value, {"none", "gradient"});
     } else if (key == "transport") {
       transport_contact = keyword_choice(error, key, value, {"particle", "contact"});
     } else if (key == "plane") {
@@ -330,6 +335,11 @@ void PairSPHRiemann::init_style()
                "Pair style sph/riemann: this build has the strength/heat paths compiled out "
                "(RIEMANN_SPH_PHYSICS=gas); {} needs a build with RIEMANN_SPH_PHYSICS=full",
                strength_on ? "a material with strength (G)" : "heat conduction");
+
+  if (gradient_correction && (!mechanics_on || strength_on))
+    error->all(FLERR,
+               "Pair style sph/riemann: correction gradient is implemented for fluids (no shear "
+               "modulus) with mechanics yes");
 
   if (transport_contact) {
     if (!mechanics_on || solver == MEAN || strength_on || continuity_mean)
@@ -539,13 +549,75 @@ void PairSPHRiemann::grow_per_atom_arrays()
     memory->destroy(transport_sums);
   else if (grow || !transport_sums)
     memory->grow(transport_sums, nmax, 4, "pair:transport_sums");
+  if (!gradient_correction)
+    memory->destroy(correction);
+  else if (grow || !correction)
+    memory->grow(correction, nmax, 6, "pair:correction");
 }
 
 double PairSPHRiemann::memory_usage()
 {
   double columns = 3.0 + (strain_rate ? 1 : 0) + (temperature_local ? 1 : 0) +
-      (impedance_t ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) + (transport_sums ? 4 : 0);
+      (impedance_t ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) + (transport_sums ? 4 : 0) +
+      (correction ? 6 : 0);
   return Pair::memory_usage() + columns * nmax * sizeof(double);
+}
+
+/* ----------------------------------------------------------------------
+   correction gradient: M_i = sum_j V_j |W'|/h r e (x) e, the SPH gradient of
+   a linear field being M times the exact one; each particle keeps L = M^-1
+   (6 entries, xx yy zz xy xz yz), the identity where M is near singular
+   (free surfaces)
+------------------------------------------------------------------------- */
+
+template <int DIM> void PairSPHRiemann::compute_gradient_correction()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const int nlocal = atom->nlocal;
+  const int newton = force->newton_pair;
+  const double *const *x = atom->x;
+  const double *rmass = atom->rmass, *rho = atom->rho;
+  memset(&correction[0][0], 0, sizeof(double) * 6 * nall);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
+      if (rsq >= kernel_support * kernel_support * h * h || rsq <= 0.0) continue;
+      const double r = std::sqrt(rsq);
+      const double c = -kernel_derivative<DIM>(r, h) / (h * r);    // |W'| r / (h r^2)
+      const double m[6] = {dx * dx, dy * dy, dz * dz, dx * dy, dx * dz, dy * dz};
+      const double vi = rmass[j] / rho[j] * c, vj = rmass[i] / rho[i] * c;
+      for (int k = 0; k < 6; k++) correction[i][k] += vi * m[k];
+      if (newton || j < nlocal)
+        for (int k = 0; k < 6; k++) correction[j][k] += vj * m[k];
+    }
+  }
+  if (newton) {
+    comm_phase = 3;
+    comm->reverse_comm(this, 6);
+  }
+  for (int i = 0; i < nlocal; i++) {
+    double *a = correction[i];
+    if (DIM < 3) a[2] = 1.0, a[4] = a[5] = 0.0;
+    if (DIM < 2) a[1] = 1.0, a[3] = 0.0;
+    const double det = a[0] * (a[1] * a[2] - a[5] * a[5]) - a[3] * (a[3] * a[2] - a[5] * a[4]) +
+        a[4] * (a[3] * a[5] - a[1] * a[4]);
+    if (!(det > 0.7)) {    // a free surface or too few neighbours: no correction
+      a[0] = a[1] = a[2] = 1.0;
+      a[3] = a[4] = a[5] = 0.0;
+      continue;
+    }
+    const double inv[6] = {(a[1] * a[2] - a[5] * a[5]) / det, (a[0] * a[2] - a[4] * a[4]) / det,
+                           (a[0] * a[1] - a[3] * a[3]) / det, (a[4] * a[5] - a[3] * a[2]) / det,
+                           (a[3] * a[5] - a[4] * a[1]) / det, (a[3] * a[4] - a[0] * a[5]) / det};
+    for (int k = 0; k < 6; k++) a[k] = inv[k];
+  }
+  comm_phase = 3;
+  comm->forward_comm(this, 6);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -568,16 +640,19 @@ void PairSPHRiemann::compute(int eflag, int vflag)
   switch (kernel_dim) {
     case 1:
       compute_diameters<1>(nall);
+      if (gradient_correction) compute_gradient_correction<1>();
       if (viscous) add_artificial_viscosity<1>();
       eval_dispatch<1>();
       break;
     case 2:
       compute_diameters<2>(nall);
+      if (gradient_correction) compute_gradient_correction<2>();
       if (viscous) add_artificial_viscosity<2>();
       eval_dispatch<2>();
       break;
     default:
       compute_diameters<3>(nall);
+      if (gradient_correction) compute_gradient_correction<3>();
       if (viscous) add_artificial_viscosity<3>();
       eval_dispatch<3>();
       break;
@@ -772,10 +847,10 @@ int PairSPHRiemann::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_
     for (int k = 0; k < n; k++) buf[k] = strain_rate[list_[k]];
     return n;
   }
-  double **sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
+  double **src = comm_phase == 3 ? correction : AtomVecSPHRiemann::instance(lmp)->sdev;
   int m = 0;
   for (int k = 0; k < n; k++)
-    for (int c = 0; c < 6; c++) buf[m++] = sdev[list_[k]][c];
+    for (int c = 0; c < 6; c++) buf[m++] = src[list_[k]][c];
   return m;
 }
 
@@ -785,10 +860,10 @@ void PairSPHRiemann::unpack_forward_comm(int n, int first, double *buf)
     for (int k = 0; k < n; k++) strain_rate[first + k] = buf[k];
     return;
   }
-  double **sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
+  double **dst = comm_phase == 3 ? correction : AtomVecSPHRiemann::instance(lmp)->sdev;
   int m = 0;
   for (int k = first; k < first + n; k++)
-    for (int c = 0; c < 6; c++) sdev[k][c] = buf[m++];
+    for (int c = 0; c < 6; c++) dst[k][c] = buf[m++];
 }
 
 int PairSPHRiemann::pack_reverse_comm(int n, int first, double *buf)
@@ -798,9 +873,11 @@ int PairSPHRiemann::pack_reverse_comm(int n, int first, double *buf)
     return n;
   }
   int m = 0;
-  if (comm_phase == 2) {
+  if (comm_phase == 2 || comm_phase == 3) {
+    double **src = comm_phase == 2 ? transport_sums : correction;
+    const int cols = comm_phase == 2 ? 4 : 6;
     for (int k = first; k < first + n; k++)
-      for (int c = 0; c < 4; c++) buf[m++] = transport_sums[k][c];
+      for (int c = 0; c < cols; c++) buf[m++] = src[k][c];
     return m;
   }
   for (int k = first; k < first + n; k++)
@@ -815,9 +892,11 @@ void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
     return;
   }
   int m = 0;
-  if (comm_phase == 2) {
+  if (comm_phase == 2 || comm_phase == 3) {
+    double **dst = comm_phase == 2 ? transport_sums : correction;
+    const int cols = comm_phase == 2 ? 4 : 6;
     for (int k = 0; k < n; k++)
-      for (int c = 0; c < 4; c++) transport_sums[list_[k]][c] += buf[m++];
+      for (int c = 0; c < cols; c++) dst[list_[k]][c] += buf[m++];
     return;
   }
   for (int k = 0; k < n; k++)
@@ -854,6 +933,7 @@ void PairSPHRiemann::eval()
   double *const *const fsph = avec->fsph;
   [[maybe_unused]] const double *const *const sdev = avec->sdev;
   [[maybe_unused]] double *const *const rates = stress_rates;
+  [[maybe_unused]] const double *const *const correction = this->correction;
   const double *rmass = atom->rmass;
   const double *rho = atom->rho;
   const int *type = atom->type;
@@ -969,7 +1049,26 @@ void PairSPHRiemann::eval()
           star = acoustic_contact({pi.velocity_r, pi.pressure, pi.impedance},
                                   {pj.velocity_r, pj.pressure, pj.impedance});
         }
-        const GasPairTerms t = gas_pair_terms<form>(pi, pj, star, h, dw, continuity_factor);
+        // kernel-gradient correction: the pair direction L e with L the mean of the two
+        // particles' renormalisation matrices; the contact solution stays along e
+        double gx = ex, gy = ey, gz = ez;
+        GasParticle pi_g = pi, pj_g = pj;
+        ContactState star_g = star;
+        if (gradient_correction) {
+          const double *li = correction[i], *lj = correction[j];
+          gx = 0.5 * ((li[0] + lj[0]) * ex + (li[3] + lj[3]) * ey + (li[4] + lj[4]) * ez);
+          gy = 0.5 * ((li[3] + lj[3]) * ex + (li[1] + lj[1]) * ey + (li[5] + lj[5]) * ez);
+          gz = 0.5 * ((li[4] + lj[4]) * ex + (li[5] + lj[5]) * ey + (li[2] + lj[2]) * ez);
+          // the contact velocity vector: U* along e, the pair mean across it
+          const double jump = star.velocity - 0.5 * (pi.velocity_r + pj.velocity_r);
+          const double ux = 0.5 * (vxi + vest[j][0]) + jump * ex;
+          const double uy = 0.5 * (vyi + vest[j][1]) + jump * ey;
+          const double uz = 0.5 * (vzi + vest[j][2]) + jump * ez;
+          pi_g.velocity_r = vxi * gx + vyi * gy + vzi * gz;
+          pj_g.velocity_r = vest[j][0] * gx + vest[j][1] * gy + vest[j][2] * gz;
+          star_g.velocity = ux * gx + uy * gy + uz * gz;
+        }
+        const GasPairTerms t = gas_pair_terms<form>(pi_g, pj_g, star_g, h, dw, continuity_factor);
         if constexpr (TRANSPORT) {
           // the contact point's velocity: U* along the axis, the pair mean across it
           const double w = kernel_value<DIM>(r, h);
@@ -992,7 +1091,7 @@ void PairSPHRiemann::eval()
           }
         }
 
-        const double fx = t.force_r * ex, fy = t.force_r * ey, fz = t.force_r * ez;
+        const double fx = t.force_r * gx, fy = t.force_r * gy, fz = t.force_r * gz;
         fxi += fx;
         fyi += fy;
         fzi += fz;

@@ -73,6 +73,7 @@ class PairSPHRiemann : public Pair {
   int interface_slip;            // default for contacts of different materials: no shear (55)
   int plane_stress_on;           // 2D solids: thin plate, sigma^zz = 0 (P = S^zz)
   int transport_contact;         // particles move with the mean of their contact velocities
+  int gradient_correction;       // renormalised kernel gradient (L = M^-1 per particle)
   // interface/pair: per pair of materials, slip (1) or bonded (0), overriding interface
   std::vector<std::pair<std::pair<std::string, std::string>, int>> interface_pairs;
   std::vector<char> type_pair_slip;    // (ntypes+1)^2: free slip (55) between the two types
@@ -90,6 +91,7 @@ class PairSPHRiemann : public Pair {
   double *impedance_t;               // strength: rho C^t (impedance holds rho C^l)
   double **stress_rates;             // strength: dS/dt (A.4) and omega (A.6), STRESS_RATE_COLUMNS
   double **transport_sums;           // transport contact: sum w U* (3) and sum w (1)
+  double **correction;               // correction gradient: L of each particle (6, Voigt)
   std::vector<double> type_gamma;    // solver exact: gamma of each atom type
   std::vector<double> type_cv, type_lambda;    // heat: Cv and lambda of each atom type
   std::vector<double> type_shear;              // strength: G of each atom type
@@ -100,6 +102,7 @@ class PairSPHRiemann : public Pair {
   void compute_particle_states(int nall);
   void apply_plane_stress();
   void grow_per_atom_arrays();
+  template <int DIM> void compute_gradient_correction();
   template <int DIM> void compute_diameters(int nall);
   template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT> void eval();
   template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER> void eval_heat_dispatch();

@@ -13,9 +13,9 @@ doc/performance.md with its figures doc/figures/perf_*.png:
    examples/lammps-shock-tube/in.shock2d in the same LAMMPS binary;
 4. error against cost on that shock tube: L1 density error and loop time at
    lattice spacings s = 4, 2, 1, 0.5, 0.25 for sph/idealgas
-   (examples/lammps-shock-tube/in.shock2d.idealgas) and six sph/riemann
+   (examples/lammps-shock-tube/in.shock2d.idealgas) and seven sph/riemann
    variants (acoustic/exact solver, euler/kdk scheme, contact/mean continuity,
-   transport contact with smoothing 1 and 1.5),
+   transport contact with smoothing 1 and 1.5, and with correction gradient),
    a Pareto plot, the error ratio at equal wall time and the observed orders;
 5. the 3D elastic solid box (examples/solid-box/in.solidbox) and heat box
    (examples/heat-box/in.heatbox), as the gas box;
@@ -159,6 +159,8 @@ METHODS = (
            (("transport", "contact"),)),
     Method("transport15", "sph/riemann acoustic euler, transport contact, smoothing 1.5", True,
            (("transport", "contact"), ("smoothing", "1.5"))),
+    Method("corrected", "sph/riemann acoustic euler, transport contact, correction gradient",
+           True, (("transport", "contact"), ("correction", "gradient"))),
 )
 METHOD = {m.key: m for m in METHODS}
 
@@ -1248,7 +1250,7 @@ def plot_shock(idealgas, riemann, prov, path):
 
 MARKERS = {"idealgas": ("k", "o", "-"), "acoustic": ("C0", "s", "-"), "exact": ("C1", "^", "-"),
            "kdk": ("C2", "D", "--"), "mean": ("C3", "v", ":"), "transport": ("C4", "P", "-"),
-           "transport15": ("C5", "X", "-.")}
+           "transport15": ("C5", "X", "-."), "corrected": ("C6", "*", "-")}
 
 
 def pareto_front(points):
@@ -1706,11 +1708,13 @@ def pareto_section(points, figure, stamp_md, lammps_source, mode):
                "kernel's inconsistency at h = D on a lattice the flow stretches along x only "
                "(its gradient moment is %.2f at the left plateau's stretch of 1.67 against "
                "%.3f with smoothing 1.5; doc/validation.md section 2, tools/kernel_moments.py). "
-               "Smoothing 1.5 makes the kernel consistent at about twice the pairs; the highest "
-               "observed order of the sph/riemann variants here is %s's, %.2f. A renormalised "
-               "kernel gradient at h = D (a per-particle correction matrix, symmetrised over the "
-               "pair to keep conservation) would give that consistency at the cost of one more "
-               "pass over the pairs, and is the next thing to try."
+               "Smoothing 1.5 makes the kernel consistent at about twice the pairs; `correction "
+               "gradient` (a per-particle renormalisation of the kernel gradient, doc/theory.md "
+               "section 14) does so at h = D for one more pass over the pairs. The highest "
+               "observed order of the sph/riemann variants here is %s's, %.2f. Where the "
+               "target is still missed, what is left is the smearing of the waves over a few "
+               "particles each (the regions table) and the cost of the large neighbour cutoff "
+               "that the free ends, expanding into vacuum, force on every particle (growth)."
                % (kernel_moments.gradient_moment(1.67, 1.0),
                   kernel_moments.gradient_moment(1.67, 1.5),
                   METHOD[fastest].label if fastest else "-",

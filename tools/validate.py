@@ -227,29 +227,35 @@ def shock_tube_variants(tmp):
               "lammps-shock-tube/in.shock2d with -var smoothing, -var transport, -var continuity) "
               "give the mean density error of the two star-state plateaus against the exact "
               "solution:", "",
-              "| smoothing | continuity | transport | wall s | L1 rho | left plateau | right plateau |",
-              "|---|---|---|---|---|---|---|"]
+              "| smoothing | continuity | transport | correction | wall s | L1 rho | left plateau "
+              "| right plateau |",
+              "|---|---|---|---|---|---|---|---|"]
     for smoothing in ("1.0", "1.5", "2.0"):
-        for continuity, transport in (("contact", "particle"), ("mean", "particle"),
-                                      ("contact", "contact")):
-            out = tmp / f"shock2d_{smoothing}_{continuity}_{transport}"
+        for continuity, transport, correction in (
+                ("contact", "particle", "none"), ("mean", "particle", "none"),
+                ("contact", "contact", "none"), ("contact", "particle", "gradient"),
+                ("contact", "contact", "gradient")):
+            out = tmp / f"shock2d_{smoothing}_{continuity}_{transport}_{correction}"
             out.mkdir(parents=True)
             stdout = run_example("lammps-shock-tube/in.shock2d", growth=4, smoothing=smoothing,
-                                 continuity=continuity, transport=transport, out=out)
+                                 continuity=continuity, transport=transport,
+                                 correction=correction, out=out)
             _, _, c = sod_report.read_last_snapshot(out / "riemann.dump")
             x, rho = np.asarray(c["x"]), np.asarray(c["c_state[1]"])
             l1, _, _ = bench.shock_l1(x, rho, 1.0, dat)
             left, right = bench.shock_plateaus(x, rho, 1.0)
             wall = float(LOOP.findall(stdout)[-1][0])
-            lines.append(f"| {smoothing} | {continuity} | {transport} | {wall:.3f} | {l1:.4f} | "
+            lines.append(f"| {smoothing} | {continuity} | {transport} | {correction} | "
+                         f"{wall:.3f} | {l1:.4f} | "
                          f"{left:+.2%} | {right:+.2%} |")
     lines += ["", "With h = D no variant gets the left plateau right (the kernel moment); with "
               "smoothing 1.5, where the moment is near 1 at both plateaus' stretch, the consistent "
               "continuity (`mean`) gets both plateaus within about 1 %, and `transport contact` "
-              "removes part of the (14) deficit and has the lowest L1. A kernel-gradient "
-              "correction (a per-particle renormalisation matrix, symmetrised over the pair to keep "
-              "conservation) would make h = D consistent on stretched lattices: the next step for "
-              "accuracy in 2D/3D, not yet implemented.", ""]
+              "removes part of the (14) deficit. `correction gradient` (a per-particle "
+              "renormalisation of the kernel gradient, symmetrised over the pair so that "
+              "conservation holds; doc/theory.md section 14) makes h = D consistent on the "
+              "stretched lattice at the cost of one more pass over the pairs; with `transport "
+              "contact` it takes on both causes (the table).", ""]
     return lines
 
 

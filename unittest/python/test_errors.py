@@ -404,3 +404,15 @@ run 0""", "transport contact needs solver acoustic or exact")
 def test_bad_transport_keyword():
     expect_error(BOX + "pair_style sph/riemann transport fast",
                  "transport must be particle or contact, not 'fast'")
+
+
+def test_gradient_correction_needs_fluids():
+    expect_error(BOX + """pair_style sph/riemann correction gradient
+pair_coeff * * parshikov-medin.materials aluminium-elastic
+fix integrate all sph/riemann
+run 0""", "correction gradient is implemented for fluids")
+
+
+def test_bad_correction_keyword():
+    expect_error(BOX + "pair_style sph/riemann correction full",
+                 "correction must be none or gradient, not 'full'")
