@@ -248,7 +248,7 @@ def shock_tube_variants(tmp):
             lines.append(f"| {smoothing} | {continuity} | {transport} | {correction} | "
                          f"{wall:.3f} | {l1:.4f} | "
                          f"{left:+.2%} | {right:+.2%} |")
-    lines += ["", "With h = D no variant gets the left plateau right (the kernel moment); with "
+    lines += ["", "Without the correction no h = D variant gets the left plateau right (the kernel moment); with "
               "smoothing 1.5, where the moment is near 1 at both plateaus' stretch, the consistent "
               "continuity (`mean`) gets both plateaus within about 1 %, and `transport contact` "
               "removes part of the (14) deficit. `correction gradient` (a per-particle "
