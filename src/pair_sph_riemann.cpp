@@ -449,14 +449,20 @@ double PairSPHRiemann::sound_speed(int i) const
 {
   const Material &mat = material_of_type(atom->type[i]);
   const double c = eos_state(mat, atom->rho[i], atom->esph[i]).sound_speed;
-  // solids: the longitudinal wave speed C^l (of a plate in plane stress) limits the step
-  if (!mat.has_strength()) return c;
-  return plane_stress_on ? plate_speed(c, mat.shear_modulus, atom->rho[i])
-                         : longitudinal_speed(c, mat.shear_modulus, atom->rho[i]);
+  // solids: the longitudinal wave speed limits the step
+  return mat.has_strength() ? longitudinal_wave_speed(c, mat.shear_modulus, atom->rho[i]) : c;
 }
 
-// transport contact: the kernel-weighted mean of the contact velocities of owned particle i
-// less its velocity estimate (zero for a particle without neighbours)
+// C^l of (23)-(24), or the plate speed where plane stress holds sigma^zz = 0
+double PairSPHRiemann::longitudinal_wave_speed(double bulk_speed, double shear_modulus,
+                                               double rho) const
+{
+  return plane_stress_on ? plate_speed(bulk_speed, shear_modulus, rho)
+                         : longitudinal_speed(bulk_speed, shear_modulus, rho);
+}
+
+// transport contact: the kernel-weighted mean of the contact-velocity corrections
+// U*^R - (U_i^R + U_j^R)/2 along the pair axes of owned particle i (zero without neighbours)
 void PairSPHRiemann::transport_correction(int i, double *correction) const
 {
   const double *sum = transport_sums[i];
@@ -488,12 +494,8 @@ void PairSPHRiemann::compute_particle_states(int nall)
     pressure[i] = s.pressure;
     if (strength_on) {    // longitudinal and transverse impedances of (23)-(28)
       const double g = type_shear[type[i]];
-      if (plane_stress_on) {    // the thin plate: sigma^zz = -P + S^zz = 0
-        pressure[i] = sdev[i][2];
-        impedance[i] = rho[i] * plate_speed(s.sound_speed, g, rho[i]);
-      } else {
-        impedance[i] = rho[i] * longitudinal_speed(s.sound_speed, g, rho[i]);
-      }
+      if (plane_stress_on) pressure[i] = sdev[i][2];    // the thin plate: -P + S^zz = 0
+      impedance[i] = rho[i] * longitudinal_wave_speed(s.sound_speed, g, rho[i]);
       impedance_t[i] = rho[i] * transverse_speed(g, rho[i]);
     } else {
       impedance[i] = rho[i] * s.sound_speed;
@@ -1049,6 +1051,8 @@ void PairSPHRiemann::eval()
           star = acoustic_contact({pi.velocity_r, pi.pressure, pi.impedance},
                                   {pj.velocity_r, pj.pressure, pj.impedance});
         }
+        // U*^R less the pair mean: the contact velocity vector is the pair mean plus jump e
+        [[maybe_unused]] const double jump = star.velocity - 0.5 * (pi.velocity_r + pj.velocity_r);
         // kernel-gradient correction: the pair direction L e with L the mean of the two
         // particles' renormalisation matrices; the contact solution stays along e
         double gx = ex, gy = ey, gz = ez;
@@ -1059,8 +1063,6 @@ void PairSPHRiemann::eval()
           gx = 0.5 * ((li[0] + lj[0]) * ex + (li[3] + lj[3]) * ey + (li[4] + lj[4]) * ez);
           gy = 0.5 * ((li[3] + lj[3]) * ex + (li[1] + lj[1]) * ey + (li[5] + lj[5]) * ez);
           gz = 0.5 * ((li[4] + lj[4]) * ex + (li[5] + lj[5]) * ey + (li[2] + lj[2]) * ez);
-          // the contact velocity vector: U* along e, the pair mean across it
-          const double jump = star.velocity - 0.5 * (pi.velocity_r + pj.velocity_r);
           const double ux = 0.5 * (vxi + vest[j][0]) + jump * ex;
           const double uy = 0.5 * (vyi + vest[j][1]) + jump * ey;
           const double uz = 0.5 * (vzi + vest[j][2]) + jump * ez;
@@ -1070,9 +1072,8 @@ void PairSPHRiemann::eval()
         }
         const GasPairTerms t = gas_pair_terms<form>(pi_g, pj_g, star_g, h, dw, continuity_factor);
         if constexpr (TRANSPORT) {
-          // the contact point's velocity: U* along the axis, the pair mean across it
+          // each particle moves with the mean of its pairs' jump e
           const double w = kernel_value<DIM>(r, h);
-          const double jump = star.velocity - 0.5 * (pi.velocity_r + pj.velocity_r);
           const double cx = jump * ex;
           const double cy = jump * ey;
           const double cz = jump * ez;

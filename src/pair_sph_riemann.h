@@ -101,6 +101,7 @@ class PairSPHRiemann : public Pair {
   void choose_skin(double dmax);
   void compute_particle_states(int nall);
   void apply_plane_stress();
+  double longitudinal_wave_speed(double bulk_speed, double shear_modulus, double rho) const;
   void grow_per_atom_arrays();
   template <int DIM> void compute_gradient_correction();
   template <int DIM> void compute_diameters(int nall);
