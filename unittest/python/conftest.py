@@ -72,6 +72,23 @@ def run_lmp(input_text, tmp_path, nprocs=1, args=(), name="in.test"):
     return done.stdout
 
 
+def one_and_two_ranks(input_text, tmp_path, columns, order=None):
+    """Runs INPUT_TEXT, whose last command writes the dump {out}, on 1 and on 2 MPI ranks;
+    returns the two arrays of the dump's COLUMNS (one row per column), the particles in the
+    dump's order or in the order ORDER(columns) gives (create_atoms numbers the particles by
+    rank, so such runs match them by something rank-independent)."""
+    import sod_report
+    results = []
+    for nprocs in (1, 2):
+        out = tmp_path / f"ranks_{nprocs}.dump"
+        run_lmp(input_text.replace("{out}", str(out)), tmp_path, nprocs=nprocs,
+                name=f"in.{nprocs}")
+        _, _, cols = sod_report.read_last_snapshot(out)
+        rows = np.stack([np.asarray(cols[k]) for k in columns])
+        results.append(rows if order is None else rows[:, order(cols)])
+    return results
+
+
 # 64 air particles of 1 cm in a 4 cm box, no pair style yet
 SMALL_AIR_BOX = """
 units si

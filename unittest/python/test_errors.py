@@ -24,6 +24,15 @@ def expect_error(text, *fragments):
         assert fragment in errors[0], errors[0]
 
 
+def expect_run_error(pair_options, material, fix_options, *fragments):
+    """The small air box with pair_style sph/riemann PAIR_OPTIONS on MATERIAL, fix
+    sph/riemann FIX_OPTIONS and run 0 stops with an ERROR containing FRAGMENTS."""
+    expect_error(BOX + f"""pair_style sph/riemann {pair_options}
+pair_coeff * * parshikov-medin.materials {material}
+fix integrate all sph/riemann {fix_options}
+run 0""", *fragments)
+
+
 def test_pair_needs_atom_style():
     expect_error("""
 units si
@@ -213,17 +222,13 @@ def test_negative_viscosity():
 
 
 def test_exact_solver_needs_ideal_gas():
-    expect_error(BOX + """pair_style sph/riemann solver exact
-pair_coeff * * parshikov-medin.materials rubber
-fix integrate all sph/riemann
-run 0""", "solver exact needs ideal_gas materials", "rubber")
+    expect_run_error("solver exact", "rubber", "",
+                     "solver exact needs ideal_gas materials", "rubber")
 
 
 def test_heat_without_thermal_parameters():
-    expect_error(BOX + """pair_style sph/riemann heat contact
-pair_coeff * * parshikov-medin.materials gas-gamma1.4
-fix integrate all sph/riemann
-run 0""", "heat contact needs cv and lambda", "gas-gamma1.4")
+    expect_run_error("heat contact", "gas-gamma1.4", "",
+                     "heat contact needs cv and lambda", "gas-gamma1.4")
 
 
 def test_negative_conductivity_in_materials_file(tmp_path):
@@ -245,10 +250,7 @@ def test_mechanics_off_needs_a_heat_model():
 
 
 def test_material_without_eos_needs_mechanics_off():
-    expect_error(BOX + """pair_style sph/riemann heat cleary
-pair_coeff * * parshikov-medin.materials aluminium
-fix integrate all sph/riemann
-run 0""", "has no equation of state", "mechanics no")
+    expect_run_error("heat cleary", "aluminium", "", "has no equation of state", "mechanics no")
 
 
 def test_bad_heat_keyword():
@@ -261,24 +263,16 @@ def test_bad_beta_heat():
 
 
 def test_from_temperature_needs_heat_capacity():
-    expect_error(BOX + """pair_style sph/riemann
-pair_coeff * * parshikov-medin.materials gas-gamma1.4
-fix integrate all sph/riemann from_temperature yes
-run 0""", "from_temperature needs cv", "gas-gamma1.4")
+    expect_run_error("", "gas-gamma1.4", "from_temperature yes",
+                     "from_temperature needs cv", "gas-gamma1.4")
 
 
 def test_strength_needs_the_acoustic_solver():
-    expect_error(BOX + """pair_style sph/riemann solver mean
-pair_coeff * * parshikov-medin.materials aluminium-elastic
-fix integrate all sph/riemann
-run 0""", "strength (G) need solver acoustic")
+    expect_run_error("solver mean", "aluminium-elastic", "", "strength (G) need solver acoustic")
 
 
 def test_strength_needs_the_euler_scheme():
-    expect_error(BOX + """pair_style sph/riemann
-pair_coeff * * parshikov-medin.materials aluminium-elastic
-fix integrate all sph/riemann scheme kdk
-run 0""", "strength need scheme euler")
+    expect_run_error("", "aluminium-elastic", "scheme kdk", "strength need scheme euler")
 
 
 def test_yield_stress_without_shear_modulus(tmp_path):
@@ -322,10 +316,8 @@ run 0""", "cannot carry a deviatoric stress")
 
 
 def test_initial_stress_variable_missing():
-    expect_error(BOX + """pair_style sph/riemann
-pair_coeff * * parshikov-medin.materials aluminium-elastic
-fix integrate all sph/riemann stress v_a v_b v_c v_d v_e v_f
-run 0""", "stress variable a does not exist")
+    expect_run_error("", "aluminium-elastic", "stress v_a v_b v_c v_d v_e v_f",
+                     "stress variable a does not exist")
 
 
 def test_initial_stress_needs_variables():
@@ -349,10 +341,8 @@ def test_interface_pair_bad_mode():
 
 
 def test_interface_pair_unknown_material():
-    expect_error(BOX + """pair_style sph/riemann interface/pair steel-cube unobtainium slip
-pair_coeff * * parshikov-medin.materials steel-cube
-fix integrate all sph/riemann
-run 0""", "interface/pair names material 'unobtainium'", "parshikov-medin.materials")
+    expect_run_error("interface/pair steel-cube unobtainium slip", "steel-cube", "",
+                     "interface/pair names material 'unobtainium'", "parshikov-medin.materials")
 
 
 def test_interface_pair_missing_arguments():
@@ -361,10 +351,7 @@ def test_interface_pair_missing_arguments():
 
 
 def test_plane_stress_needs_2d():
-    expect_error(BOX + """pair_style sph/riemann plane stress
-pair_coeff * * parshikov-medin.materials aluminium-elastic
-fix integrate all sph/riemann
-run 0""", "plane stress needs a 2d simulation")
+    expect_run_error("plane stress", "aluminium-elastic", "", "plane stress needs a 2d simulation")
 
 
 def test_plane_stress_needs_strength_materials():
@@ -395,10 +382,8 @@ def test_bad_plane_keyword():
     ("continuity mean transport contact", "gas-gamma1.4"),
     ("transport contact", "aluminium-elastic")])
 def test_transport_contact_needs_a_contact_solver_and_fluids(pair_options, material):
-    expect_error(BOX + f"""pair_style sph/riemann {pair_options}
-pair_coeff * * parshikov-medin.materials {material}
-fix integrate all sph/riemann
-run 0""", "transport contact needs solver acoustic or exact")
+    expect_run_error(pair_options, material, "",
+                     "transport contact needs solver acoustic or exact")
 
 
 def test_bad_transport_keyword():
@@ -407,10 +392,8 @@ def test_bad_transport_keyword():
 
 
 def test_gradient_correction_needs_fluids():
-    expect_error(BOX + """pair_style sph/riemann correction gradient
-pair_coeff * * parshikov-medin.materials aluminium-elastic
-fix integrate all sph/riemann
-run 0""", "correction gradient is implemented for fluids")
+    expect_run_error("correction gradient", "aluminium-elastic", "",
+                     "correction gradient is implemented for fluids")
 
 
 def test_bad_correction_keyword():

@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 from lammps import LMP_STYLE_ATOM, LMP_TYPE_ARRAY
 
-from conftest import REPO, commands, gas_box_commands, new_lammps, per_atom, run_lmp, totals
+from conftest import REPO, commands, gas_box_commands, new_lammps, one_and_two_ranks, per_atom, totals
 
 sys.path.insert(0, str(REPO / "tools"))
 import kernel_moments  # noqa: E402
@@ -92,17 +92,11 @@ def test_corrected_closed_box_conserves_momentum_and_energy(extra):
 
 
 def test_corrected_one_and_two_ranks_agree(tmp_path):
-    import sod_report
     text = gas_box_commands(n=8, extra_pair="correction gradient") + """
 compute state all property/atom rho esph
 run 200
 write_dump all custom {out} id x y z vx c_state[1] c_state[2] modify format float %.17g sort id
 """
-    results = []
-    for nprocs in (1, 2):
-        out = tmp_path / f"corr_{nprocs}.dump"
-        run_lmp(text.replace("{out}", str(out)), tmp_path, nprocs=nprocs, name=f"in.{nprocs}")
-        _, _, cols = sod_report.read_last_snapshot(out)
-        results.append(np.stack([cols[k] for k in ("x", "vx", "c_state[1]", "c_state[2]")]))
+    results = one_and_two_ranks(text, tmp_path, ("x", "vx", "c_state[1]", "c_state[2]"))
     scale = np.abs(results[0]).max(axis=1, keepdims=True)
     assert np.all(np.abs(results[0] - results[1]) <= 1e-10 * scale)

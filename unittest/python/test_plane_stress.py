@@ -17,18 +17,23 @@ Bounds and why:
   balance the centripetal acceleration.  They are quadratic in x, y, so on the
   square lattice the SPH divergence of (31) is exact up to the lattice sum of the
   kernel (47), g = sum_j D^2 |W'(r_j)| x_j^2 / (h r_j) = 1.0131 at h = D (computed
-  here from (47), not from the code): interior particles (support inside the disc)
+  from (47) by tools/kernel_moments.py, not from the plugin): interior particles (support inside the disc)
   accelerate at g Omega^2 r towards the axis, to 1e-9.
 - the disc conserves linear momentum (zero) and total energy to round-off over a
   run; its angular momentum decays (the paper's Fig. 12 finding, reproduced and
   documented; the contact solution's tangential part damps rigid rotation).
 """
 
+import sys
+
 import numpy as np
 import pytest
 from lammps import LMP_STYLE_ATOM, LMP_STYLE_GLOBAL, LMP_TYPE_ARRAY, LMP_TYPE_SCALAR
 
-from conftest import REPO, commands, new_lammps, per_atom, totals
+from conftest import REPO, commands, new_lammps, one_and_two_ranks, per_atom, totals
+
+sys.path.insert(0, str(REPO / "tools"))
+import kernel_moments  # noqa: E402
 
 K, G, RHO = 73e9, 23e9, 2700.0
 NU = (3 * K - 2 * G) / (2 * (3 * K + G))
@@ -80,21 +85,8 @@ def test_plate_and_plane_strain_waves(mode, speed, lateral):
 
 def disc_commands(d):
     text = open(REPO / "examples/disc/in.disc").read().split("\nrun             0")[0]
-    return (f"variable out string /tmp\n" +
+    return ("variable out string /tmp\n" +
             text.replace("variable        d index 2.55e-3", f"variable        d index {d}"))
-
-
-def kernel_lattice_gradient_factor():
-    """sum over the square lattice (spacing D = h) of D^2 |W'| x^2/(h r), kernel (47)."""
-    total = 0.0
-    for i in range(-3, 4):
-        for j in range(-3, 4):
-            r = np.hypot(i, j)
-            if r == 0 or r >= 2:
-                continue
-            dw = (-3 + 2.25 * r) * r if r < 1 else -0.75 * (2 - r) ** 2
-            total += -dw / (0.7 * np.pi) * i * i / r
-    return total
 
 
 def test_rotating_disc_stresses_balance_the_centripetal_acceleration():
@@ -112,7 +104,7 @@ def test_rotating_disc_stresses_balance_the_centripetal_acceleration():
     r = np.hypot(x[:, 0], x[:, 1])
     interior = r < b - 2.5 * d
     assert interior.sum() > 700
-    g = kernel_lattice_gradient_factor()
+    g = kernel_moments.gradient_moment(1.0, 1.0)    # from (47), not from the plugin
     assert g == pytest.approx(1.0131, abs=1e-4)
     np.testing.assert_allclose(f[interior] / m[interior, None], -g * omega ** 2 * x[interior],
                                rtol=0, atol=1e-9 * omega ** 2 * b)
@@ -140,8 +132,6 @@ def test_rotating_disc_one_and_two_ranks_agree(tmp_path):
     """Plane stress takes P = S^zz of ghosts too: 1 and 2 ranks agree to round-off.
     create_atoms numbers the particles by rank, so they are matched by their
     initial positions."""
-    import sod_report
-    from conftest import run_lmp
     text = disc_commands(5.1e-3) + """
 variable x0 atom x
 variable y0 atom y
@@ -150,14 +140,13 @@ run 0
 run 300
 write_dump all custom {out} id f_initial[1] f_initial[2] x y vx vy c_s[1] c_s[3] c_s[4] modify format float %.17g sort id
 """
-    results = []
-    for nprocs in (1, 2):
-        out = tmp_path / f"disc_{nprocs}.dump"
-        run_lmp(text.replace("{out}", str(out)), tmp_path, nprocs=nprocs, name=f"in.{nprocs}")
-        _, _, cols = sod_report.read_last_snapshot(out)
-        order = np.lexsort((np.floor(np.asarray(cols["f_initial[2]"]) / 5.1e-3),
-                            np.floor(np.asarray(cols["f_initial[1]"]) / 5.1e-3)))
-        results.append(np.stack([np.asarray(cols[k])[order] for k in
-                                 ("x", "y", "vx", "vy", "c_s[1]", "c_s[3]", "c_s[4]")]))
+
+    def by_initial_lattice_cell(cols):
+        return np.lexsort((np.floor(np.asarray(cols["f_initial[2]"]) / 5.1e-3),
+                           np.floor(np.asarray(cols["f_initial[1]"]) / 5.1e-3)))
+
+    results = one_and_two_ranks(text, tmp_path,
+                                ("x", "y", "vx", "vy", "c_s[1]", "c_s[3]", "c_s[4]"),
+                                order=by_initial_lattice_cell)
     scale = np.abs(results[0]).max(axis=1, keepdims=True)
     assert np.all(np.abs(results[0] - results[1]) <= 1e-10 * scale)

@@ -23,8 +23,8 @@ import numpy as np
 import pytest
 
 import sod_report
-from conftest import (commands, gas_box_commands, new_lammps, run_example,
-                      run_lmp, totals)
+from conftest import (commands, gas_box_commands, new_lammps, one_and_two_ranks,
+                      run_example, run_lmp, totals)
 
 K, G, RHO, Y0 = 73e9, 23e9, 2700.0, 0.3e9
 C_L = np.sqrt((K + 4.0 * G / 3.0) / RHO)
@@ -100,12 +100,7 @@ compute s all property/atom sxx syy szz sxy sxz syz
 run 200
 write_dump all custom {out} id x y z vx c_s[1] c_s[4] c_s[6] modify format float %.17g sort id
 """
-    results = []
-    for nprocs in (1, 2):
-        out = tmp_path / f"solid_{nprocs}.dump"
-        run_lmp(text.replace("{out}", str(out)), tmp_path, nprocs=nprocs, name=f"in.{nprocs}")
-        _, _, cols = sod_report.read_last_snapshot(out)
-        results.append(np.stack([cols[k] for k in ("x", "vx", "c_s[1]", "c_s[4]", "c_s[6]")]))
+    results = one_and_two_ranks(text, tmp_path, ("x", "vx", "c_s[1]", "c_s[4]", "c_s[6]"))
     scale = np.abs(results[0]).max(axis=1, keepdims=True)
     assert np.all(np.abs(results[0] - results[1]) <= 1e-10 * scale)
     assert np.abs(results[0][3]).max() > 0    # shear stresses did develop
@@ -262,7 +257,6 @@ def test_interface_between_materials(keywords, interface):
     is zero on every particle. interface/pair (materials in either order)
     overrides the interface default.  (After that the particles slide apart and tilt
     the pair axis, a geometric coupling that pairwise SPH keeps.)"""
-    from conftest import per_atom
     lmp = new_lammps()
     try:
         commands(lmp, SLIDING.replace("{interface}", keywords).replace("run 100", "run 0"))
@@ -287,7 +281,6 @@ def test_separating_bodies_hold_no_tension_with_slip(interface):
     bonded contact resists (the acoustic solution puts it in tension, sigma* =
     Z/2 (U_j - U_i) > 0, pulling them together); separate bodies (slip) feel no
     force at all."""
-    from conftest import per_atom
     lmp = new_lammps()
     try:
         commands(lmp, f"""
