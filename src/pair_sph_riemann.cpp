@@ -920,6 +920,17 @@ static inline void add_stress_rates(double *rates, double two_g, double coeffici
   rates[8] += w.z;
 }
 
+// a pair force into LAMMPS's f and into fsph, the pair style's own share of it
+static inline void add_pair_force(double *f, double *fsph, double fx, double fy, double fz)
+{
+  f[0] += fx;
+  f[1] += fy;
+  f[2] += fz;
+  fsph[0] += fx;
+  fsph[1] += fy;
+  fsph[2] += fz;
+}
+
 template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT>
 void PairSPHRiemann::eval()
 {
@@ -1019,12 +1030,7 @@ void PairSPHRiemann::eval()
         const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
         add_stress_rates(rates[i], 2.0 * type_shear[itype], ci, du_i, dr, r);
         if (j_owned_here) {
-          f[j][0] -= fx;
-          f[j][1] -= fy;
-          f[j][2] -= fz;
-          fsph[j][0] -= fx;
-          fsph[j][1] -= fy;
-          fsph[j][2] -= fz;
+          add_pair_force(f[j], fsph[j], -fx, -fy, -fz);
           desph[j] -= k * dot(c.traction, du_j) / rmass[j];
           drho[j] +=
               continuity_factor * rmass[i] * rho[j] / (rho[i] * h) * dw * (dot(uj, e) - ustar);
@@ -1099,12 +1105,7 @@ void PairSPHRiemann::eval()
         drhoi += t.drho_i;
         desphi += t.de_i;
         if (j_owned_here) {
-          f[j][0] -= fx;
-          f[j][1] -= fy;
-          f[j][2] -= fz;
-          fsph[j][0] -= fx;
-          fsph[j][1] -= fy;
-          fsph[j][2] -= fz;
+          add_pair_force(f[j], fsph[j], -fx, -fy, -fz);
           drho[j] += t.drho_j;
           desph[j] += t.de_j;
         }
@@ -1120,12 +1121,7 @@ void PairSPHRiemann::eval()
       }
     }
     if constexpr (MECHANICS) {
-      f[i][0] += fxi;
-      f[i][1] += fyi;
-      f[i][2] += fzi;
-      fsph[i][0] += fxi;
-      fsph[i][1] += fyi;
-      fsph[i][2] += fzi;
+      add_pair_force(f[i], fsph[i], fxi, fyi, fzi);
       drho[i] += drhoi;
     }
     desph[i] += desphi;
