@@ -35,19 +35,31 @@ TEST(HeatExchange, ClearyContactTemperatureBalancesFluxes)
               china.conductivity * (china.temperature - t), 1e-9);
 }
 
-// The pair exchange conserves energy and is symmetric in i, j.
-TEST(HeatExchange, ConservesEnergyAndIsSymmetric)
+// The pair exchange is symmetric in i, j: the terms of the pair (j, i) mirror
+// those of (i, j), as the pair loop needs when it visits the pair from either
+// side (newton off); so the heat that i gains is the heat that j loses, here
+// computed from two separate evaluations (rounding of s vs 1/s in (46): 1e-14).
+TEST(HeatExchange, ExchangeMirrorsUnderSwapAndConservesEnergy)
 {
   const double h = 1e-3, dw = -0.5 / (1.5 * h), r = 1e-3;
-  for (auto terms : {heat_pair_terms<HeatModel::CLEARY>(aluminium, china, h, dw, r),
-                     heat_pair_terms<HeatModel::CONTACT>(aluminium, china, h, dw, r)}) {
-    EXPECT_NEAR(aluminium.mass * terms.de_i + china.mass * terms.de_j, 0.0,
-                1e-15 * std::fabs(aluminium.mass * terms.de_i));
-    EXPECT_GT(terms.de_i, 0.0);    // heat flows from hot china to cold aluminium
+  const HeatPairTerms cleary[2] = {heat_pair_terms<HeatModel::CLEARY>(aluminium, china, h, dw, r),
+                                   heat_pair_terms<HeatModel::CLEARY>(china, aluminium, h, dw, r)};
+  const HeatPairTerms contact[2] = {
+      heat_pair_terms<HeatModel::CONTACT>(aluminium, china, h, dw, r),
+      heat_pair_terms<HeatModel::CONTACT>(china, aluminium, h, dw, r)};
+  for (const HeatPairTerms *terms : {cleary, contact}) {
+    const HeatPairTerms &ij = terms[0], &ji = terms[1];
+    EXPECT_NEAR(ji.de_i, ij.de_j, 1e-14 * std::fabs(ij.de_j));
+    EXPECT_NEAR(ji.de_j, ij.de_i, 1e-14 * std::fabs(ij.de_i));
+    // i's gain from the (i, j) visit against j's loss from the (j, i) visit
+    EXPECT_NEAR(aluminium.mass * ij.de_i + china.mass * ji.de_i, 0.0,
+                1e-14 * std::fabs(aluminium.mass * ij.de_i));
+    EXPECT_GT(ij.de_i, 0.0);    // heat flows from hot china to cold aluminium
+    EXPECT_LT(ji.de_i, 0.0);
   }
-  EXPECT_NEAR(pair_conductance<HeatModel::CONTACT>(aluminium, china),
-              pair_conductance<HeatModel::CONTACT>(china, aluminium),
-              1e-14 * pair_conductance<HeatModel::CONTACT>(aluminium, china));
+  // the two models differ for these materials (unequal diffusivities), so the
+  // checks above saw two different conductances
+  EXPECT_GT(std::fabs(cleary[0].de_i - contact[0].de_i), 1e-3 * std::fabs(cleary[0].de_i));
 }
 
 // With equal diffusivities (40) and (46) coincide (the paper, after (46)).
