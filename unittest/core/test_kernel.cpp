@@ -75,12 +75,27 @@ TEST(Kernel, DiameterFromMassAndDensity)
   EXPECT_DOUBLE_EQ(pair_smoothing_length(1.0, 3.0), 2.0);
 }
 
-// On a uniform 1D lattice with D = dx the SPH sum of m/rho W is 1 (to the
-// kernel's second-order error) and the sum of m/rho grad W vanishes.
+// On a uniform 1D lattice with D = h = dx the kernel (47) is the cubic B-spline
+// on its own knots, which reproduces constants and linear functions exactly at
+// every point x, on or between the lattice sites: sum m/rho W = 1, the sum of
+// m/rho grad W vanishes (it is the gradient of that constant), and the
+// gradient of the linear field, sum m/rho (x_k - x) dW/dx, is 1 (to round-off).
 TEST(Kernel, LatticePartitionOfUnity1D)
 {
   const double dx = 0.01;
-  double sum = 0.0;
-  for (int k = -5; k <= 5; k++) sum += dx * kernel_value<1>(std::fabs(k * dx), dx);
-  EXPECT_NEAR(sum, 1.0, 1e-12);    // the cubic B-spline sums to 1 exactly on its own lattice
+  for (double offset : {0.0, 0.1, 0.37, 0.5, 0.83}) {
+    const double x = offset * dx;
+    double sum = 0.0, gradient = 0.0, linear_gradient = 0.0;
+    for (int k = -5; k <= 5; k++) {
+      const double d = x - k * dx, r = std::fabs(d);
+      sum += dx * kernel_value<1>(r, dx);
+      // grad W(x - x_k) = W' (x - x_k) / (h r), eq. (5)
+      const double dwdx = r > 0.0 ? kernel_derivative<1>(r, dx) * d / (dx * r) : 0.0;
+      gradient += dx * dwdx;
+      linear_gradient += dx * (k * dx - x) * dwdx;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-12) << "offset " << offset;
+    EXPECT_NEAR(gradient, 0.0, 1e-12 / dx) << "offset " << offset;
+    EXPECT_NEAR(linear_gradient, 1.0, 1e-12) << "offset " << offset;
+  }
 }
