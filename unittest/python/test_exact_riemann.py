@@ -105,6 +105,47 @@ def test_star_pressure_is_root_of_pressure_function(problem):
     assert right.u + fr == pytest.approx(u_star, abs=1e-12 * scale)
 
 
+def _wave_relation_residual(side, p_star, u_star, sign):
+    """Relative residual of the star state against one side's wave, from first
+    principles with that side's own gamma (not through the solver's pressure
+    function). Shock (p* > p_K): the momentum jump gives the mass flux
+    m = (p* - p_K)/(u_K - u*), mass gives the shock speed S and rho*, and the
+    energy jump (enthalpy + kinetic energy in the shock frame) must balance.
+    Rarefaction: the isentrope and the Riemann invariant u -/+ 2c/(gamma - 1).
+    sign: -1 left wave, +1 right wave."""
+    rho, u, p, g = side
+    c = np.sqrt(g * p / rho)
+    if p_star > p:
+        m = (p_star - p) / (u - u_star)
+        s = u - m / rho
+        rho_star = m / (u_star - s)
+        assert rho_star > rho and sign * (s - u) > 0    # compressive, runs into the side
+        ahead = g / (g - 1) * p / rho + 0.5 * (u - s) ** 2
+        behind = g / (g - 1) * p_star / rho_star + 0.5 * (u_star - s) ** 2
+        return abs(behind - ahead) / ahead
+    rho_star = rho * (p_star / p) ** (1 / g)
+    c_star = np.sqrt(g * p_star / rho_star)
+    invariant = u_star - sign * 2 * c_star / (g - 1)
+    return abs(invariant - (u - sign * 2 * c / (g - 1))) / (c + abs(u))
+
+
+UNEQUAL = [HARD[0], HARD[1], ((1.0, 2.0, 1.0, 3.0), (0.5, -1.0, 2.0, 1.4)),
+           ((1.0, -0.5, 1.0, 1.3), (1.0, 0.5, 0.5, 3.0))]
+
+
+@pytest.mark.parametrize("problem", PROBLEMS + UNEQUAL)
+def test_star_state_satisfies_each_sides_wave_relations(problem):
+    """Independent of the pressure function: the star state satisfies the
+    Rankine-Hugoniot or isentropic relations of each side, with each side's own
+    gamma (gamma 3, 1.3 | 1.4, ...), for shocks and rarefactions on either side.
+    The solver converges to 1e-12 relative in p, so the residuals are ~1e-12;
+    1e-9 leaves room for the cancellation in p* - p_K of the weaker waves."""
+    left, right = problem
+    p_star, u_star = star(problem)
+    assert _wave_relation_residual(left, p_star, u_star, -1) < 1e-9
+    assert _wave_relation_residual(right, p_star, u_star, +1) < 1e-9
+
+
 @pytest.mark.parametrize("problem", PROBLEMS)
 def test_mirror_symmetry(problem):
     (rl, ul, pl, gl), (rr, ur, pr, gr) = problem
