@@ -90,10 +90,17 @@ def test_instruction_flop_rule():
         assert flops.instruction_flops(no_flop, "%xmm1,%xmm0") == (None, 0)
 
 
-def test_hand_counts_add_up():
+def test_hand_counts_add_up(monkeypatch):
+    # the totals of a table whose sums are known: listed rows count in both totals,
+    # inside rows only in the second; by kind: (adds, muls, divs, sqrts)
+    toy = {"toy": [("a", 1, 2, 0, 0, "listed"), ("b", 3, 4, 1, 1, "inside"),
+                   ("c", 10, 0, 2, 0, "inside")]}
+    with monkeypatch.context() as patch:
+        patch.setattr(flops, "HAND_COUNTS", toy)
+        assert flops.hand_totals("toy") == (3, 24)
+        assert flops.hand_by_kind("toy") == (14, 6, 3, 1)
     for kind in flops.HAND_COUNTS:
         listed, inside = flops.hand_totals(kind)
-        assert inside == sum(flops.hand_by_kind(kind))
         assert 0 < listed < inside
     # the rejected pair: dx, dy, dz, rsq, h and the support test
     assert flops.hand_totals("acoustic")[0] == flops.hand_totals("elastic")[0] == 13
