@@ -74,7 +74,7 @@ def test_malformed_materials_file_names_the_line(tmp_path):
 
 def test_units_of_materials_file_must_match(tmp_path):
     expect_error(BOX + "pair_style sph/riemann\npair_coeff * * lammps-shock2d.materials shock2d-gas",
-                 "units")
+                 "lammps-shock2d.materials requires lj units but si units are in use")
 
 
 def test_wrong_number_of_material_names():
@@ -347,7 +347,7 @@ def test_interface_pair_unknown_material():
 
 def test_interface_pair_missing_arguments():
     expect_error(BOX + "pair_style sph/riemann interface/pair steel-cube steel-plate",
-                 "interface/pair")
+                 "Illegal pair_style sph/riemann interface/pair command: missing argument")
 
 
 def test_plane_stress_needs_2d():
