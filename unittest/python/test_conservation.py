@@ -1,4 +1,4 @@
-"""Closed systems conserve mass, momentum and total energy to round-off.
+"""Closed systems conserve momentum and total energy to round-off.
 
 A periodic box of air with a random velocity field (Mach ~ 0.1 at particle
 scale, so strong pressure fluctuations) runs 1000 steps.  Pair forces are
@@ -6,36 +6,42 @@ antisymmetric, so momentum is conserved to round-off; with the default
 'energy conservative' update, kinetic plus internal energy is conserved to
 round-off as well (doc/theory.md).  Round-off bound: 1000 steps of
 additions of relative size 2^-52 per atom give at most ~1000 * 2.2e-16 =
-2.2e-13 relative drift; we allow 1e-11.
+2.2e-13 relative drift; we allow 1e-11.  (Mass needs no test: each particle
+keeps its mass, nothing in the plugin writes rmass.)
 """
 
 import numpy as np
 import pytest
 
-from conftest import commands, gas_box_commands, totals
+from conftest import commands, gas_box_commands, per_atom, totals
 
 STEPS = 1000
 ROUNDOFF = 1e-11
+# The 1000 steps cover ~9 ms, some 300 acoustic times dx/C = 29 us of a particle
+# spacing: the particle-scale random field is rearranged (its rms change is of
+# the order of its rms speed); we require half of that.
+VELOCITY_CHANGE = 0.5
 
 
 @pytest.mark.parametrize("transport", ["particle", "contact"])
 @pytest.mark.parametrize("scheme", ["euler", "kdk"])
 @pytest.mark.parametrize("newton", ["on", "off"])
-def test_closed_box_conserves_mass_momentum_energy(lmp, scheme, newton, transport):
+def test_closed_box_conserves_momentum_energy(lmp, scheme, newton, transport):
     """Also with transport contact: the particle positions do not enter the
     energy balance of a pair (doc/theory.md), so moving them with the contact
     velocities keeps the conservation to round-off."""
     commands(lmp, gas_box_commands(newton=newton, scheme=scheme,
                                    extra_pair=f"transport {transport}"))
     lmp.command("run 0")
-    m0, p0, e0, pscale = totals(lmp)
+    _, p0, e0, pscale = totals(lmp)
+    v0 = per_atom(lmp, "v")
     lmp.command(f"run {STEPS}")
-    m1, p1, e1, _ = totals(lmp)
-    assert m1 == m0
+    _, p1, e1, _ = totals(lmp)
     np.testing.assert_allclose(p1, p0, rtol=0, atol=ROUNDOFF * pscale)
     assert abs(e1 - e0) <= ROUNDOFF * e0
-    # the run did something: the velocity field has changed
-    assert lmp.get_thermo("time") > 0
+    # the run did something: the velocity field has changed (VELOCITY_CHANGE)
+    change = np.sqrt(((per_atom(lmp, "v") - v0) ** 2).sum(axis=1).mean())
+    assert change > VELOCITY_CHANGE * np.sqrt((v0 ** 2).sum(axis=1).mean())
 
 
 def test_paper_energy_update_is_not_conservative(lmp):

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from conftest import commands, gas_box_commands, per_atom
+from conftest import AIR_E, AIR_RHO, commands, gas_box_commands, per_atom
 
 G = 9.81
 
@@ -89,11 +89,12 @@ def test_default_skin_follows_particle_size(tmp_path):
 def test_mie_gruneisen_pressure_through_the_compute(lmp):
     """The Mie-Gruneisen EOS (A.11) of the steel material, read from the
     materials file and evaluated by the pair style, against the formula."""
-    commands(lmp, gas_box_commands(n=4).replace("gas-gamma1.4", "steel")
-             .replace("set type 1 sph/rho 1.2", "set type 1 sph/rho 8300.0")
-             .replace(f"set type 1 sph/e {2.0833e5}", "set type 1 sph/e 1.0e5"))
-    lmp.command("set type 1 sph/rho 8300.0")
-    lmp.command("set type 1 sph/e 1.0e5")
+    text = gas_box_commands(n=4)
+    for old, new in (("gas-gamma1.4", "steel"), (f"sph/rho {AIR_RHO}", "sph/rho 8300.0"),
+                     (f"sph/e {AIR_E}", "sph/e 1.0e5")):
+        assert old in text
+        text = text.replace(old, new)
+    commands(lmp, text)
     lmp.command("compute eos all sph/riemann/atom")
     lmp.command("run 0")
     p = np.array(lmp.numpy.extract_compute("eos", 1, 2))[:, 0]
