@@ -9,7 +9,7 @@ neighbour order after a restart), so they agree to a few ulps per step; over
 import numpy as np
 import pytest
 
-from conftest import (commands, gas_box_commands, new_lammps, per_atom, run_lmp)
+from conftest import commands, gas_box_commands, new_lammps, one_and_two_ranks, per_atom
 
 ROUNDOFF = 1e-10
 FIELDS = ("x", "v", "rho", "esph")
@@ -25,38 +25,32 @@ def assert_same_state(a, b, rtol=ROUNDOFF):
         np.testing.assert_allclose(a[name], b[name], rtol=0, atol=rtol * scale, err_msg=name)
 
 
-def read_dump(path):
-    lines = path.read_text().splitlines()
-    start = lines.index(next(line for line in lines if line.startswith("ITEM: ATOMS"))) + 1
-    data = np.array([[float(w) for w in line.split()] for line in lines[start:]])
-    return data[np.argsort(data[:, 0])]
+COLUMNS = ("x", "y", "z", "vx", "vy", "vz", "c_state[1]", "c_state[2]")
 
 
 @pytest.mark.parametrize("scheme, transport", [("euler", "particle"), ("kdk", "particle"),
                                                ("euler", "contact")])
 def test_one_and_two_ranks_agree(tmp_path, scheme, transport):
+    """Also: the two-rank run did split the particles between its ranks (else the
+    agreement would hold trivially), and the flow evolved: the 200 steps cover some
+    60 acoustic times dx/C of a particle spacing, which rearrange the particle-scale
+    random field (stored at the start by fix store/state): its rms change is of the
+    order of its rms speed; we require half of that."""
     text = gas_box_commands(n=8, scheme=scheme, extra_pair=f"transport {transport}") + f"""
+fix initial all store/state 0 vx vy vz
 compute state all property/atom rho esph
 run 200
-write_dump all custom {{out}} id x y z vx vy vz c_state[1] c_state[2] modify format float %.17g
+write_dump all custom {{out}} id x y z vx vy vz c_state[1] c_state[2] f_initial[1] f_initial[2] f_initial[3] proc modify sort id format float %.17g
 """
-    dumps = []
-    for nprocs in (1, 2):
-        out = tmp_path / f"final_{nprocs}.dump"
-        run_lmp(text.replace("{out}", str(out)), tmp_path, nprocs=nprocs,
-                name=f"in.{nprocs}")
-        dumps.append(read_dump(out))
-    one, two = dumps
-    assert one.shape == two.shape == (512, 9)
-    scale = np.abs(one).max(axis=0)
-    assert np.all(np.abs(one - two) <= ROUNDOFF * scale + 1e-300)
-    # and the flow did evolve: velocities changed from the initial field
-    assert np.abs(one[:, 4:7]).max() > 0
-
-
-def test_two_ranks_split_the_work(tmp_path):
-    out = run_lmp(gas_box_commands(n=8) + "run 10\n", tmp_path, nprocs=2)
-    assert "2 by 1 by 1 MPI processor grid" in out or "1 by 2 by 1" in out or "1 by 1 by 2" in out
+    one, two = one_and_two_ranks(text, tmp_path, COLUMNS + ("f_initial[1]", "f_initial[2]",
+                                                          "f_initial[3]", "proc"))
+    n = len(COLUMNS)
+    scale = np.abs(one[:n]).max(axis=1, keepdims=True)
+    assert np.all(np.abs(one[:n] - two[:n]) <= ROUNDOFF * scale + 1e-300)
+    assert set(one[-1]) == {0} and set(two[-1]) == {0, 1}
+    velocity, initial = one[3:6], one[n:n + 3]
+    speed = np.sqrt((initial ** 2).sum(axis=0).mean())
+    assert np.sqrt(((velocity - initial) ** 2).sum(axis=0).mean()) > 0.5 * speed
 
 
 @pytest.mark.parametrize("scheme", ["euler", "kdk"])
@@ -104,7 +98,8 @@ def test_write_data_read_data_round_trip(tmp_path):
 
 
 def test_second_atom_style_and_clear(lmp):
-    """A second atom_style command and clear leave a working instance."""
+    """A second atom_style command and clear leave a working instance: after
+    clear, the same run gives what a fresh instance gives, bit for bit."""
     lmp.command("atom_style sph/riemann")
     lmp.command("atom_style sph/riemann")
     commands(lmp, gas_box_commands(n=4))
@@ -112,7 +107,15 @@ def test_second_atom_style_and_clear(lmp):
     lmp.command("clear")
     commands(lmp, gas_box_commands(n=4))
     lmp.command("run 5")
-    assert lmp.get_natoms() == 64
+    fresh = new_lammps()
+    try:
+        commands(fresh, gas_box_commands(n=4))
+        fresh.command("run 5")
+        for name in FIELDS:
+            np.testing.assert_array_equal(per_atom(lmp, name), per_atom(fresh, name),
+                                          err_msg=name)
+    finally:
+        fresh.close()
 
 
 def test_two_instances_in_one_process():
