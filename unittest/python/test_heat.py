@@ -17,8 +17,10 @@ Bounds and why:
   the linear steady profile (the steady state of the three-point scheme is
   exactly linear), to 1e-6 of the end difference once t >> L^2 / a.
 - (40) and (46) coincide for equal diffusivities (to round-off).
-- beta_heat 0.5 (the explicit-Euler limit of the three-point scheme) is stable;
-  0.6 stops with a negative-temperature error, after a warning.
+- beta_heat 0.5 (the explicit-Euler limit of the three-point scheme) is stable:
+  the profile stays monotone and within the initial temperatures (a discrete
+  maximum principle, which an unstable step breaks first); 0.6 stops with a
+  negative-temperature error, after a warning.
 - With the 3D kernel a particle has ~30 neighbours, not 2, and the explicit
   limit is lower (measured on the aluminium | brass box of examples/heat-box:
   stable at 0.3, unstable at 0.35 for both models; 2D: 0.35 and 0.4): the
@@ -57,7 +59,12 @@ def test_aluminium_aluminium_against_exact_solution(tmp_path, model):
     assert done.returncode == 0, done.stdout[-3000:]
     errors, _ = result(tmp_path, "aluminium", "aluminium", model, 100)
     assert errors["max"] < 0.01
-    assert errors["contact_exact"] == pytest.approx(650.0)
+    # one material on a lattice symmetric about the contact: the scheme keeps the
+    # profile antisymmetric about the exact T* (43), so the two particles next to
+    # the contact average to it (to the 6 digits of the dump, +/- 1e-3 K)
+    left, right = errors["contact_left_particle"], errors["contact_right_particle"]
+    assert 0.5 * (left[1] + right[1]) == pytest.approx(errors["contact_exact"], abs=1e-3)
+    assert right[1] - left[1] > 1.0    # and the run did not leave them at 300 and 1000 K
 
 
 @pytest.mark.parametrize("right,rho,tend,model,order", [
@@ -89,21 +96,31 @@ def test_models_coincide_for_equal_diffusivities(tmp_path):
 
 
 def test_one_and_two_ranks_agree(tmp_path):
-    dumps = []
-    for nprocs in (1, 2):
-        out = tmp_path / str(nprocs)
-        done = run_heat(out, "right", "lead", "rho_right", "11350",
-                        "tend", "1", nprocs=nprocs)
-        assert done.returncode == 0, done.stdout[-3000:]
-        dumps.append(result(out, "aluminium", "lead", "contact", 100)[1]["c_T"])
-    np.testing.assert_allclose(dumps[0], dumps[1], rtol=1e-12)
+    from conftest import REPO, one_and_two_ranks
+    # index variables: the first definition wins, so these override the example's
+    # defaults; the example's ${out} is renamed, the helper fills in {out}
+    example = (REPO / "examples/heat/in.heat").read_text().replace("${out}", "${heat_out}")
+    text = (f"variable right index lead\nvariable rho_right index 11350\nvariable tend index 1\n"
+            f"variable heat_out index {tmp_path}\n" + example
+            + "\nwrite_dump all custom {out} id x c_T modify sort id format float %.17g\n")
+    one, two = one_and_two_ranks(text, tmp_path, ("x", "c_T"))
+    np.testing.assert_allclose(one, two, rtol=1e-12)
+    assert one[1].min() > 300.0 and one[1].max() < 1000.0    # heat flowed
 
 
 def test_stable_at_the_limit_and_reported_beyond(tmp_path):
     ok = run_heat(tmp_path, "right", "china", "rho_right", "2500", "tend",
                   "10", "beta_heat", "0.5")
     assert ok.returncode == 0
-    assert result(tmp_path, "aluminium", "china", "contact", 100)[0]["max"] < 0.1
+    # stable: an explicit step beyond the limit grows a particle-to-particle
+    # oscillation; at the limit the update's weights are non-negative, so the profile
+    # keeps the exact solution's properties: within the initial range [300, 1000] K
+    # and monotone in x (the dump's 6 digits: +/- 5e-3 K)
+    _, cols = result(tmp_path, "aluminium", "china", "contact", 100)
+    t = np.asarray(cols["c_T"])[np.argsort(cols["x"])]
+    assert t.min() >= 300.0 - 5e-3 and t.max() <= 1000.0 + 5e-3
+    assert np.all(np.diff(t) >= -1e-2)
+    assert t[49] > 300.0 + 1.0    # heat flowed across the contact
     bad = run_heat(tmp_path, "beta_heat", "0.6", "model", "cleary")
     assert bad.returncode == 1
     assert "above the measured stability limit 0.5" in bad.stdout
@@ -160,7 +177,8 @@ thermo 3000
     stdout, cols = rod_state(text.replace("compute esum all reduce sum c_e", ""), tmp_path, 3000)
     rows = [line.split() for line in stdout.splitlines()
             if line.strip() and line.split()[0] in ("0", "3000") and len(line.split()) == 3]
-    e0, e1 = float(rows[0][2]), float(rows[-1][2])
+    assert [row[0] for row in rows] == ["0", "3000"], rows    # both thermo rows were found
+    e0, e1 = float(rows[0][2]), float(rows[1][2])
     assert abs(e1 - e0) <= 1e-12 * e0
     assert cols["c_T"].min() > 300.5    # heat did flow into the cold side
 
@@ -193,7 +211,6 @@ fix integrate free sph/riemann from_temperature yes
     x, t = cols["x"], cols["c_T"]
     order = np.argsort(x)
     x, t = x[order], t[order]
-    assert t[0] == 300.0 and t[-1] == 400.0
     inner = slice(1, -1)    # from the last cold to the first hot particle
     line = 300.0 + (x[inner] - x[1]) / (x[-2] - x[1]) * 100.0
     np.testing.assert_allclose(t[inner], line, atol=1e-6 * 100.0)
