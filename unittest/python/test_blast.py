@@ -6,16 +6,27 @@
   front over a few particles); the shocked shell is under-compressed (density
   ~4 instead of 6, the paper's own observation for factor 2), so by mass
   conservation it is ~1.5 times wider and the shock runs up to
-  0.0044 m * 0.5 = 4.4 spacings ahead: we bound it by 5; the L1 errors
-  (tools/sod_report.py) stay below 0.05 (a spike of the 6x compressed shell
-  that is underestimated by ~30 % over its 0.0044 m width, 4 % of [0, L],
-  gives ~0.02 for the density).
+  0.0044 m * 0.5 = 4.4 spacings ahead: we bound it by 5.  The shell's
+  compression stays between half and 1.1 times the strong-shock Hugoniot value
+  rho*/rho = 6 (the paper's ~2/3 for factor 2 with margin; a compression above
+  the Hugoniot limit would be unphysical beyond a 10 % overshoot at the front).
+  These properties are of the paper's scheme: its input names solver exact,
+  continuity contact, continuity_factor 2.
+  The L1 errors (tools/sod_report.py, normalised by each field's range) stay
+  below 0.05, the sum of: the shell under-compressed by 1/3 of 6 over its 4.4 %
+  of [0, L] (0.33 * 6 / 5.44 * 0.044 = 0.016 for the density), the shock up to
+  5 spacings ahead (5/200 * (6 - 1)/5.44 = 0.023), and the contact and the
+  rarefaction tail smeared over ~3 spacings at half their jumps (2 * 3 * 0.5/200
+  = 0.015): 0.054 at most, ~0.03 when the shock is 3 spacings ahead.
 - solver acoustic fails this case, as the paper says: the run stops with the
   particle that outgrew the cutoff instead of carrying NaNs.
 - the artificial-viscosity baseline (solver mean, (53)) runs it with
   smoothing 1.5 (with h = D standard SPH cannot damp particle-scale noise).
 - a strong double rarefaction (U = -/+ 1.9 C, close to vacuum) runs with the
-  exact solver without NaN or negative density.
+  exact solver without NaN or negative density, and the particles follow the
+  exact flow: the mass within |x| < X matches the exact solution's integral to
+  2 particle masses (one per side from counting whole particles, one per side
+  for the first-order smearing of the trajectories), for X across the fans.
 """
 
 import json
@@ -37,7 +48,7 @@ def run_blast(tmp_path, *extra):
 
 
 def test_exact_solver_runs_the_blast_wave(tmp_path):
-    done = run_blast(tmp_path, "solver", "exact")
+    done = run_blast(tmp_path, "solver", "exact", "continuity", "contact", "factor", "2.0")
     assert done.returncode == 0, done.stdout[-3000:]
     stem = "blast_N200_exact_f2.0"
     errors = json.loads((tmp_path / (stem + ".json")).read_text())
@@ -57,6 +68,9 @@ def test_exact_solver_runs_the_blast_wave(tmp_path):
     contact = 0.05 + wave["u_star"] * t
     shell = x[rho > 2.0]     # the shocked shell lies between contact and shock
     assert abs(shell.min() - contact) < 2 * dx
+    # its compression (the box is periodic: the shell of the image blast lies beyond L)
+    peak = rho[(x > contact - 2 * dx) & (x < 0.1)].max()
+    assert 0.5 * wave["rho_star_r"] < peak < 1.1 * wave["rho_star_r"]
 
 
 def test_acoustic_solver_fails_the_blast_wave_cleanly(tmp_path):
@@ -70,6 +84,8 @@ def test_artificial_viscosity_baseline_runs_the_blast_wave(tmp_path):
     done = run_blast(tmp_path, "solver", "mean", "smoothing", "1.5")
     assert done.returncode == 0, done.stdout[-3000:]
     errors = json.loads((tmp_path / "blast_N200_mean_f2.0.json").read_text())
+    # the density's share of the exact solver's error budget (module docstring): the
+    # viscous fronts are wider by the smoothing factor 1.5, the shell less under-compressed
     assert errors["rho"] < 0.05
 
 
@@ -108,7 +124,12 @@ write_dump all custom {tmp_path}/rare.dump id x vx c_state[1] c_state[2]
     _, _, cols = sod_report.read_last_snapshot(tmp_path / "rare.dump")
     rho, e = cols["c_state[1]"], cols["c_state[2]"]
     assert np.all(rho > 0) and np.all(e > 0) and np.all(np.isfinite(cols["vx"]))
-    # the centre is strongly rarefied: exact star density ~ 0.1 rho (Toro's 123-type problem)
-    p_star, _ = exact_riemann.star_state(1.2, -1.9 * c, 1e5, 1.4, 1.2, 1.9 * c, 1e5, 1.4)
+    # the centre is strongly rarefied (exact star density 0.09 rho, Toro's 123-type
+    # problem), and the particles carry the exact mass distribution (module docstring)
     assert rho.min() < 0.5 * 1.2
-    assert p_star > 0
+    left, right = (1.2, -1.9 * c, 1e5, 1.4), (1.2, 1.9 * c, 1e5, 1.4)
+    x, m = cols["x"], 1.2 * 0.0005
+    for half_width in (0.005, 0.01, 0.015, 0.02):
+        grid = np.linspace(-half_width, half_width, 20001)
+        exact = np.trapz(exact_riemann.sample(grid, 2e-5, 0.0, left, right)["rho"], grid)
+        assert abs((np.abs(x) < half_width).sum() * m - exact) <= 2 * m, half_width
