@@ -11,9 +11,10 @@ import shutil
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
-from conftest import LMP, REPO, clean_environment
+from conftest import LMP, REPO, clean_environment, gas_box_commands
 
 sys.path.insert(0, str(REPO / "tools"))
 import bench  # noqa: E402
@@ -50,7 +51,29 @@ def test_gas_only_build_refuses_strength_and_heat(gas_only_plugin, example, need
     assert errors and REFUSAL in errors[0] and needs in errors[0], done.stdout[-2000:]
 
 
-def test_gas_only_build_runs_a_gas_scene(gas_only_plugin):
-    done = run(gas_only_plugin, "gas-box/in.gasbox")
-    assert done.returncode == 0, done.stdout[-2000:]
-    assert "Loop time of" in done.stdout
+def test_gas_only_build_runs_a_gas_scene_as_the_full_build(gas_only_plugin, tmp_path):
+    """The gas-only build compiles out branches a gas scene never takes: the gas
+    box (random velocities, strong pressure fluctuations) after 50 steps is the
+    full build's, to round-off (the same operations; only the compiler's
+    scheduling of the specialised loop may differ: a few ulps per step, as for
+    the rank tests, 1e-10 relative)."""
+    import sod_report
+    columns = ("x", "y", "z", "vx", "vy", "vz", "c_state[1]", "c_state[2]")
+    states = []
+    for name, plugin in (("gas", gas_only_plugin), ("full", os.environ["LAMMPS_PLUGIN_PATH"])):
+        out = tmp_path / f"{name}.dump"
+        path = tmp_path / f"in.{name}"
+        path.write_text(gas_box_commands(n=5) + f"""
+compute state all property/atom rho esph
+run 50
+write_dump all custom {out} id x y z vx vy vz c_state[1] c_state[2] modify sort id format float %.17g
+""")
+        env = dict(clean_environment(), LAMMPS_PLUGIN_PATH=str(plugin))
+        done = subprocess.run([LMP, "-in", str(path), "-log", "none", "-nocite"], cwd=REPO,
+                              capture_output=True, text=True, timeout=300, env=env)
+        assert done.returncode == 0, done.stdout[-2000:]
+        _, _, cols = sod_report.read_last_snapshot(out)
+        states.append(np.stack([np.asarray(cols[k]) for k in columns]))
+    gas, full = states
+    scale = np.abs(full).max(axis=1, keepdims=True)
+    assert np.all(np.abs(gas - full) <= 1e-10 * scale)
