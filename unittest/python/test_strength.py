@@ -314,16 +314,22 @@ run 0
 
 def test_rubber_impact_conserves_and_stays_whole(tmp_path):
     """Fig. 10 (examples/rubber): the run completes, both rings stay in one piece in
-    every frame, and the collision is symmetric (the rings' mean velocities are equal
-    and opposite to round-off).  That the rings do not bounce, unlike the paper's, is
-    measured and documented in doc/validation.md section 9, not asserted."""
+    every frame, and momentum is conserved: the rings have the same number of
+    particles of one mass (mirror images on the lattice) and the total momentum is
+    zero, so their mean velocities stay equal and opposite, to the 6 digits that
+    the example prints (half a unit in the 6th digit of each: 1e-5 of the larger),
+    while the collision changes them.  That the rings do not bounce, unlike the
+    paper's, is measured and documented in doc/validation.md section 9, not asserted."""
     import json
     done = run_example("rubber/in.rubber", tmp_path)
     assert done.returncode == 0, done.stdout[-3000:]
     r = json.loads((tmp_path / "rubber.json").read_text())
     assert r["rings_intact"]
     ke = np.loadtxt(tmp_path / "rubber_ke.txt")
-    np.testing.assert_allclose(ke[:, 2], -ke[:, 3], rtol=0, atol=1e-9 * 50.0)
+    v_left, v_right = ke[:, 2], ke[:, 3]
+    printed = 1e-5 * np.maximum(np.abs(v_left), np.abs(v_right))
+    assert np.all(np.abs(v_left + v_right) <= printed + 1e-300)
+    assert v_left.min() < 0.5 * v_left[0]    # they collided
 
 
 def test_sliding_half_spaces_spread_like_a_viscous_fluid(tmp_path):
