@@ -10,9 +10,12 @@ Bounds and why:
   of the exact p* (a plateau far from the waves carries only round-off and
   the start-up error, which is a shrinking fraction of the particles), and
   the shock within 3 particle spacings of its exact position.
-- Known limitation of eq. (14) (doc/validation.md): behind the shock the
-  density from (14) departs from m/spacing and the post-shock pressure is
-  ~1.5 % low at every resolution.  With the standard continuity equation
+- The shocked plateau's pressure within 3 % of p* with the paper's continuity
+  equation (14) (`continuity contact`, named in run_sod's input): its known
+  limitation (doc/validation.md) is a post-shock pressure ~1.5 % low at every
+  resolution, since behind the shock the density from (14) departs from
+  m/spacing; 3 % is twice that deficit, an upper bound only (a scheme without
+  the deficit passes).  With the standard continuity equation
   (`continuity mean`) the Rankine-Hugoniot state is recovered: post-shock
   density within 0.5 % of the exact value.
 - `transport contact` (particles move with the kernel mean of their contact
@@ -99,9 +102,9 @@ def test_sod_waves_and_plateaus(sod_runs):
     right = x > contact + 10 * dx
     crossing = x[right][np.argmax(u[right] < 0.5 * u_star)]
     assert abs(crossing - shock) < 3 * dx
-    # documented limitation of (14): post-shock pressure low by 1-2 %
+    # the shocked plateau: within 3 % of p* (eq. (14) of the paper is 1-2 % low)
     _, p_shocked = plateau_values(columns, t, contact + 10 * dx, shock - 10 * dx)
-    assert 0.0 < (p_star - p_shocked) / p_star < 0.03
+    assert abs(p_star - p_shocked) / p_star < 0.03
 
 
 def assert_rankine_hugoniot_plateau(errors, columns, n):
