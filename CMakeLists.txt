@@ -44,6 +44,10 @@ if(LAMMPS_SOURCE_DIR)
     src/riemann_sph_plugin.cpp
     src/atom_vec_sph_riemann.cpp
     src/pair_sph_riemann.cpp
+    src/pair_sph_riemann_density.cpp
+    src/pair_sph_riemann_eval.cpp
+    src/pair_sph_riemann_gradients.cpp
+    src/pair_sph_riemann_viscosity.cpp
     src/fix_sph_riemann.cpp
     src/compute_sph_riemann_atom.cpp)
   target_include_directories(riemannsphplugin PRIVATE ${LAMMPS_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)

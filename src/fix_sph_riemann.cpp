@@ -75,9 +75,10 @@ static constexpr double BETA_HEAT_CLEARY_DEFAULT = 0.15;
 ------------------------------------------------------------------------- */
 
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), scheme(EULER), beta(0.0), beta_heat(0.0), beta_heat_given(0),
-    from_temperature(0), energy_set_from_temperature(0), adapt(1), energy_paper(0), dtmax(0.0),
-    tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr), avec(nullptr), stress_set(0)
+    Fix(lmp, narg, arg), scheme(KDK), scheme_given(0), kdk_storage(0), density_summed(0), beta(0.0),
+    beta_heat(0.0), beta_heat_given(0), from_temperature(0), energy_set_from_temperature(0),
+    adapt(1), energy_paper(0), dtmax(0.0), tstop(0.0), have_prediction(0), stored(nullptr),
+    pair(nullptr), avec(nullptr), stress_set(0)
 {
   avec = AtomVecSPHRiemann::instance(lmp);
   if (!avec) error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
@@ -88,6 +89,7 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/riemann " + key, error);
     const std::string value = arg[iarg + 1];
     if (key == "scheme") {
+      scheme_given = 1;
       if (value == "euler")
         scheme = EULER;
       else if (value == "kdk")
@@ -146,33 +148,45 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
   extscalar = 0;
   restart_global = 1;
 
-  // only kdk keeps per-atom state between the two halves of a step
-  if (scheme == KDK) {
-    restart_peratom = 1;
-    FixSPHRiemann::grow_arrays(atom->nmax);
-    atom->add_callback(Atom::GROW);
-    atom->add_callback(Atom::RESTART);
-  }
+  // only kdk keeps per-atom state between the two halves of a step; without a scheme
+  // keyword the scheme follows the pair's method in init() (kdk for method muscl, the
+  // paper's euler for method paper), so the storage exists from the start (restarts)
+  if (scheme == KDK) allocate_kdk_storage();
+}
+
+void FixSPHRiemann::allocate_kdk_storage()
+{
+  if (kdk_storage) return;
+  kdk_storage = 1;
+  restart_peratom = 1;
+  FixSPHRiemann::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+}
+
+void FixSPHRiemann::free_kdk_storage()
+{
+  if (!kdk_storage) return;
+  kdk_storage = 0;
+  restart_peratom = 0;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(stored);
 }
 
 /* ---------------------------------------------------------------------- */
 
 FixSPHRiemann::~FixSPHRiemann()
 {
-  if (scheme == KDK) {
-    atom->delete_callback(id, Atom::GROW);
-    atom->delete_callback(id, Atom::RESTART);
-  }
-  memory->destroy(stored);
+  free_kdk_storage();
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixSPHRiemann::setmask()
 {
-  int mask = INITIAL_INTEGRATE | PRE_FORCE | END_OF_STEP;
-  if (scheme == KDK) mask |= FINAL_INTEGRATE;
-  return mask;
+  // final_integrate does nothing for euler; the scheme may be resolved only in init()
+  return INITIAL_INTEGRATE | PRE_FORCE | END_OF_STEP | FINAL_INTEGRATE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -181,6 +195,16 @@ void FixSPHRiemann::init()
 {
   pair = dynamic_cast<PairSPHRiemann *>(force->pair_match("^sph/riemann", 0));
   if (!pair) error->all(FLERR, "Fix sph/riemann requires pair_style sph/riemann");
+
+  // default scheme: kick-drift-kick (second order) for the pair's method muscl, whose
+  // limited reconstruction needs a second-order integrator to stay non-oscillatory; the
+  // paper's euler (B.11)-(B.16) for method paper
+  if (!scheme_given) {
+    scheme = pair->method_in_use() == PairSPHRiemann::METHOD_MUSCL ? KDK : EULER;
+    if (scheme == EULER) free_kdk_storage();
+  }
+  if (scheme == KDK && !kdk_storage) allocate_kdk_storage();
+  density_summed = pair->density_summation();
 
   // default Courant factor: the paper's 0.8 is stable for the euler scheme
   // with the 1D kernel; with 2D/3D kernels and for kdk the measured limit is
@@ -288,7 +312,7 @@ void FixSPHRiemann::swap_stored()
   double *rho = atom->rho;
   double *esph = atom->esph;
   for (int i = 0; i < nlocal; i++) {
-    std::swap(rho[i], stored[i][0]);
+    if (!density_summed) std::swap(rho[i], stored[i][0]);
     std::swap(esph[i], stored[i][1]);
   }
 }
@@ -315,6 +339,7 @@ void FixSPHRiemann::kick(int i, double dt)
   double de = atom->desph[i];
   if (!energy_paper) de += work_correction / m;
   atom->esph[i] += dt * de;
+  if (density_summed) return;    // the pair sums rho at every force call
   const double eps_dt = atom->drho[i] / atom->rho[i] * dt;
   atom->rho[i] *= (2.0 + eps_dt) / (2.0 - eps_dt);
 }
@@ -450,6 +475,7 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
       stored[i][0] = atom->rho[i];
       stored[i][1] = atom->esph[i];
       atom->esph[i] += dth * atom->desph[i];
+      if (density_summed) continue;    // the force call sums rho at the new positions
       const double eps_dt = atom->drho[i] / atom->rho[i] * dth;
       atom->rho[i] *= (2.0 + eps_dt) / (2.0 - eps_dt);
     }
@@ -468,7 +494,8 @@ void FixSPHRiemann::final_integrate()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     // back to the half-step state, keeping the prediction for restarts
-    std::swap(atom->rho[i], stored[i][0]);
+    // (a summed density is that of the new positions already)
+    if (!density_summed) std::swap(atom->rho[i], stored[i][0]);
     std::swap(atom->esph[i], stored[i][1]);
     kick(i, dth);
     check_state(i);
@@ -573,7 +600,7 @@ void FixSPHRiemann::restart(char *buf)
 
 double FixSPHRiemann::memory_usage()
 {
-  return scheme == KDK ? 2.0 * atom->nmax * sizeof(double) : 0.0;
+  return kdk_storage ? 2.0 * atom->nmax * sizeof(double) : 0.0;
 }
 
 void FixSPHRiemann::grow_arrays(int nmax)

@@ -50,6 +50,11 @@ class FixSPHRiemann : public Fix {
  protected:
   enum Scheme { EULER = 0, KDK = 1 };
   int scheme;
+  int scheme_given;    // scheme keyword given (else: kdk for method muscl, euler for paper)
+  int kdk_storage;
+  int density_summed;    // the pair sums the density (method muscl): rho is not integrated     // 'stored' allocated, with its callbacks and restart data
+  void allocate_kdk_storage();
+  void free_kdk_storage();
   double beta;    // Courant factor of (B.17)
   int beta_given;
   double beta_heat;    // Courant factor of the thermal step (41)

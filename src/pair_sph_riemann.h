@@ -1,8 +1,15 @@
 /* -*- c++ -*- ----------------------------------------------------------
    Riemann SPH plugin for LAMMPS.
 
-   pair_style sph/riemann: contact-Riemann SPH of Parshikov & Medin (2002).
-   See doc/pair_sph_riemann.md.
+   pair_style sph/riemann: contact-Riemann SPH of Parshikov & Medin (2002)
+   (method paper) and its consistent second-order extension (method muscl:
+   corrected gradients, limited reconstruction of the contact states, the
+   two-shock or exact contact solver).  See doc/pair_sph_riemann.md.
+
+   Where things are: the pair loop eval<> and its dispatch in
+   pair_sph_riemann_eval.cpp, the gradient pass (correction matrices and
+   the gradients of the reconstruction) in pair_sph_riemann_gradients.cpp,
+   the physics (kernel, solvers, limiters, pair terms) in src/core/.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_SPH_RIEMANN_H
@@ -11,11 +18,21 @@
 #include "pair.h"
 
 #include "core/eos.h"
+#include "core/reconstruction.h"
 
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
+
+// cmake -D RIEMANN_SPH_PHYSICS=gas defines RIEMANN_SPH_GAS_ONLY: the pair loop is then
+// compiled for gas dynamics only, without the strength (ELASTIC) and heat specialisations
+// (tools/bench measures what the full build costs a gas scene against it)
+#ifdef RIEMANN_SPH_GAS_ONLY
+inline constexpr bool STRENGTH_AND_HEAT_COMPILED = false;
+#else
+inline constexpr bool STRENGTH_AND_HEAT_COMPILED = true;
+#endif
 
 class PairSPHRiemann : public Pair {
  public:
@@ -44,6 +61,11 @@ class PairSPHRiemann : public Pair {
   const double *stress_rate(int i) const { return stress_rates[i]; }
   double memory_usage() override;
   int transport() const { return transport_contact; }
+  enum Method { METHOD_PAPER = 0, METHOD_MUSCL = 1 };
+  int method_in_use() const { return method; }
+  // method muscl: the density is summed over the neighbours (pair_sph_riemann_density.cpp),
+  // the fix does not integrate it
+  bool density_summation() const { return method == METHOD_MUSCL; }
   void transport_correction(int i, double *correction) const;
   int heat_model() const { return heat; }
   int mechanics() const { return mechanics_on; }
@@ -54,11 +76,18 @@ class PairSPHRiemann : public Pair {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
 
-  enum Solver { ACOUSTIC = 0, EXACT = 1, MEAN = 2, NO_MECHANICS = 3, ELASTIC = 4 };
+  enum Solver { ACOUSTIC = 0, EXACT = 1, MEAN = 2, TWO_SHOCK = 3, NO_MECHANICS = 4, ELASTIC = 5 };
   int strength() const { return strength_on; }
   enum Heat { HEAT_NONE = 0, HEAT_CLEARY = 1, HEAT_CONTACT = 2 };
 
  protected:
+  // the keywords as given (NOT_GIVEN: the default of the method, resolved in init_style)
+  static constexpr int NOT_GIVEN = -1;
+  int method_choice, solver_choice, continuity_choice, correction_choice, limiter_choice;
+  double smoothing_choice;
+  // in effect for this run
+  int method;                    // METHOD_PAPER or METHOD_MUSCL
+  int limiter;                   // RiemannSPH::Limiter of the reconstruction (method muscl)
   int kernel_dim;                // 1, 2 or 3; 0 = domain dimension
   double growth;                 // allowed diameter growth within one run
   double smoothing;              // h = smoothing * (D_i + D_j) / 2; 1 in the paper (48)
@@ -77,7 +106,16 @@ class PairSPHRiemann : public Pair {
   // interface/pair: per pair of materials, slip (1) or bonded (0), overriding interface
   std::vector<std::pair<std::pair<std::string, std::string>, int>> interface_pairs;
   std::vector<char> type_pair_slip;    // (ntypes+1)^2: free slip (55) between the two types
-  int comm_phase;                      // what the pair's own communication carries
+  // what the pair's own communication carries
+  enum class CommPayload {
+    VISCOUS_PRESSURE,     // solver mean: strain rate (reverse), viscous pressure (forward), 1
+    DEVIATORIC_STRESS,    // strength: S (forward, 6), its rate and the rotation rate (reverse, 9)
+    TRANSPORT_SUMS,       // transport contact: the sums of the contact corrections (reverse, 4)
+    GRADIENTS,            // correction matrix and gradients (reverse sums, forward results)
+    DENSITY               // density summation: sum W (reverse, 1), rho (forward, 1)
+  };
+  CommPayload comm_payload;
+  int gradient_columns;    // columns of 'gradients' in use: 6 (correction) or GRADIENT_COLUMNS
   double cut_global;
 
   std::vector<RiemannSPH::Material> materials;
@@ -86,16 +124,28 @@ class PairSPHRiemann : public Pair {
 
   int nmax;
   double *pressure, *impedance, *diameter;
-  double *strain_rate;               // solver mean: (1/rho) d rho/dt of (6), for the viscosity (53)
-  double *temperature_local;         // heat: T = E / Cv of owned and ghost particles
-  double *impedance_t;               // strength: rho C^t (impedance holds rho C^l)
-  double **stress_rates;             // strength: dS/dt (A.4) and omega (A.6), STRESS_RATE_COLUMNS
-  double **transport_sums;           // transport contact: sum w U* (3) and sum w (1)
-  double **correction;               // correction gradient: L of each particle (6, Voigt)
-  std::vector<double> type_gamma;    // solver exact: gamma of each atom type
-  std::vector<double> type_cv, type_lambda;    // heat: Cv and lambda of each atom type
-  std::vector<double> type_shear;              // strength: G of each atom type
+  double *strain_rate;          // solver mean: (1/rho) d rho/dt of (6), for the viscosity (53)
+  double *temperature_local;    // heat: T = E / Cv of owned and ghost particles
+  double *impedance_t;          // strength: rho C^t (impedance holds rho C^l)
+  double **stress_rates;        // strength: dS/dt (A.4) and omega (A.6), STRESS_RATE_COLUMNS
+  double **transport_sums;      // transport contact: sum w U* (3) and sum w (1)
+  // correction gradient / method muscl: L of each particle (6, Voigt), then the corrected
+  // gradients of rho (3, at 6), P (3, at 9) and the velocity (9, d v_a / d x_b at 12 + 3 a + b)
+  static constexpr int GRADIENT_COLUMNS = 21;
+  double **gradients;
+  std::vector<double> type_shock_a, type_shock_b;    // two-shock solver: W(w) of each type
+  std::vector<double> type_pressure_floor;           // lowest contact pressure of each type
+  std::vector<double> type_gamma;                    // solver exact: gamma of each atom type
+  std::vector<double> type_cv, type_lambda;          // heat: Cv and lambda of each atom type
+  std::vector<double> type_shear;                    // strength: G of each atom type
 
+  bool reconstruct() const
+  {
+    return method == METHOD_MUSCL && limiter != static_cast<int>(RiemannSPH::Limiter::NONE);
+  }
+  double **comm_array(int &columns) const;
+  void set_defaults();
+  void resolve_method();
   void allocate();
   void read_materials(const std::string &file);
   void choose_skin(double dmax);
@@ -103,10 +153,14 @@ class PairSPHRiemann : public Pair {
   void apply_plane_stress();
   double longitudinal_wave_speed(double bulk_speed, double shear_modulus, double rho) const;
   void grow_per_atom_arrays();
-  template <int DIM> void compute_gradient_correction();
+  template <int DIM, bool FIELDS> void compute_gradients();
+  template <int DIM> void sum_density();
+  double *density_sums;    // density summation: sum_j W_ij of each particle
   template <int DIM> void compute_diameters(int nall);
-  template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT> void eval();
-  template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER> void eval_heat_dispatch();
+  template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT, bool RECONSTRUCT>
+  void eval();
+  template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, bool RECONSTRUCT>
+  void eval_heat_dispatch();
   template <int DIM> void eval_dispatch();
   template <int DIM, int SOLVER> void eval_continuity_dispatch(int newton);
   enum Continuity { CONTINUITY_CONTACT = 0, CONTINUITY_MEAN = 1, CONTINUITY_TRANSPORT = 2 };

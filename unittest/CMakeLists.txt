@@ -11,7 +11,10 @@ add_executable(test_core
   core/test_heat_exchange.cpp
   core/test_strength.cpp
   core/test_gas_pair_terms.cpp
-  core/test_material_file.cpp)
+  core/test_material_file.cpp
+  core/test_reconstruction.cpp
+  core/test_riemann_two_shock.cpp
+  core/test_gradient.cpp)
 target_link_libraries(test_core PRIVATE riemann_sph_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_core)
 

@@ -160,7 +160,7 @@ int expect_quadratic_convergence(const GasSide &l, const GasSide &r)
   for (int k = 2; k <= 40 && newton * previous * previous > 1e-14; ++k) {
     const double error = std::fabs(exact_contact(l, r, 0.0, k).pressure - p_star) / p_star;
     EXPECT_LE(error, previous) << "iteration " << k;    // monotone
-    if (previous < 0.1 / newton) {                       // inside the quadratic basin
+    if (previous < 0.1 / newton) {                      // inside the quadratic basin
       EXPECT_LE(error, 2.0 * newton * previous * previous) << "iteration " << k;
       ++quadratic_steps;
     }

@@ -144,8 +144,8 @@ fix integrate all sph/riemann scheme {scheme} energy {energy}
 
 
 def commands(lmp, text):
-    for line in text.strip().splitlines():
-        lmp.command(line)
+    """Runs a block of input lines (with LAMMPS's '&' continuation lines)."""
+    lmp.commands_string(text.strip())
 
 
 def per_atom(lmp, name):

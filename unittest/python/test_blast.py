@@ -43,8 +43,9 @@ LEFT = (1.0, 0.0, 3.0e10, 1.3)
 RIGHT = (1.0, 0.0, 1.0e5, 1.4)
 
 
-def run_blast(tmp_path, *extra):
-    return run_example("blast/in.blast", tmp_path, *extra)    # extra: name, value, ...
+def run_blast(tmp_path, *extra, method="paper"):
+    """examples/blast with the paper's method unless told (most tests here are about it)."""
+    return run_example("blast/in.blast", tmp_path, "method", method, *extra)    # name, value
 
 
 def test_exact_solver_runs_the_blast_wave(tmp_path):
@@ -107,7 +108,7 @@ set type 1 sph/e {1e5 / (0.4 * 1.2)}
 set type 1 mass {1.2 * 0.0005}
 variable vx atom -{1.9 * c}*(x<0)+{1.9 * c}*(x>=0)
 velocity all set v_vx 0 0
-pair_style sph/riemann kernel 1d solver exact growth 4
+pair_style sph/riemann kernel 1d method paper solver exact growth 4
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
 fix integrate all sph/riemann tstop 2e-5
 fix line all setforce NULL 0 0
@@ -133,3 +134,18 @@ write_dump all custom {tmp_path}/rare.dump id x vx c_state[1] c_state[2]
         grid = np.linspace(-half_width, half_width, 20001)
         exact = np.trapz(exact_riemann.sample(grid, 2e-5, 0.0, left, right)["rho"], grid)
         assert abs((np.abs(x) < half_width).sum() * m - exact) <= 2 * m, half_width
+
+
+def test_muscl_compresses_the_blast_shell_to_the_hugoniot(tmp_path):
+    """Method muscl (the default) at 400 particles: the shocked shell between the exact
+    contact and shock has the strong-shock Hugoniot compression rho*/rho = 6 within 10 %
+    (median over the shell; the issue's target), where the paper's scheme reaches ~4."""
+    done = run_blast(tmp_path, "N", 400, "solver", "twoshock", method="muscl")
+    assert done.returncode == 0, done.stdout[-3000:]
+    _, _, cols = sod_report.read_last_snapshot(tmp_path / "blast_N400_twoshock_f2.0.dump")
+    errors = json.loads((tmp_path / "blast_N400_twoshock_f2.0.json").read_text())
+    wave = exact_riemann.wave_pattern(LEFT, RIGHT)
+    t = errors["t"]
+    x, rho = cols["x"], cols["c_state[1]"]
+    shell = (x > 0.05 + wave["u_star"] * t) & (x < 0.05 + wave["right"][1] * t)
+    assert np.median(rho[shell]) == pytest.approx(wave["rho_star_r"], rel=0.1)

@@ -135,7 +135,7 @@ def test_missing_pair_coeff():
 
 @pytest.mark.parametrize("style,message", [
     ("sph/riemann kernel 4d", "kernel must be 1d, 2d or 3d, not '4d'"),
-    ("sph/riemann solver hllc", "solver must be acoustic, exact or mean, not 'hllc'"),
+    ("sph/riemann solver hllc", "solver must be acoustic, exact, mean or twoshock, not 'hllc'"),
     ("sph/riemann growth 0.5", "growth must be >= 1, not 0.5"),
     ("sph/riemann continuity sideways", "continuity must be contact or mean, not 'sideways'"),
     ("sph/riemann continuity_factor -1", "continuity factor must be > 0, not -1"),
@@ -182,7 +182,7 @@ run 0
 def test_blow_up_is_reported_with_atom_and_step():
     """A time step far beyond (B.17) compresses a particle to negative density:
     the run stops with the atom ID and the step instead of carrying NaNs."""
-    expect_error(gas_box_commands(speed=50.0) + """
+    expect_error(gas_box_commands(speed=50.0, extra_pair="method paper") + """
 unfix integrate
 fix integrate all sph/riemann adapt no
 timestep 1.0e-3
@@ -204,7 +204,7 @@ create_atoms 1 box
 set type 1 sph/rho 1.2
 set type 1 sph/e 2e5
 set type 1 mass 1.2e-3
-pair_style sph/riemann kernel 1d
+pair_style sph/riemann kernel 1d method paper
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
 fix integrate all sph/riemann
 run 2000

@@ -45,7 +45,7 @@ set type 1 sph/rho 1.2
 variable e atom (1e5+1e6*x)/(0.4*1.2)
 set type 1 sph/e v_e
 set type 1 mass {1.2 * dx * d}
-pair_style sph/riemann correction {correction}
+pair_style sph/riemann method paper correction {correction}
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
 fix integrate all sph/riemann
 compute f all property/atom fsphx fsphy

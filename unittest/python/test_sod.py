@@ -24,6 +24,13 @@ Bounds and why:
   `continuity mean`; the paper's method is 1-2 % off), and the L1 density
   error keeps falling: by at least 1.4x per doubling of N from 400 to 1600
   (observed order 0.6; the paper's method falls by 1.2x and 1.17x).
+- Method muscl (the default): a second-order scheme's L1 density error on a
+  Riemann problem converges at about 0.65-0.8 in N, not 2, because the
+  contact discontinuity smears over a number of particles that grows as
+  N^(1/2) to N^(1/3) (doc/theory.md); the issue's target, order >= 0.6 from
+  N = 100 to 800, for Fig. 3 and for Sod's (1978) gamma 1.4 problem, and the
+  shocked plateau within 0.5 % of Rankine-Hugoniot, as for the consistent
+  continuity forms of the paper's method.
 """
 
 import json
@@ -41,13 +48,22 @@ RIGHT = (1200.0, 0.0, 1.0e4, 3.0)
 X0 = 0.05
 
 
-def run_sod(tmp_path, n, continuity="contact", scheme="euler", transport="particle"):
-    done = run_example("sod/in.sod", tmp_path, "N", n, "continuity", continuity, "scheme", scheme,
-                       "transport", transport)
+def run_sod(tmp_path, n, continuity="contact", scheme="euler", transport="particle",
+            method="paper", case="paper"):
+    """Runs examples/sod; method paper (the default here: most tests below are about the
+    paper's scheme) or muscl (then continuity and transport do not apply and the scheme is
+    the method's default, kdk)."""
+    extra = ("N", n, "method", method, "case", case)
+    if method == "paper":
+        extra += ("continuity", continuity, "scheme", scheme, "transport", transport)
+    else:
+        scheme = "default"
+    done = run_example("sod/in.sod", tmp_path, *extra)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     printed = dict(re.findall(r"^L1 (\w+) (\S+)$", done.stdout, re.M))
-    tag = continuity + ("-transport" if transport == "contact" else "")
-    stem = tmp_path / f"sod_N{n}_{scheme}_{tag}"
+    tag = method if method != "paper" else continuity + ("-transport" if transport == "contact" else "")
+    name = "sod1978" if case == "sod" else "sod"
+    stem = tmp_path / f"{name}_N{n}_{scheme}_{tag}"
     errors = json.loads(stem.with_suffix(".json").read_text())
     assert set(printed) == {"rho", "u", "p", "e"}
     for q in printed:
@@ -134,3 +150,18 @@ def test_transport_contact_recovers_the_shocked_state_and_converges(tmp_path):
     assert_rankine_hugoniot_plateau(*runs[800], 800)
     l1 = [runs[n][0]["rho"] for n in (400, 800, 1600)]
     assert l1[0] / l1[1] > 1.4 and l1[1] / l1[2] > 1.4, l1
+
+
+def observed_order(l1, ns):
+    """Least-squares slope of -log L1 against log N."""
+    return -np.polyfit(np.log(ns), np.log(l1), 1)[0]
+
+
+@pytest.mark.parametrize("case", ["paper", "sod"])
+def test_muscl_converges_at_second_order_rates(tmp_path, case):
+    ns = (100, 200, 400, 800)
+    runs = {n: run_sod(tmp_path, n, method="muscl", case=case) for n in ns}
+    l1 = [runs[n][0]["rho"] for n in ns]
+    assert observed_order(l1, ns) >= 0.6, l1
+    if case == "paper":
+        assert_rankine_hugoniot_plateau(*runs[800], 800)

@@ -1,0 +1,88 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   Riemann SPH plugin for LAMMPS: physics core (no LAMMPS dependencies).
+
+   Limited linear (MUSCL) reconstruction of a pair's left and right states
+   at the contact point (the pair midpoint), for second-order contact
+   states (van Leer, J. Comput. Phys. 32 (1979) 101; pairwise SPH forms:
+   Inutsuka, J. Comput. Phys. 179 (2002) 238; Spheral GSPH; SPHinXsys
+   muscl_reconstruction.hpp).
+
+   For a pair i -> j with separation dr = r_j - r_i and a field q with
+   per-particle gradients grad q_i, grad q_j:
+     Delta = q_j - q_i                        (the difference across the pair)
+     delta_i = grad q_i . dr                  (i's central estimate of it)
+     a_i = 2 delta_i - Delta                  (i's backward difference: the central
+                                               estimate is the mean of the two)
+     q_i^R = q_i + psi(a_i / Delta) Delta / 2              (left state)
+   and j alike with its forward difference a_j = 2 grad q_j . dr - Delta:
+     q_j^L = q_j - psi(a_j / Delta) Delta / 2              (right state)
+   This is van Leer's MUSCL with the two one-sided differences of each
+   particle (the backward one taken from the gradient, as the limiter of
+   Iwasaki & Inutsuka, MNRAS 418 (2011) 1668), limited by a TVD limiter
+   psi(r) (Sweby, SIAM J. Numer. Anal. 21 (1984) 995):
+   psi(1) = 1 (a linear field is reconstructed exactly: both states are the
+   midpoint value), psi(r <= 0) = 0 (at a step, a_i = 0, and at an extremum
+   the state stays first order), 0 <= psi <= 2 (each state stays between
+   q_i and q_j).
+------------------------------------------------------------------------- */
+
+#ifndef RIEMANN_SPH_CORE_RECONSTRUCTION_H
+#define RIEMANN_SPH_CORE_RECONSTRUCTION_H
+
+#include <algorithm>
+#include <cmath>
+
+namespace RiemannSPH {
+
+// NONE: first order (the particle values, the paper's scheme); UNLIMITED: the
+// unlimited linear extrapolation (for tests of smooth fields only)
+enum class Limiter { NONE, MINMOD, VAN_LEER, MC, UNLIMITED };
+
+// psi(r) of the limiter for the ratio r of the gradient-projected difference
+// to the pair difference
+inline double limiter_function(Limiter limiter, double r)
+{
+  switch (limiter) {
+    case Limiter::NONE:
+      return 0.0;
+    case Limiter::MINMOD:
+      return std::max(0.0, std::min(1.0, r));
+    case Limiter::VAN_LEER:
+      return r > 0.0 ? 2.0 * r / (1.0 + r) : 0.0;
+    case Limiter::MC:
+      return std::max(0.0, std::min({2.0 * r, 0.5 * (1.0 + r), 2.0}));
+    case Limiter::UNLIMITED:
+      return r;
+  }
+  return 0.0;
+}
+
+// The limited half-step change psi(r) Delta / 2 that takes a particle's value to the
+// contact point, r = (2 delta - Delta) / Delta, in a form without a division by Delta
+// (Delta = 0: no change).  delta = grad q . dr of that particle, Delta = q_j - q_i with
+// the same orientation.
+inline double limited_half_slope(Limiter limiter, double delta, double pair_difference)
+{
+  if (limiter == Limiter::UNLIMITED) return 0.5 * delta;
+  const double backward = 2.0 * delta - pair_difference;
+  if (limiter == Limiter::NONE || !(backward * pair_difference > 0.0)) return 0.0;
+  return 0.5 * limiter_function(limiter, backward / pair_difference) * pair_difference;
+}
+
+struct PairStates {
+  double left;     // q_i^R, on i's side of the contact
+  double right;    // q_j^L, on j's side
+};
+
+// q_i^R and q_j^L of a pair (see the header)
+inline PairStates reconstruct_pair(Limiter limiter, double qi, double qj, double delta_i,
+                                   double delta_j)
+{
+  const double difference = qj - qi;
+  return {qi + limited_half_slope(limiter, delta_i, difference),
+          qj - limited_half_slope(limiter, delta_j, difference)};
+}
+
+}    // namespace RiemannSPH
+
+#endif

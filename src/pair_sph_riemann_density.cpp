@@ -1,0 +1,73 @@
+/* ----------------------------------------------------------------------
+   Riemann SPH plugin for LAMMPS.
+
+   pair_style sph/riemann, method muscl: the density pass, one neighbour
+   loop before the gradient pass with its own communication.  The density
+   is tied to where the particles are, the number density summed over the
+   neighbours and the particle itself (kernel summation, as Godunov SPH:
+   Inutsuka, J. Comput. Phys. 179 (2002) 238; Spheral GSPH):
+     rho_i = m_i sum_j W(r_ij, h_ij),   h_ij = eta (D_i + D_j)/2, h_ii = eta D_i,
+   with the diameters D of the last density.  Kernel (47) sums to 1 on the
+   lattices (1D 1, square 1.0009, cubic 1.0001 at eta = 1, 1D 1.004 at 1.5),
+   so a lattice keeps the density it was given to that accuracy; particles
+   of unequal masses on one lattice keep their density steps (a contact
+   discontinuity stays sharp); through a shock the density follows the
+   particle spacing, where a continuity equation integrated with SPH
+   divergences drifts from it (doc/theory.md).  At a free surface the sum
+   loses part of its support: the density of the outermost particles is
+   low (about 0.75 of the bulk in 1D at eta = 1).
+------------------------------------------------------------------------- */
+
+#include "pair_sph_riemann.h"
+
+#include "core/kernel.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "force.h"
+#include "neigh_list.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace RiemannSPH;
+
+template <int DIM> void PairSPHRiemann::sum_density()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton = force->newton_pair;
+  const double *const *x = atom->x;
+  const double *rmass = atom->rmass;
+  double *rho = atom->rho;    // the diameters of the last density are set already
+  if (nall > 0) memset(density_sums, 0, sizeof(double) * nall);
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    double ni = kernel_value<DIM>(0.0, smoothing * diameter[i]);
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
+      if (rsq >= kernel_support * kernel_support * h * h) continue;
+      const double w = kernel_value<DIM>(std::sqrt(rsq), h);
+      ni += w;
+      if (newton || j < nlocal) density_sums[j] += w;
+    }
+    density_sums[i] += ni;
+  }
+  comm_payload = CommPayload::DENSITY;
+  if (newton) comm->reverse_comm(this, 1);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    rho[i] = rmass[i] * density_sums[i];
+  }
+  comm->forward_comm(this, 1);
+}
+
+template void PairSPHRiemann::sum_density<1>();
+template void PairSPHRiemann::sum_density<2>();
+template void PairSPHRiemann::sum_density<3>();

@@ -1,0 +1,386 @@
+/* ----------------------------------------------------------------------
+   Riemann SPH plugin for LAMMPS.
+
+   pair_style sph/riemann: the pair loop eval<>, specialised at compile
+   time on what the scene uses (dimension, newton, continuity form, contact
+   solver, heat model, reconstruction), and its dispatch.  For every pair
+   the contact (Riemann) problem is solved along the pair axis and its
+   solution enters the continuity, momentum and energy equations
+   (14)-(16), or for solids (23)-(28) in (31), (32), (A.4), (A.6).
+------------------------------------------------------------------------- */
+
+#include "pair_sph_riemann.h"
+
+#include "atom_vec_sph_riemann.h"
+#include "core/gas_pair_terms.h"
+#include "core/heat_exchange.h"
+#include "core/kernel.h"
+#include "core/reconstruction.h"
+#include "core/riemann_exact.h"
+#include "core/riemann_two_shock.h"
+#include "core/strength.h"
+
+#include "atom.h"
+#include "error.h"
+#include "force.h"
+#include "neigh_list.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace RiemannSPH;
+
+/* ----------------------------------------------------------------------
+   the dispatch: one eval<> per combination a scene can use
+------------------------------------------------------------------------- */
+
+template <int DIM> void PairSPHRiemann::eval_dispatch()
+{
+  const int newton = force->newton_pair;
+  const int solver = mechanics_on ? (strength_on ? ELASTIC : this->solver) : NO_MECHANICS;
+  // solver mean is standard SPH: the continuity form makes no difference there
+  if (solver == ELASTIC) {
+    if constexpr (STRENGTH_AND_HEAT_COMPILED) {
+      if (newton)
+        continuity_mean ? eval_heat_dispatch<DIM, 1, CONTINUITY_MEAN, ELASTIC, false>()
+                        : eval_heat_dispatch<DIM, 1, CONTINUITY_CONTACT, ELASTIC, false>();
+      else
+        continuity_mean ? eval_heat_dispatch<DIM, 0, CONTINUITY_MEAN, ELASTIC, false>()
+                        : eval_heat_dispatch<DIM, 0, CONTINUITY_CONTACT, ELASTIC, false>();
+    }
+  } else if (solver == NO_MECHANICS) {
+    if constexpr (STRENGTH_AND_HEAT_COMPILED)
+      newton ? eval_heat_dispatch<DIM, 1, 0, NO_MECHANICS, false>()
+             : eval_heat_dispatch<DIM, 0, 0, NO_MECHANICS, false>();
+  } else if (solver == MEAN) {
+    newton ? eval_heat_dispatch<DIM, 1, 0, MEAN, false>()
+           : eval_heat_dispatch<DIM, 0, 0, MEAN, false>();
+  } else if (solver == EXACT) {
+    eval_continuity_dispatch<DIM, EXACT>(newton);
+  } else if (solver == TWO_SHOCK) {
+    eval_continuity_dispatch<DIM, TWO_SHOCK>(newton);
+  } else {
+    eval_continuity_dispatch<DIM, ACOUSTIC>(newton);
+  }
+}
+
+// the contact solvers: continuity (14) with U* (CONTINUITY_CONTACT), with the pair mean
+// (CONTINUITY_MEAN), or (14) with the particles moved by their contact velocities
+// (CONTINUITY_TRANSPORT, pair_style ... transport contact); method muscl: the reconstructed
+// contact states with the mean form (resolve_method allows no other)
+template <int DIM, int SOLVER> void PairSPHRiemann::eval_continuity_dispatch(int newton)
+{
+  if (reconstruct()) {
+    newton ? eval_heat_dispatch<DIM, 1, CONTINUITY_MEAN, SOLVER, true>()
+           : eval_heat_dispatch<DIM, 0, CONTINUITY_MEAN, SOLVER, true>();
+    return;
+  }
+  const int mode = transport_contact ? CONTINUITY_TRANSPORT
+                                     : (continuity_mean ? CONTINUITY_MEAN : CONTINUITY_CONTACT);
+  if (newton) {
+    if (mode == CONTINUITY_TRANSPORT)
+      eval_heat_dispatch<DIM, 1, CONTINUITY_TRANSPORT, SOLVER, false>();
+    else if (mode == CONTINUITY_MEAN)
+      eval_heat_dispatch<DIM, 1, CONTINUITY_MEAN, SOLVER, false>();
+    else
+      eval_heat_dispatch<DIM, 1, CONTINUITY_CONTACT, SOLVER, false>();
+  } else {
+    if (mode == CONTINUITY_TRANSPORT)
+      eval_heat_dispatch<DIM, 0, CONTINUITY_TRANSPORT, SOLVER, false>();
+    else if (mode == CONTINUITY_MEAN)
+      eval_heat_dispatch<DIM, 0, CONTINUITY_MEAN, SOLVER, false>();
+    else
+      eval_heat_dispatch<DIM, 0, CONTINUITY_CONTACT, SOLVER, false>();
+  }
+}
+
+template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, bool RECONSTRUCT>
+void PairSPHRiemann::eval_heat_dispatch()
+{
+  if constexpr (!STRENGTH_AND_HEAT_COMPILED) {
+    // init_style refuses heat models in this build
+    eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_NONE, RECONSTRUCT>();
+  } else if constexpr (SOLVER == NO_MECHANICS) {
+    // init_style refuses mechanics no without a heat model
+    heat == HEAT_CLEARY ? eval<DIM, NEWTON_PAIR, 0, SOLVER, HEAT_CLEARY, false>()
+                        : eval<DIM, NEWTON_PAIR, 0, SOLVER, HEAT_CONTACT, false>();
+  } else {
+    switch (heat) {
+      case HEAT_CLEARY:
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_CLEARY, RECONSTRUCT>();
+        break;
+      case HEAT_CONTACT:
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_CONTACT, RECONSTRUCT>();
+        break;
+      default:
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_NONE, RECONSTRUCT>();
+    }
+  }
+}
+
+template void PairSPHRiemann::eval_dispatch<1>();
+template void PairSPHRiemann::eval_dispatch<2>();
+template void PairSPHRiemann::eval_dispatch<3>();
+
+/* ----------------------------------------------------------------------
+   one particle's share of a pair in (A.4) (times 2G) and (A.6), with
+   coefficient m_other W'/(rho_other h), du = U - U*, dr towards the other
+------------------------------------------------------------------------- */
+
+static inline void add_stress_rates(double *rates, double two_g, double coefficient, const Vec3 &du,
+                                    const Vec3 &dr, double r)
+{
+  add_voigt(rates, two_g, deviatoric_strain_rate_term(coefficient, du, dr, r));
+  const Vec3 w = rotation_rate_term(coefficient, du, dr, r);
+  rates[6] += w.x;
+  rates[7] += w.y;
+  rates[8] += w.z;
+}
+
+// a pair force into LAMMPS's f and into fsph, the pair style's own share of it
+static inline void add_pair_force(double *f, double *fsph, double fx, double fy, double fz)
+{
+  f[0] += fx;
+  f[1] += fy;
+  f[2] += fz;
+  fsph[0] += fx;
+  fsph[1] += fy;
+  fsph[2] += fz;
+}
+
+template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT, bool RECONSTRUCT>
+void PairSPHRiemann::eval()
+{
+  constexpr bool MECHANICS = SOLVER != NO_MECHANICS;
+  constexpr ContinuityForm form = CONTINUITY == CONTINUITY_MEAN ? ContinuityForm::MEAN
+                                                                : ContinuityForm::CONTACT;
+  constexpr bool TRANSPORT = CONTINUITY == CONTINUITY_TRANSPORT;
+  constexpr HeatModel heat_model = static_cast<HeatModel>(HEAT);
+  auto avec = AtomVecSPHRiemann::instance(lmp);
+  const double *const *const x = atom->x;
+  const double *const *const vest = atom->vest;
+  double *const *const f = atom->f;
+  double *const *const fsph = avec->fsph;
+  [[maybe_unused]] const double *const *const sdev = avec->sdev;
+  [[maybe_unused]] double *const *const rates = stress_rates;
+  // L (the correction matrix) of each particle at 0-5, the gradients of the
+  // reconstruction after it (pair_sph_riemann_gradients.cpp)
+  [[maybe_unused]] const double *const *const correction = this->gradients;
+  [[maybe_unused]] const Limiter limiter_kind = static_cast<Limiter>(limiter);
+  const double *rmass = atom->rmass;
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  double *drho = atom->drho;
+  double *desph = atom->desph;
+  const int nlocal = atom->nlocal;
+  [[maybe_unused]] const int ntypes = atom->ntypes;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int *const *firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = vest[i][0], vyi = vest[i][1], vzi = vest[i][2];
+    const double di = diameter[i];
+    GasParticle pi{rmass[i], rho[i], pressure[i], impedance[i], 0.0};
+    [[maybe_unused]] const double gammai = type_gamma[itype];
+    [[maybe_unused]] ThermalParticle ti{};
+    if constexpr (HEAT != HEAT_NONE)
+      ti = {rmass[i], rho[i], temperature_local[i], type_lambda[itype], type_cv[itype]};
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
+
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - xi;    // r_j - r_i: the R axis points from i to j
+      const double dy = x[j][1] - yi;
+      const double dz = x[j][2] - zi;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double h = smoothing * pair_smoothing_length(di, diameter[j]);
+      const double support = kernel_support * h;
+      if (rsq >= support * support) continue;
+      if (rsq < 1.0e-20 * h * h)
+        error->one(FLERR,
+                   "Pair style sph/riemann: atoms {} and {} are at the same position {} {} {}",
+                   atom->tag[i], atom->tag[j], xi, yi, zi);
+
+      const double r = std::sqrt(rsq);
+      const double dw = kernel_derivative<DIM>(r, h);
+      const bool j_owned_here = NEWTON_PAIR || j < nlocal;
+
+      if constexpr (SOLVER == ELASTIC) {
+        // elastic-plastic contact, (23)-(28), in (31), (32), (14), (A.4), (A.6)
+        const double inv_r = 1.0 / r;
+        const Vec3 e{dx * inv_r, dy * inv_r, dz * inv_r};
+        const Vec3 dr{dx, dy, dz};
+        const Vec3 ui{vxi, vyi, vzi}, uj{vest[j][0], vest[j][1], vest[j][2]};
+        const SymTensor si = from_voigt(sdev[i]), sj = from_voigt(sdev[j]);
+        Vec3 ti = stress_vector(pressure[i], si, e), tj = stress_vector(pressure[j], sj, e);
+        double zti = impedance_t[i], ztj = impedance_t[j];
+        const bool slip = type_pair_slip[itype * (ntypes + 1) + type[j]];
+        if (slip) {
+          // free slip (55): no shear stress across a contact of different materials
+          ti = dot(ti, e) * e;
+          tj = dot(tj, e) * e;
+          zti = ztj = 0.0;
+        }
+        const SolidContact c =
+            solid_contact({ui, ti, impedance[i], zti}, {uj, tj, impedance[j], ztj}, e);
+        // separate bodies hold no tension: a slipping contact that would pull opens
+        if (slip && dot(c.traction, e) > 0.0) continue;
+        // F_i = -k sigma*, m_i dE_i = k sigma*.(U_i - U*); j sees the axis -e and the
+        // stress vector -sigma*: F_j = -F_i, m_j dE_j = -k sigma*.(U_j - U*)
+        const double k = 2.0 * rmass[i] * rmass[j] * dw / (rho[i] * rho[j] * h);
+        // across a slipping contact each side keeps its own tangential velocity
+        const Vec3 du_i = slip ? (dot(ui, e) - dot(c.velocity, e)) * e : ui - c.velocity;
+        const Vec3 du_j = slip ? (dot(uj, e) - dot(c.velocity, e)) * e : uj - c.velocity;
+        const double fx = -k * c.traction.x, fy = -k * c.traction.y, fz = -k * c.traction.z;
+        fxi += fx;
+        fyi += fy;
+        fzi += fz;
+        desphi += k * dot(c.traction, du_i) / rmass[i];
+        const double ustar = CONTINUITY == CONTINUITY_MEAN ? 0.5 * (dot(ui, e) + dot(uj, e))
+                                                           : dot(c.velocity, e);
+        drhoi -= continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw * (dot(ui, e) - ustar);
+        const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
+        add_stress_rates(rates[i], 2.0 * type_shear[itype], ci, du_i, dr, r);
+        if (j_owned_here) {
+          add_pair_force(f[j], fsph[j], -fx, -fy, -fz);
+          desph[j] -= k * dot(c.traction, du_j) / rmass[j];
+          drho[j] +=
+              continuity_factor * rmass[i] * rho[j] / (rho[i] * h) * dw * (dot(uj, e) - ustar);
+          add_stress_rates(rates[j], 2.0 * type_shear[type[j]], cj, du_j, -1.0 * dr, r);
+        }
+      } else if constexpr (MECHANICS) {
+        const double inv_r = 1.0 / r;
+
+        const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
+        pi.velocity_r = vxi * ex + vyi * ey + vzi * ez;
+        const GasParticle pj{rmass[j], rho[j], pressure[j], impedance[j],
+                             vest[j][0] * ex + vest[j][1] * ey + vest[j][2] * ez};
+        // the two sides of the contact: the particles' own states (first order, the
+        // paper) or the limited linear reconstruction at the pair midpoint (method muscl)
+        double rho_l = pi.rho, u_l = pi.velocity_r, p_l = pi.pressure;
+        double rho_r = pj.rho, u_r = pj.velocity_r, p_r = pj.pressure;
+        if constexpr (RECONSTRUCT) {
+          const double *gi = correction[i], *gj = correction[j];
+          auto along = [&](const double *g) {
+            return g[0] * dx + g[1] * dy + g[2] * dz;
+          };
+          // e . (grad v) dr: the change of U^R over the pair
+          auto normal_velocity_change = [&](const double *g) {
+            return ex * along(g + 12) + ey * along(g + 15) + ez * along(g + 18);
+          };
+          const PairStates u = reconstruct_pair(limiter_kind, u_l, u_r, normal_velocity_change(gi),
+                                                normal_velocity_change(gj));
+          u_l = u.left;
+          u_r = u.right;
+          const PairStates p =
+              reconstruct_pair(limiter_kind, p_l, p_r, along(gi + 9), along(gj + 9));
+          // back to first order where the reconstruction would leave the EOS's range
+          if (p.left > type_pressure_floor[itype] && p.right > type_pressure_floor[type[j]]) {
+            p_l = p.left;
+            p_r = p.right;
+          }
+          if constexpr (SOLVER == EXACT) {
+            const PairStates d =
+                reconstruct_pair(limiter_kind, rho_l, rho_r, along(gi + 6), along(gj + 6));
+            if (d.left > 0.0 && d.right > 0.0) {
+              rho_l = d.left;
+              rho_r = d.right;
+            }
+          }
+        }
+        ContactState star;
+        if constexpr (SOLVER == MEAN) {
+          star = mean_contact(pi, pj);
+        } else if constexpr (SOLVER == EXACT) {
+          if (p_l > 0.0 && p_r > 0.0)
+            star = exact_contact_state({rho_l, u_l, p_l, gammai},
+                                       {rho_r, u_r, p_r, type_gamma[type[j]]});
+          else    // no ideal-gas Riemann solution without positive pressures
+            star = acoustic_contact({u_l, p_l, pi.impedance}, {u_r, p_r, pj.impedance});
+        } else if constexpr (SOLVER == TWO_SHOCK) {
+          const int jtype = type[j];
+          star = two_shock_contact({rho_l, u_l, p_l, pi.impedance / pi.rho, type_shock_a[itype],
+                                    type_shock_b[itype], type_pressure_floor[itype]},
+                                   {rho_r, u_r, p_r, pj.impedance / pj.rho, type_shock_a[jtype],
+                                    type_shock_b[jtype], type_pressure_floor[jtype]});
+        } else {
+          star = acoustic_contact({u_l, p_l, pi.impedance}, {u_r, p_r, pj.impedance});
+        }
+        // U*^R less the pair mean: the contact velocity vector is the pair mean plus jump e
+        [[maybe_unused]] const double jump = star.velocity - 0.5 * (pi.velocity_r + pj.velocity_r);
+        // kernel-gradient correction: the pair direction L e with L the mean of the two
+        // particles' renormalisation matrices; the contact solution stays along e
+        double gx = ex, gy = ey, gz = ez;
+        GasParticle pi_g = pi, pj_g = pj;
+        ContactState star_g = star;
+        if (RECONSTRUCT || gradient_correction) {
+          const double *li = correction[i], *lj = correction[j];
+          gx = 0.5 * ((li[0] + lj[0]) * ex + (li[3] + lj[3]) * ey + (li[4] + lj[4]) * ez);
+          gy = 0.5 * ((li[3] + lj[3]) * ex + (li[1] + lj[1]) * ey + (li[5] + lj[5]) * ez);
+          gz = 0.5 * ((li[4] + lj[4]) * ex + (li[5] + lj[5]) * ey + (li[2] + lj[2]) * ez);
+          const double ux = 0.5 * (vxi + vest[j][0]) + jump * ex;
+          const double uy = 0.5 * (vyi + vest[j][1]) + jump * ey;
+          const double uz = 0.5 * (vzi + vest[j][2]) + jump * ez;
+          pi_g.velocity_r = vxi * gx + vyi * gy + vzi * gz;
+          pj_g.velocity_r = vest[j][0] * gx + vest[j][1] * gy + vest[j][2] * gz;
+          star_g.velocity = ux * gx + uy * gy + uz * gz;
+        }
+        const GasPairTerms t = gas_pair_terms<form>(pi_g, pj_g, star_g, h, dw, continuity_factor);
+        if constexpr (TRANSPORT) {
+          // each particle moves with the mean of its pairs' jump e
+          const double w = kernel_value<DIM>(r, h);
+          const double cx = jump * ex;
+          const double cy = jump * ey;
+          const double cz = jump * ez;
+          const double wi = rmass[j] / rho[j] * w, wj = rmass[i] / rho[i] * w;
+          double *ti_sum = transport_sums[i];
+          ti_sum[0] += wi * cx;
+          ti_sum[1] += wi * cy;
+          ti_sum[2] += wi * cz;
+          ti_sum[3] += wi;
+          if (j_owned_here) {
+            double *tj_sum = transport_sums[j];
+            tj_sum[0] += wj * cx;
+            tj_sum[1] += wj * cy;
+            tj_sum[2] += wj * cz;
+            tj_sum[3] += wj;
+          }
+        }
+
+        const double fx = t.force_r * gx, fy = t.force_r * gy, fz = t.force_r * gz;
+        fxi += fx;
+        fyi += fy;
+        fzi += fz;
+        drhoi += t.drho_i;
+        desphi += t.de_i;
+        if (j_owned_here) {
+          add_pair_force(f[j], fsph[j], -fx, -fy, -fz);
+          drho[j] += t.drho_j;
+          desph[j] += t.de_j;
+        }
+      }
+
+      if constexpr (HEAT != HEAT_NONE) {
+        const int jtype = type[j];
+        const ThermalParticle tj{rmass[j], rho[j], temperature_local[j], type_lambda[jtype],
+                                 type_cv[jtype]};
+        const HeatPairTerms q = heat_pair_terms<heat_model>(ti, tj, h, dw, r);
+        desphi += q.de_i;
+        if (j_owned_here) desph[j] += q.de_j;
+      }
+    }
+    if constexpr (MECHANICS) {
+      add_pair_force(f[i], fsph[i], fxi, fyi, fzi);
+      drho[i] += drhoi;
+    }
+    desph[i] += desphi;
+  }
+}

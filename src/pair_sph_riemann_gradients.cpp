@@ -1,0 +1,97 @@
+/* ----------------------------------------------------------------------
+   Riemann SPH plugin for LAMMPS.
+
+   pair_style sph/riemann: the gradient pass, one neighbour loop before
+   the pair loop with its own communication.  It sums, per particle,
+     M_i = sum_j V_j |W'|/(h r) (r_j - r_i) (x) (r_j - r_i)
+   (the correction matrix, core/gradient.h) and, with FIELDS, the SPH
+   gradient sums sum_j V_j |W'|/(h r) (q_j - q_i) (r_j - r_i) of rho, P and
+   each velocity component; then keeps L_i = M_i^-1 and the corrected
+   gradients L_i times the sums, exact for linear fields.  The ghosts get
+   the results by a forward communication (the reconstruction of a pair
+   reads both particles' gradients).
+------------------------------------------------------------------------- */
+
+#include "pair_sph_riemann.h"
+
+#include "core/gradient.h"
+#include "core/kernel.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "force.h"
+#include "neigh_list.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace RiemannSPH;
+
+template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
+{
+  constexpr int COLUMNS = FIELDS ? GRADIENT_COLUMNS : 6;
+  gradient_columns = COLUMNS;
+  comm_payload = CommPayload::GRADIENTS;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton = force->newton_pair;
+  const double *const *x = atom->x;
+  const double *const *vest = atom->vest;
+  const double *rmass = atom->rmass, *rho = atom->rho;
+  if (nall > 0) memset(&gradients[0][0], 0, sizeof(double) * GRADIENT_COLUMNS * nall);
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    double *gi = gradients[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
+      if (rsq >= kernel_support * kernel_support * h * h || rsq <= 0.0) continue;
+      const double r = std::sqrt(rsq);
+      const double c = -kernel_derivative<DIM>(r, h) / (h * r);    // |W'| / (h r)
+      const double wi = rmass[j] / rho[j] * c, wj = rmass[i] / rho[i] * c;
+      const bool j_owned_here = newton || j < nlocal;
+      double *gj = gradients[j];
+      double m[6];
+      outer_self(d, m);
+      for (int k = 0; k < 6; k++) gi[k] += wi * m[k];
+      if (j_owned_here)
+        for (int k = 0; k < 6; k++) gj[k] += wj * m[k];
+      if constexpr (FIELDS) {
+        // (q_j - q_i)(r_j - r_i) is the same seen from j: both sums take it with + sign
+        const double dq[5] = {rho[j] - rho[i], pressure[j] - pressure[i], vest[j][0] - vest[i][0],
+                              vest[j][1] - vest[i][1], vest[j][2] - vest[i][2]};
+        for (int q = 0; q < 5; q++)
+          for (int b = 0; b < 3; b++) {
+            const double s = dq[q] * d[b];
+            gi[6 + 3 * q + b] += wi * s;
+            if (j_owned_here) gj[6 + 3 * q + b] += wj * s;
+          }
+      }
+    }
+  }
+  if (newton) comm->reverse_comm(this, COLUMNS);
+
+  for (int i = 0; i < nlocal; i++) {
+    double *g = gradients[i];
+    invert_moment_matrix<DIM>(g);
+    if constexpr (FIELDS) {
+      for (int q = 0; q < 5; q++) {
+        const double sum[3] = {g[6 + 3 * q], g[7 + 3 * q], g[8 + 3 * q]};
+        symmetric_times(g, sum, g + 6 + 3 * q);
+      }
+    }
+  }
+  comm->forward_comm(this, COLUMNS);
+}
+
+template void PairSPHRiemann::compute_gradients<1, false>();
+template void PairSPHRiemann::compute_gradients<2, false>();
+template void PairSPHRiemann::compute_gradients<3, false>();
+template void PairSPHRiemann::compute_gradients<1, true>();
+template void PairSPHRiemann::compute_gradients<2, true>();
+template void PairSPHRiemann::compute_gradients<3, true>();

@@ -1,0 +1,42 @@
+// Correction matrices (core/gradient.h): the inverse of the first-moment matrix.
+#include "core/gradient.h"
+
+#include <gtest/gtest.h>
+
+using namespace RiemannSPH;
+
+// M times its inverse is the identity (a full 3x3 case with off-diagonal entries).
+TEST(Gradient, InverseOfAMomentMatrix)
+{
+  const double m[6] = {1.2, 0.9, 1.1, 0.1, -0.05, 0.2};
+  double l[6];
+  for (int k = 0; k < 6; k++) l[k] = m[k];
+  ASSERT_TRUE(invert_moment_matrix<3>(l));
+  const double cols[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const auto &e : cols) {
+    double le[3], mle[3];
+    symmetric_times(l, e, le);
+    symmetric_times(m, le, mle);
+    for (int a = 0; a < 3; a++) EXPECT_NEAR(mle[a], e[a], 1e-14);
+  }
+}
+
+// A 1D moment 0.8 (a stretched lattice, tools/kernel_moments.py) becomes 1/0.8; the unused
+// directions are the identity.
+TEST(Gradient, LowerDimensionsPadWithTheIdentity)
+{
+  double a[6] = {0.8, 0.0, 0.0, 0.0, 0.0, 0.0};
+  ASSERT_TRUE(invert_moment_matrix<1>(a));
+  EXPECT_DOUBLE_EQ(a[0], 1.25);
+  EXPECT_DOUBLE_EQ(a[1], 1.0);
+  EXPECT_DOUBLE_EQ(a[2], 1.0);
+}
+
+// A particle with too few neighbours (det M below the floor) keeps the plain kernel gradient.
+TEST(Gradient, DegenerateMomentsFallBackToTheIdentity)
+{
+  double a[6] = {0.5, 0.9, 1.0, 0.0, 0.0, 0.0};
+  EXPECT_FALSE(invert_moment_matrix<3>(a));
+  for (int k = 0; k < 3; k++) EXPECT_EQ(a[k], 1.0);
+  for (int k = 3; k < 6; k++) EXPECT_EQ(a[k], 0.0);
+}

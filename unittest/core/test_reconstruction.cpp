@@ -1,0 +1,110 @@
+// Limited linear reconstruction of the contact states (core/reconstruction.h).
+#include "core/reconstruction.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+using namespace RiemannSPH;
+
+static const Limiter limited[] = {Limiter::MINMOD, Limiter::VAN_LEER, Limiter::MC};
+
+// A linear field: both particles' gradients give delta = Delta, and every limiter keeps
+// psi(1) = 1, so both states are the midpoint value (second order).
+TEST(Reconstruction, LinearFieldGivesTheMidpointOnBothSides)
+{
+  for (Limiter lim : {Limiter::MINMOD, Limiter::VAN_LEER, Limiter::MC, Limiter::UNLIMITED}) {
+    const PairStates s = reconstruct_pair(lim, 2.0, 5.0, 3.0, 3.0);
+    EXPECT_DOUBLE_EQ(s.left, 3.5);
+    EXPECT_DOUBLE_EQ(s.right, 3.5);
+  }
+}
+
+TEST(Reconstruction, NoLimiterIsFirstOrder)
+{
+  const PairStates s = reconstruct_pair(Limiter::NONE, 2.0, 5.0, 3.0, 3.0);
+  EXPECT_EQ(s.left, 2.0);
+  EXPECT_EQ(s.right, 5.0);
+}
+
+// Sweby's closed forms: minmod max(0, min(1, r)), van Leer 2r/(1 + r), MC
+// max(0, min(2r, (1 + r)/2, 2)), all zero for r <= 0 (an extremum).
+TEST(Reconstruction, LimiterFunctionsClosedForms)
+{
+  EXPECT_DOUBLE_EQ(limiter_function(Limiter::MINMOD, 0.4), 0.4);
+  EXPECT_DOUBLE_EQ(limiter_function(Limiter::MINMOD, 3.0), 1.0);
+  EXPECT_DOUBLE_EQ(limiter_function(Limiter::VAN_LEER, 3.0), 1.5);
+  EXPECT_DOUBLE_EQ(limiter_function(Limiter::MC, 0.2), 0.4);
+  EXPECT_DOUBLE_EQ(limiter_function(Limiter::MC, 2.0), 1.5);
+  EXPECT_DOUBLE_EQ(limiter_function(Limiter::MC, 5.0), 2.0);
+  for (Limiter lim : limited) {
+    EXPECT_EQ(limiter_function(lim, -0.5), 0.0);
+    EXPECT_EQ(limiter_function(lim, 0.0), 0.0);
+  }
+}
+
+// Symmetric limiters treat forward and backward slopes alike: psi(r)/r = psi(1/r).
+TEST(Reconstruction, LimitersAreSymmetric)
+{
+  for (Limiter lim : limited)
+    for (double r : {0.1, 0.5, 0.9, 1.7, 4.0, 30.0})
+      EXPECT_NEAR(limiter_function(lim, r) / r, limiter_function(lim, 1.0 / r), 1e-14);
+}
+
+// At an extremum of the pair (the gradient points against the pair difference) that side
+// stays first order: no new extremum is created.  The other side (r = 2 0.7 - 1 = 0.4)
+// moves towards the first by psi(0.4)/2 of the difference.
+TEST(Reconstruction, ExtremumKeepsFirstOrder)
+{
+  for (Limiter lim : limited) {
+    const PairStates s = reconstruct_pair(lim, 1.0, 2.0, -0.5, 0.7);
+    EXPECT_EQ(s.left, 1.0);
+    EXPECT_NEAR(s.right, 2.0 - 0.5 * limiter_function(lim, 0.4), 1e-15);
+  }
+}
+
+// A step: i's backward difference is zero (its central gradient is half the jump), so
+// the state at the step stays first order, as MUSCL's one-sided limiters give; a
+// reconstruction from the central gradient alone would smear the jump over more pairs.
+TEST(Reconstruction, StepKeepsFirstOrder)
+{
+  for (Limiter lim : limited) {
+    const PairStates s = reconstruct_pair(lim, 0.0, 1.0, 0.5, 0.5);
+    EXPECT_EQ(s.left, 0.0);
+    EXPECT_EQ(s.right, 1.0);
+  }
+}
+
+// TVD bound 0 <= psi <= 2: each reconstructed state lies between the two particle values,
+// whatever the gradients; minmod (psi <= 1) keeps the two states on their own halves.
+TEST(Reconstruction, StatesStayBetweenTheParticleValues)
+{
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int k = 0; k < 2000; k++) {
+    const double qi = u(gen), qj = u(gen), di = 4.0 * u(gen), dj = 4.0 * u(gen);
+    const double lo = std::min(qi, qj), hi = std::max(qi, qj), mid = 0.5 * (qi + qj);
+    for (Limiter lim : limited) {
+      const PairStates s = reconstruct_pair(lim, qi, qj, di, dj);
+      EXPECT_GE(s.left, lo - 1e-15);
+      EXPECT_LE(s.left, hi + 1e-15);
+      EXPECT_GE(s.right, lo - 1e-15);
+      EXPECT_LE(s.right, hi + 1e-15);
+      if (lim == Limiter::MINMOD) {
+        EXPECT_LE(std::fabs(s.left - qi), std::fabs(mid - qi) + 1e-15);
+        EXPECT_LE(std::fabs(s.right - qj), std::fabs(mid - qj) + 1e-15);
+      }
+    }
+  }
+}
+
+// Equal values: no slope (Delta = 0), whatever the gradients.
+TEST(Reconstruction, UniformPairIsUnchanged)
+{
+  for (Limiter lim : limited) {
+    const PairStates s = reconstruct_pair(lim, 4.0, 4.0, 1.0, -2.0);
+    EXPECT_EQ(s.left, 4.0);
+    EXPECT_EQ(s.right, 4.0);
+  }
+}
