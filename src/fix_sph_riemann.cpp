@@ -36,9 +36,12 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
 #include "output.h"
 #include "pair.h"
 #include "pair_sph_riemann.h"
@@ -46,6 +49,7 @@
 #include "variable.h"
 
 #include "core/heat_exchange.h"
+#include "core/kernel.h"
 #include "core/strength.h"
 #include "utils.h"
 
@@ -77,7 +81,8 @@ static constexpr double BETA_HEAT_CLEARY_DEFAULT = 0.15;
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), scheme(EULER), beta(0.0), beta_heat(0.0), beta_heat_given(0),
     from_temperature(0), energy_set_from_temperature(0), adapt(1), energy_paper(0), dtmax(0.0),
-    tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr), avec(nullptr), stress_set(0)
+    tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr), avec(nullptr),
+    spacing_list(nullptr), stress_set(0)
 {
   avec = AtomVecSPHRiemann::instance(lmp);
   if (!avec) error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
@@ -182,6 +187,44 @@ void FixSPHRiemann::init()
   pair = dynamic_cast<PairSPHRiemann *>(force->pair_match("^sph/riemann", 0));
   if (!pair) error->all(FLERR, "Fix sph/riemann requires pair_style sph/riemann");
 
+  // what the fix cannot do: minimisation (no potential energy; Minimize calls
+  // no integrating fix, so the atoms would stay put or be lost) and rRESPA
+  // (Respa calls initial_integrate_respa, which this fix does not have)
+  if (update->whichflag == 2)
+    error->all(FLERR,
+               "Fix sph/riemann {}: minimize is not supported (pair sph/riemann has no potential "
+               "energy to minimise); use run, or unfix {} before minimize",
+               id, id);
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR,
+               "Fix sph/riemann {}: run_style {} is not supported (rRESPA would not integrate the "
+               "particles); use run_style verlet",
+               id, update->integrate_style);
+
+  // one fix sets the global time step and integrates: a second one (whatever
+  // its group) would override the step of the first
+  for (const auto &other : modify->get_fix_by_style("^sph/riemann$"))
+    if (other != this)
+      error->all(FLERR,
+                 "Fix sph/riemann: fixes {} and {} are both sph/riemann; use one fix "
+                 "sph/riemann (it integrates the particles and sets the one global time step)",
+                 id, other->id);
+  if (adapt)
+    for (const auto &other : modify->get_fix_by_style("^dt/reset"))
+      error->all(FLERR,
+                 "Fix sph/riemann {} sets the time step by (B.17) every step, and fix {} ({}) "
+                 "would override it; remove fix {} or use fix sph/riemann ... adapt no",
+                 id, other->id, other->style, other->id);
+
+  type_ideal_gas.assign(atom->ntypes + 1, 0);
+  for (int itype = 1; itype <= atom->ntypes; itype++)
+    type_ideal_gas[itype] = pair->mechanics() &&
+        pair->material_of_type(itype).eos == RiemannSPH::EosKind::IDEAL_GAS;
+
+  check_kernel_dimension();
+  // the particle-spacing check of the setup (check_particle_spacing)
+  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+
   // default Courant factor: the paper's 0.8 is stable for the euler scheme
   // with the 1D kernel; with 2D/3D kernels and for kdk the measured limit is
   // lower (doc/fix_sph_riemann.md, doc/validation.md)
@@ -229,6 +272,11 @@ void FixSPHRiemann::init()
                    itype, pair->material_of_type(itype).name);
 }
 
+void FixSPHRiemann::init_list(int /*id*/, NeighList *ptr)
+{
+  spacing_list = ptr;
+}
+
 /* ----------------------------------------------------------------------
    before the setup force call: make the velocity (and for kdk the density
    and energy) seen by the pair those of the uninterrupted run
@@ -246,6 +294,8 @@ void FixSPHRiemann::setup_pre_force(int /*vflag*/)
       atom->esph[i] = pair->material_of_type(atom->type[i]).heat_capacity * atom->temperature[i];
     energy_set_from_temperature = 1;
   }
+  check_initial_state();
+  check_particle_spacing();
   if (pair->heat_model() != PairSPHRiemann::HEAT_NONE)
     for (int i = 0; i < atom->nlocal; i++) update_temperature(i);
   const int nlocal = atom->nlocal;
@@ -333,6 +383,171 @@ void FixSPHRiemann::check_state(int i)
         "Fix sph/riemann: atom {} has density {}, energy {}, velocity ({} {} {}) at step {}: "
         "the integration is unstable (lower beta or the time step)",
         atom->tag[i], rho, e, v[0], v[1], v[2], update->ntimestep);
+  if (e < 0.0 && type_ideal_gas[atom->type[i]])
+    error->one(FLERR,
+               "Fix sph/riemann: atom {} of ideal gas '{}' has internal energy E = {} < 0 at step "
+               "{}: its pressure (gamma - 1) rho E = {} would be negative (the integration is "
+               "unstable: lower beta, now {}{})",
+               atom->tag[i], pair->material_of_type(atom->type[i]).name, e, update->ntimestep,
+               (pair->material_of_type(atom->type[i]).gamma - 1.0) * rho * e, beta,
+               pair->heat_model() == PairSPHRiemann::HEAT_NONE
+                   ? std::string()
+                   : fmt::format(", or beta_heat, now {}", beta_heat));
+}
+
+/* ----------------------------------------------------------------------
+   at every setup, before the force call: the state the pair will read is
+   one it can integrate (all particles: those outside the group still
+   enter the pair sums).  The density and mass were checked by the pair's
+   init_style.
+------------------------------------------------------------------------- */
+
+void FixSPHRiemann::check_initial_state()
+{
+  if (group->count(igroup) == 0)
+    error->all(FLERR,
+               "Fix sph/riemann {}: its group '{}' has no atoms: nothing to integrate and no "
+               "particle to set the time step (B.17) from",
+               id, group->names[igroup]);
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    const double *v = atom->v[i];
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+      error->one(FLERR,
+                 "Fix sph/riemann: atom {} has velocity ({} {} {}), not a finite number (check "
+                 "the velocity or set commands or the Velocities section of the data file)",
+                 atom->tag[i], v[0], v[1], v[2]);
+    const double e = atom->esph[i];
+    if (!std::isfinite(e))
+      error->one(FLERR, "Fix sph/riemann: atom {} has internal energy {}, not a finite number",
+                 atom->tag[i], e);
+    if (type_ideal_gas[atom->type[i]] && e < 0.0)
+      error->one(FLERR,
+                 "Fix sph/riemann: atom {} of ideal gas '{}' has internal energy E = {} < 0 (from "
+                 "set sph/e or the data file): its pressure (gamma - 1) rho E would be negative; "
+                 "an ideal gas needs E >= 0",
+                 atom->tag[i], pair->material_of_type(atom->type[i]).name, e);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a kernel of lower dimension d than the simulation (pair_style kernel 1d in
+   2d or 3d, kernel 2d in 3d) models a d-dimensional problem: its particles
+   must lie on one line along x (1d) or in one plane z = const (2d), within
+   half a particle diameter.  Particles of a 2d or 3d lattice with such a
+   kernel have the diameters D = m/rho or sqrt(m/rho) of masses per unit
+   length or area that their spacing does not have (D = dx^3 for kernel 1d
+   with m = rho dx^3): none has a neighbour, and the neighbour bins of such a
+   small cutoff overflow before the setup could see it.  So this is checked
+   here, in init, from the extents of the particles.
+------------------------------------------------------------------------- */
+
+void FixSPHRiemann::check_kernel_dimension()
+{
+  const int kdim = pair->kernel_dimension();
+  const int dim = domain->dimension;
+  if (kdim >= dim || atom->natoms < 2) return;
+  double lo[3] = {BIG, BIG, BIG}, hi[3] = {-BIG, -BIG, -BIG}, dmax = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int k = 0; k < 3; k++) {
+      lo[k] = std::min(lo[k], atom->x[i][k]);
+      hi[k] = std::max(hi[k], atom->x[i][k]);
+    }
+    dmax = std::max(dmax, pair->particle_diameter(i));
+  }
+  double lo_all[3], hi_all[3], dmax_all;
+  MPI_Allreduce(lo, lo_all, 3, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(hi, hi_all, 3, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&dmax, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  const char *names = "xyz";
+  for (int k = kdim; k < dim; k++)
+    if (hi_all[k] - lo_all[k] > 0.5 * dmax_all)
+      error->all(FLERR,
+                 "Fix sph/riemann: with kernel {}d in a {}d simulation the particles must lie {} "
+                 "(a {}d problem), but they spread over {} = {:.6g} to {:.6g}, more than half "
+                 "the largest diameter D = {} = {:.6g}: the particle spacing does not match the diameter of a "
+                 "{}d kernel (mass per unit {}); on a {}d lattice of spacing dx use kernel {}d "
+                 "with m = rho dx^{}",
+                 kdim, dim, kdim == 1 ? "on one line along x" : "in one plane z = const", kdim,
+                 names[k], lo_all[k], hi_all[k], kdim == 1 ? "m/rho" : "sqrt(m/rho)", dmax_all,
+                 kdim, kdim == 1 ? "cross-section" : "thickness", dim, dim, dim);
+}
+
+/* ----------------------------------------------------------------------
+   at every setup: the particle diameters D = (m/rho)^(1/d) of the kernel
+   dimension d must match the particle spacing.
+   1. a particle much smaller than the distance to its nearest neighbour
+      (D < r_min/100: its density is far too high for its mass, e.g. set
+      sph/rho 1e300) would take the time step down with it;
+   2. when no particle has a neighbour within the kernel support 2h, every
+      particle flies freely: the diameters are those of a kernel of lower
+      dimension than the lattice (kernel 1d or 2d on a 3d lattice, where
+      m = rho dx^3), or the masses do not match the spacing.
+   The occasional full list holds the pairs within the pair's cutoff
+   (2 eta growth D_max) plus the skin.
+------------------------------------------------------------------------- */
+
+void FixSPHRiemann::check_particle_spacing()
+{
+  static constexpr double SMALL_DIAMETER = 0.01;    // of the nearest-neighbour distance
+  neighbor->build_one(spacing_list);
+  const double eta = pair->smoothing_factor();
+  double **x = atom->x;
+  const tagint *tag = atom->tag;
+  const int inum = spacing_list->inum;
+  const int *ilist = spacing_list->ilist;
+  const int *numneigh = spacing_list->numneigh;
+  int **firstneigh = spacing_list->firstneigh;
+  bigint supported_local = 0;    // particles with a neighbour within the kernel support
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double di = pair->particle_diameter(i);
+    double rmin2 = BIG;
+    bool supported = false;
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      rmin2 = std::min(rmin2, r2);
+      const double support = RiemannSPH::kernel_support * eta * 0.5 * (di + pair->particle_diameter(j));
+      if (r2 < support * support) supported = true;
+    }
+    if (supported) supported_local++;
+    if (rmin2 < BIG && di < SMALL_DIAMETER * std::sqrt(rmin2))
+      error->one(FLERR,
+                 "Fix sph/riemann: atom {} has density {} and mass {}: its diameter D = {:.6g} "
+                 "({}d kernel) is {:.3g} times smaller than the distance {:.6g} to its nearest "
+                 "neighbour; the density does not match the particle spacing (D should be about "
+                 "the spacing)",
+                 tag[i], atom->rho[i], atom->rmass[i], di, pair->kernel_dimension(),
+                 std::sqrt(rmin2) / di, std::sqrt(rmin2));
+  }
+  bigint supported_all = 0;
+  MPI_Allreduce(&supported_local, &supported_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (supported_all == 0 && atom->natoms > 1) {
+    // the first particle (lowest ID) as an example
+    tagint first = MAXTAGINT;
+    for (int i = 0; i < atom->nlocal; i++) first = std::min(first, tag[i]);
+    tagint first_all = 0;
+    MPI_Allreduce(&first, &first_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+    double example[3] = {0.0, 0.0, 0.0}, example_all[3];
+    for (int i = 0; i < atom->nlocal; i++)
+      if (tag[i] == first_all) {
+        example[0] = atom->rmass[i];
+        example[1] = atom->rho[i];
+        example[2] = pair->particle_diameter(i);
+      }
+    MPI_Allreduce(example, example_all, 3, MPI_DOUBLE, MPI_MAX, world);
+    const int kdim = pair->kernel_dimension();
+    error->all(FLERR,
+               "Fix sph/riemann: none of the {} particles has a neighbour within the kernel "
+               "support 2h = 2 eta D (atom {}: m = {}, rho = {}, D = {} = {:.6g}): the masses do not "
+               "match the particle spacing (kernel {}d needs m = rho dx^{} on a lattice of "
+               "spacing dx)",
+               atom->natoms, first_all, example_all[0], example_all[1],
+               kdim == 1 ? "m/rho" : (kdim == 2 ? "sqrt(m/rho)" : "cbrt(m/rho)"), example_all[2],
+               kdim, kdim);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -502,6 +717,11 @@ double FixSPHRiemann::stable_timestep()
       const double c = pair->sound_speed(i);
       const double eps = atom->drho[i] / atom->rho[i];
       const double speed = std::sqrt(c * c + 16.0 * d * d * eps * eps);
+      if (!std::isfinite(speed))
+        error->one(FLERR,
+                   "Fix sph/riemann: atom {} has sound speed {} and strain rate {} (density {}, "
+                   "energy {}) at step {}: no time step (B.17)",
+                   atom->tag[i], c, eps, atom->rho[i], atom->esph[i], update->ntimestep);
       if (speed > 0.0) dtmin = std::min(dtmin, beta * d / speed);
     }
     if (heat_on) {
@@ -525,8 +745,10 @@ void FixSPHRiemann::stable_timestep_set()
       dt = dtmax;
     else
       error->all(FLERR,
-                 "Fix sph/riemann: no signal speed anywhere (all sound speeds and "
-                 "strain rates are zero): set dtmax or use adapt no");
+                 "Fix sph/riemann {}: no signal speed anywhere: the sound speeds and strain rates "
+                 "of all {} particles of group '{}' are zero (e.g. gas with E = 0 at rest); set "
+                 "dtmax or use adapt no",
+                 id, group->count(igroup), group->names[igroup]);
   }
   if (tstop > 0.0) {
     // land exactly on tstop: the time after this step is atime + (steps since atimestep + 1) dt

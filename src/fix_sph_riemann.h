@@ -23,6 +23,7 @@ class FixSPHRiemann : public Fix {
 
   int setmask() override;
   void init() override;
+  void init_list(int, class NeighList *) override;
   void setup_pre_force(int) override;
   void setup(int) override;
   void initial_integrate(int) override;
@@ -70,6 +71,11 @@ class FixSPHRiemann : public Fix {
   double stable_timestep();
   void swap_stored();
   void check_state(int i);
+  void check_initial_state();
+  void check_particle_spacing();
+  void check_kernel_dimension();
+  std::vector<char> type_ideal_gas;    // per atom type: the material is an ideal gas
+  class NeighList *spacing_list;       // occasional full list for check_particle_spacing
   void update_temperature(int i);
   void update_stress(int i, double dt);
   void set_initial_stress();
