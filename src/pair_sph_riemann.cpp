@@ -207,6 +207,12 @@ void PairSPHRiemann::settings(int narg, char **arg)
     error->all(FLERR,
                "Pair style sph/riemann: mechanics no leaves nothing to compute without a "
                "heat model (heat cleary or heat contact)");
+  if (solver == MEAN && smoothing <= 1.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style sph/riemann: solver mean with smoothing {}: standard SPH needs "
+                   "smoothing > 1 (with h <= D its pressure gradient and viscosity cannot damp "
+                   "particle-scale noise; doc/validation.md section 6); use e.g. smoothing 1.5",
+                   smoothing);
   if (viscosity_given && solver != MEAN)
     error->all(FLERR,
                "Pair style sph/riemann: viscosity applies to solver mean only (the contact "

@@ -137,6 +137,15 @@ run 0"""
     expect_error(text, "Fix sph/riemann integrate: its group 'nobody' has no atoms")
 
 
+# ---------------------------------------------------------------- solver mean
+
+def test_solver_mean_with_smoothing_1_warns():
+    warnings = expect_success(air_run(pair="solver mean", run="run 2"))
+    assert any("solver mean with smoothing 1: standard SPH needs smoothing > 1" in w
+               for w in warnings), warnings
+    assert expect_success(air_run(pair="solver mean smoothing 1.5", run="run 2")) == []
+
+
 # ---------------------------------------------------------------- particle state
 
 def test_negative_gas_energy_from_set():
