@@ -8,6 +8,7 @@
 #include "atom.h"
 #include "error.h"
 #include "lammps.h"
+#include "memory.h"
 #include "utils.h"
 
 #include <algorithm>
@@ -26,7 +27,8 @@ constexpr int nproperties = sizeof(property_names) / sizeof(property_names[0]);
 
 /* ---------------------------------------------------------------------- */
 
-AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) : AtomVec(lmp), sdev(nullptr), fsph(nullptr)
+AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) :
+    AtomVec(lmp), sdev(nullptr), fsph(nullptr), sdev_custom(-1), fsph_custom(-1)
 {
   molecular = Atom::ATOMIC;
   mass_type = PER_ATOM;
@@ -59,6 +61,48 @@ AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) : AtomVec(lmp), sdev(nullptr),
   fields_data_vel = {"id", "v"};
 
   setup_fields();
+
+  sdev_custom = alias_custom("sdev", 6);
+  fsph_custom = alias_custom("fsph", 3);
+}
+
+/* ----------------------------------------------------------------------
+   the custom entries must not free the AtomVec's arrays (Atom frees the
+   custom arrays after deleting the AtomVec)
+------------------------------------------------------------------------- */
+
+AtomVecSPHRiemann::~AtomVecSPHRiemann()
+{
+  point_custom(sdev_custom, nullptr);
+  point_custom(fsph_custom, nullptr);
+}
+
+/* ----------------------------------------------------------------------
+   register NAME as an Atom custom per-atom array of COLS doubles (d2_NAME),
+   reusing the entry a previous atom_style command made; its storage is the
+   AtomVec's field (point_custom), so the array add_custom allocated goes
+------------------------------------------------------------------------- */
+
+int AtomVecSPHRiemann::alias_custom(const std::string &name, int cols)
+{
+  int flag = 0, found_cols = 0;
+  int index = atom->find_custom(name.c_str(), flag, found_cols);
+  if (index < 0) {
+    index = atom->add_custom(name.c_str(), 1, cols, 0);
+  } else if (flag != 1 || found_cols != cols) {
+    error->all(FLERR,
+               "atom_style {}: a custom per-atom property '{}' (fix property/atom) exists "
+               "already; the style needs that name for its own field",
+               style_name, name);
+  }
+  memory->destroy(atom->darray[index]);
+  atom->darray[index] = nullptr;
+  return index;
+}
+
+void AtomVecSPHRiemann::point_custom(int index, double **array)
+{
+  if (index >= 0 && index < atom->ndarray && atom->daname[index]) atom->darray[index] = array;
 }
 
 /* ----------------------------------------------------------------------
@@ -100,6 +144,8 @@ void AtomVecSPHRiemann::grow_pointers()
   desph = atom->desph;
   temperature = atom->temperature;
   vest = atom->vest;
+  point_custom(sdev_custom, sdev);
+  point_custom(fsph_custom, fsph);
 }
 
 /* ----------------------------------------------------------------------

@@ -17,6 +17,7 @@ class AtomVecSPHRiemann : public AtomVec {
   static constexpr const char *style_name = "sph/riemann";
 
   AtomVecSPHRiemann(class LAMMPS *);
+  ~AtomVecSPHRiemann() override;
 
   void grow_pointers() override;
   void force_clear(int, size_t) override;
@@ -37,6 +38,12 @@ class AtomVecSPHRiemann : public AtomVec {
   double *rmass, *rho, *drho, *esph, *desph, *temperature;
   double **vest;
   void add_field(const std::string &name, double ***address, int cols);
+
+  // sdev and fsph are also Atom custom arrays d2_sdev, d2_fsph (set, dump custom,
+  // extract_atom): the custom entries point at the AtomVec's own arrays
+  int sdev_custom, fsph_custom;
+  int alias_custom(const std::string &name, int cols);
+  void point_custom(int index, double **array);
 };
 
 }    // namespace LAMMPS_NS
