@@ -6,6 +6,7 @@
 #include "atom_vec_sph_riemann.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "lammps.h"
 #include "memory.h"
@@ -170,6 +171,45 @@ void AtomVecSPHRiemann::create_atom_post(int ilocal)
   rho[ilocal] = 0.0;
 }
 
+/* ----------------------------------------------------------------------
+   Atoms line: id type rho esph mass x y z [ix iy iz] [# sph/riemann T sxx syy szz sxy sxz syz]
+   The tail after '#' carries the temperature and the deviatoric stress: LAMMPS
+   checks that every line has the word count of fields_data_atom (or 3 more), so
+   optional columns can only follow a '#', which LAMMPS skips and passes on
+   here; files without it (all earlier ones) read as before, with T = S = 0.
+   Any other comment after '#' is ignored.
+------------------------------------------------------------------------- */
+
+void AtomVecSPHRiemann::data_atom(double *coord, imageint imagetmp,
+                                  const std::vector<std::string> &values, std::string &extract)
+{
+  AtomVec::data_atom(coord, imagetmp, values, extract);    // calls data_atom_post
+  const int ilocal = atom->nlocal - 1;
+  std::size_t k = 0;
+  while (k < values.size() && values[k][0] != '#') k++;
+  if (k + 1 >= values.size() || values[k] != "#" || values[k + 1] != style_name) return;
+  const std::size_t first = k + 2;
+  if (values.size() - first != 7)
+    error->one(FLERR,
+               "Atoms section of data file: atom {}: '# {}' must be followed by 7 values "
+               "(temperature sxx syy szz sxy sxz syz), not {}",
+               atom->tag[ilocal], style_name, values.size() - first);
+  double tail[7];
+  for (int m = 0; m < 7; m++) {
+    const std::string &word = values[first + m];
+    if (!utils::is_double(word))
+      error->one(FLERR,
+                 "Atoms section of data file: atom {}: '{}' after '# {}' is not a number",
+                 atom->tag[ilocal], word, style_name);
+    tail[m] = utils::numeric(FLERR, word, false, lmp);
+    if (!std::isfinite(tail[m]))
+      error->one(FLERR, "Atoms section of data file: atom {} has {} {}", atom->tag[ilocal],
+                 m == 0 ? "temperature" : "deviatoric stress", word);
+  }
+  temperature[ilocal] = tail[0];
+  for (int m = 0; m < 6; m++) sdev[ilocal][m] = tail[1 + m];
+}
+
 /* ---------------------------------------------------------------------- */
 
 void AtomVecSPHRiemann::data_atom_post(int ilocal)
@@ -241,18 +281,78 @@ void AtomVecSPHRiemann::pack_property_atom(int index, double *buf, int nvalues, 
 }
 
 /* ----------------------------------------------------------------------
+   write_data, on every rank: the Atoms values of fields_data_atom, and on
+   rank 0 the temperature and deviator of every atom that has one (not
+   zero), for the '# sph/riemann' tail of its line (the buffer of
+   write_data has room for fields_data_atom only)
+------------------------------------------------------------------------- */
+
+void AtomVecSPHRiemann::pack_data(double **buf)
+{
+  AtomVec::pack_data(buf);
+  const int nlocal = atom->nlocal;
+  std::vector<double> mine;
+  for (int i = 0; i < nlocal; i++) {
+    bool any = temperature[i] != 0.0;
+    for (int m = 0; m < 6; m++) any = any || sdev[i][m] != 0.0;
+    if (!any) continue;
+    mine.push_back(ubuf(atom->tag[i]).d);
+    mine.push_back(temperature[i]);
+    for (int m = 0; m < 6; m++) mine.push_back(sdev[i][m]);
+  }
+  const int nprocs = comm->nprocs;
+  int count = mine.size();
+  std::vector<int> counts(nprocs), displs(nprocs);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  int total = 0;
+  if (comm->me == 0)
+    for (int p = 0; p < nprocs; p++) {
+      displs[p] = total;
+      total += counts[p];
+    }
+  std::vector<double> all(comm->me == 0 ? std::max(total, 1) : 1);
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+              MPI_DOUBLE, 0, world);
+  data_tail.clear();
+  if (comm->me == 0)
+    for (int n = 0; n < total; n += 8) {
+      std::array<double, 7> values;
+      for (int m = 0; m < 7; m++) values[m] = all[n + 1 + m];
+      data_tail[static_cast<tagint>(ubuf(all[n]).i)] = values;
+    }
+}
+
+/* ----------------------------------------------------------------------
+   write_data packs the velocities after the atoms: the tails are written
+------------------------------------------------------------------------- */
+
+void AtomVecSPHRiemann::pack_vel(double **buf)
+{
+  data_tail.clear();
+  AtomVec::pack_vel(buf);
+}
+
+/* ----------------------------------------------------------------------
    Atoms section of write_data: like AtomVec::write_data, but every double
    in the shortest form that reads back exactly (AtomVec prints 16 digits),
    so that write_data -> read_data round-trips bit for bit.  The fields are
-   fields_data_atom: id type rho esph mass x y z, then the image flags.
+   fields_data_atom: id type rho esph mass x y z, then the image flags, then
+   for atoms with a temperature or deviator '# sph/riemann T sxx syy szz sxy sxz syz'.
 ------------------------------------------------------------------------- */
 
 void AtomVecSPHRiemann::write_data(FILE *fp, int n, double **buf)
 {
   for (int i = 0; i < n; i++) {
-    utils::print(fp, "{} {}", ubuf(buf[i][0]).i, ubuf(buf[i][1]).i);
+    const tagint id = ubuf(buf[i][0]).i;
+    utils::print(fp, "{} {}", id, ubuf(buf[i][1]).i);
     utils::print(fp, " {} {} {} {} {} {}", buf[i][2], buf[i][3], buf[i][4], buf[i][5], buf[i][6],
                  buf[i][7]);
-    utils::print(fp, " {} {} {}\n", ubuf(buf[i][8]).i, ubuf(buf[i][9]).i, ubuf(buf[i][10]).i);
+    utils::print(fp, " {} {} {}", ubuf(buf[i][8]).i, ubuf(buf[i][9]).i, ubuf(buf[i][10]).i);
+    const auto tail = data_tail.find(id);
+    if (tail != data_tail.end()) {
+      utils::print(fp, " # {}", style_name);
+      for (double value : tail->second) utils::print(fp, " {}", value);
+    }
+    fputs("\n", fp);
   }
 }

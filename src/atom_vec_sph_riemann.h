@@ -10,6 +10,9 @@
 
 #include "atom_vec.h"
 
+#include <array>
+#include <unordered_map>
+
 namespace LAMMPS_NS {
 
 class AtomVecSPHRiemann : public AtomVec {
@@ -22,7 +25,10 @@ class AtomVecSPHRiemann : public AtomVec {
   void grow_pointers() override;
   void force_clear(int, size_t) override;
   void create_atom_post(int) override;
+  void data_atom(double *, imageint, const std::vector<std::string> &, std::string &) override;
   void data_atom_post(int) override;
+  void pack_data(double **) override;
+  void pack_vel(double **) override;
   int property_atom(const std::string &) override;
   void pack_property_atom(int, double *, int, int) override;
   void write_data(FILE *, int, double **) override;
@@ -44,6 +50,10 @@ class AtomVecSPHRiemann : public AtomVec {
   int sdev_custom, fsph_custom;
   int alias_custom(const std::string &name, int cols);
   void point_custom(int index, double **array);
+
+  // write_data: the temperature and deviator of the atoms that carry one, by atom ID,
+  // gathered on rank 0 for the '# sph/riemann' tail of their Atoms lines
+  std::unordered_map<tagint, std::array<double, 7>> data_tail;
 };
 
 }    // namespace LAMMPS_NS

@@ -1,9 +1,127 @@
-"""The deviator and the pair force are per-atom arrays of Python's extract_atom (d2_sdev,
-d2_fsph) and of set."""
+"""write_data -> read_data brings back the whole particle state bit for bit, including the
+temperature and the deviatoric stress (the '# sph/riemann' tail of the Atoms lines), on one
+and two ranks; data files without the tail (the format of earlier versions) still read; the
+deviator and the pair force are per-atom arrays of Python's extract_atom (d2_sdev, d2_fsph)
+and of set."""
+
+import subprocess
 
 import numpy as np
+import pytest
 
-from conftest import SMALL_AIR_BOX, commands
+from conftest import (LMP, REPO, SMALL_AIR_BOX, clean_environment, commands, new_lammps,
+                      per_atom, run_lmp)
+
+FIELDS = ("x", "v", "rho", "esph", "rmass", "type", "temperature", "d2_sdev")
+
+# a deterministic state per atom ID (independent of the number of ranks)
+STATE = SMALL_AIR_BOX + """
+variable t atom 300+id/7
+set group all temperature v_t
+""" + "\n".join(f"variable s{k} atom 1e5*sin({k + 1}.37*id)\nset group all d2_sdev[{k + 1}] v_s{k}"
+                for k in range(6)) + """
+variable vx atom 3*cos(1.1*id)
+velocity all set v_vx 0 0
+"""
+
+
+def read_back(path):
+    lmp = new_lammps()
+    try:
+        commands(lmp, f"""
+units si
+atom_style sph/riemann
+atom_modify map array
+read_data {path}""")
+        return {name: per_atom(lmp, name) for name in FIELDS}
+    finally:
+        lmp.close()
+
+
+def test_round_trip_with_temperature_and_stress(tmp_path):
+    path = tmp_path / "state.data"
+    lmp = new_lammps()
+    try:
+        commands(lmp, STATE)
+        lmp.command(f"write_data {path}")
+        before = {name: per_atom(lmp, name) for name in FIELDS}
+    finally:
+        lmp.close()
+    assert np.all(before["temperature"] > 300) and np.all(before["d2_sdev"] != 0)
+    after = read_back(path)
+    for name in FIELDS:
+        np.testing.assert_array_equal(before[name], after[name], err_msg=name)
+    # the tail is what carries them
+    line = next(l for l in path.read_text().splitlines() if l.startswith("1 1 "))
+    assert " # sph/riemann " in line and len(line.split("#")[1].split()) == 8
+
+
+def test_round_trip_on_two_ranks(tmp_path):
+    """Written on 2 ranks (the tails are gathered on rank 0), read on 1."""
+    one, two = tmp_path / "one.data", tmp_path / "two.data"
+    run_lmp(STATE + f"write_data {one}\n", tmp_path, name="in.one")
+    run_lmp(STATE + f"write_data {two}\n", tmp_path, nprocs=2, name="in.two")
+    a, b = read_back(one), read_back(two)
+    for name in FIELDS:
+        np.testing.assert_array_equal(a[name], b[name], err_msg=name)
+    assert np.all(b["d2_sdev"] != 0)
+
+
+def test_fluid_files_keep_the_old_format(tmp_path):
+    """Without temperature and deviator the Atoms lines have no tail."""
+    path = tmp_path / "gas.data"
+    run_lmp(SMALL_AIR_BOX + f"write_data {path}\n", tmp_path)
+    assert "#" not in path.read_text().split("Atoms # sph/riemann")[1]
+
+
+def write(tmp_path, atoms):
+    path = tmp_path / "hand.data"
+    path.write_text("""hand-written
+
+3 atoms
+1 atom types
+
+0 0.03 xlo xhi
+0 0.01 ylo yhi
+0 0.01 zlo zhi
+
+Atoms # sph/riemann
+
+""" + atoms)
+    return path
+
+
+def test_old_format_and_mixed_tails(tmp_path):
+    """Lines without image flags or tail (earlier versions), a plain comment, and a tail
+    on a later line only."""
+    state = read_back(write(tmp_path, """1 1 1.2 2e5 1.2e-6 0.005 0.005 0.005
+2 1 1.2 2e5 1.2e-6 0.015 0.005 0.005 # just a comment
+3 1 1.2 2e5 1.2e-6 0.025 0.005 0.005 # sph/riemann 310.5 1 2 -3 4 5 6
+"""))
+    np.testing.assert_array_equal(state["temperature"], [0, 0, 310.5])
+    np.testing.assert_array_equal(state["d2_sdev"], [[0] * 6, [0] * 6, [1, 2, -3, 4, 5, 6]])
+    np.testing.assert_array_equal(state["rho"], [1.2] * 3)
+
+
+@pytest.mark.parametrize("tail,message", [
+    ("# sph/riemann 300 1 2 3", "must be followed by 7 values (temperature sxx syy szz sxy sxz "
+                                "syz), not 4"),
+    ("# sph/riemann 300 1 2 3 4 5 six", "'six' after '# sph/riemann' is not a number"),
+])
+def test_malformed_tail(tmp_path, tail, message):
+    path = write(tmp_path, f"""1 1 1.2 2e5 1.2e-6 0.005 0.005 0.005
+2 1 1.2 2e5 1.2e-6 0.015 0.005 0.005 {tail}
+3 1 1.2 2e5 1.2e-6 0.025 0.005 0.005
+""")
+    done = subprocess.run([LMP, "-log", "none", "-nocite"],
+                          input=f"units si\natom_style sph/riemann\nread_data {path}\n",
+                          cwd=REPO, capture_output=True, text=True, timeout=120,
+                          env=clean_environment())
+    errors = [line for line in (done.stdout + done.stderr).splitlines()
+              if line.startswith("ERROR")]
+    assert done.returncode == 1 and errors, done.stdout[-2000:]
+    assert "Atoms section of data file: atom 2" in errors[0] and message in errors[0], errors[0]
+
 
 def test_deviator_from_python(lmp):
     """extract_atom('d2_sdev') is the deviator itself: writing it from Python is seen by the
