@@ -198,8 +198,7 @@ void AtomVecSPHRiemann::data_atom(double *coord, imageint imagetmp,
   for (int m = 0; m < 7; m++) {
     const std::string &word = values[first + m];
     if (!utils::is_double(word))
-      error->one(FLERR,
-                 "Atoms section of data file: atom {}: '{}' after '# {}' is not a number",
+      error->one(FLERR, "Atoms section of data file: atom {}: '{}' after '# {}' is not a number",
                  atom->tag[ilocal], word, style_name);
     tail[m] = utils::numeric(FLERR, word, false, lmp);
     if (!std::isfinite(tail[m]))
@@ -311,8 +310,8 @@ void AtomVecSPHRiemann::pack_data(double **buf)
       total += counts[p];
     }
   std::vector<double> all(comm->me == 0 ? std::max(total, 1) : 1);
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-              MPI_DOUBLE, 0, world);
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+              0, world);
   data_tail.clear();
   if (comm->me == 0)
     for (int n = 0; n < total; n += 8) {

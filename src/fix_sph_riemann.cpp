@@ -218,8 +218,8 @@ void FixSPHRiemann::init()
 
   type_ideal_gas.assign(atom->ntypes + 1, 0);
   for (int itype = 1; itype <= atom->ntypes; itype++)
-    type_ideal_gas[itype] = pair->mechanics() &&
-        pair->material_of_type(itype).eos == RiemannSPH::EosKind::IDEAL_GAS;
+    type_ideal_gas[itype] =
+        pair->mechanics() && pair->material_of_type(itype).eos == RiemannSPH::EosKind::IDEAL_GAS;
 
   check_kernel_dimension();
   // the particle-spacing check of the setup (check_particle_spacing)
@@ -465,7 +465,8 @@ void FixSPHRiemann::check_kernel_dimension()
       error->all(FLERR,
                  "Fix sph/riemann: with kernel {}d in a {}d simulation the particles must lie {} "
                  "(a {}d problem), but they spread over {} = {:.6g} to {:.6g}, more than half "
-                 "the largest diameter D = {} = {:.6g}: the particle spacing does not match the diameter of a "
+                 "the largest diameter D = {} = {:.6g}: the particle spacing does not match the "
+                 "diameter of a "
                  "{}d kernel (mass per unit {}); on a {}d lattice of spacing dx use kernel {}d "
                  "with m = rho dx^{}",
                  kdim, dim, kdim == 1 ? "on one line along x" : "in one plane z = const", kdim,
@@ -509,7 +510,8 @@ void FixSPHRiemann::check_particle_spacing()
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double r2 = dx * dx + dy * dy + dz * dz;
       rmin2 = std::min(rmin2, r2);
-      const double support = RiemannSPH::kernel_support * eta * 0.5 * (di + pair->particle_diameter(j));
+      const double support =
+          RiemannSPH::kernel_support * eta * 0.5 * (di + pair->particle_diameter(j));
       if (r2 < support * support) supported = true;
     }
     if (supported) supported_local++;
@@ -539,14 +541,15 @@ void FixSPHRiemann::check_particle_spacing()
       }
     MPI_Allreduce(example, example_all, 3, MPI_DOUBLE, MPI_MAX, world);
     const int kdim = pair->kernel_dimension();
-    error->all(FLERR,
-               "Fix sph/riemann: none of the {} particles has a neighbour within the kernel "
-               "support 2h = 2 eta D (atom {}: m = {}, rho = {}, D = {} = {:.6g}): the masses do not "
-               "match the particle spacing (kernel {}d needs m = rho dx^{} on a lattice of "
-               "spacing dx)",
-               atom->natoms, first_all, example_all[0], example_all[1],
-               kdim == 1 ? "m/rho" : (kdim == 2 ? "sqrt(m/rho)" : "cbrt(m/rho)"), example_all[2],
-               kdim, kdim);
+    error->all(
+        FLERR,
+        "Fix sph/riemann: none of the {} particles has a neighbour within the kernel "
+        "support 2h = 2 eta D (atom {}: m = {}, rho = {}, D = {} = {:.6g}): the masses do not "
+        "match the particle spacing (kernel {}d needs m = rho dx^{} on a lattice of "
+        "spacing dx)",
+        atom->natoms, first_all, example_all[0], example_all[1],
+        kdim == 1 ? "m/rho" : (kdim == 2 ? "sqrt(m/rho)" : "cbrt(m/rho)"), example_all[2], kdim,
+        kdim);
   }
 }
 
