@@ -82,7 +82,7 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), scheme(EULER), beta(0.0), beta_heat(0.0), beta_heat_given(0),
     from_temperature(0), energy_set_from_temperature(0), adapt(1), energy_paper(0), dtmax(0.0),
     tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr), avec(nullptr),
-    spacing_list(nullptr), stress_set(0)
+    negative_energy_warned(0), spacing_list(nullptr), stress_set(0)
 {
   avec = AtomVecSPHRiemann::instance(lmp);
   if (!avec) error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
@@ -296,6 +296,7 @@ void FixSPHRiemann::setup_pre_force(int /*vflag*/)
   }
   check_initial_state();
   check_particle_spacing();
+  negative_energy_warned = 0;
   if (pair->heat_model() != PairSPHRiemann::HEAT_NONE)
     for (int i = 0; i < atom->nlocal; i++) update_temperature(i);
   const int nlocal = atom->nlocal;
@@ -383,16 +384,31 @@ void FixSPHRiemann::check_state(int i)
         "Fix sph/riemann: atom {} has density {}, energy {}, velocity ({} {} {}) at step {}: "
         "the integration is unstable (lower beta or the time step)",
         atom->tag[i], rho, e, v[0], v[1], v[2], update->ntimestep);
-  if (e < 0.0 && type_ideal_gas[atom->type[i]])
+  if (e < 0.0 && type_ideal_gas[atom->type[i]]) {
+    const auto &mat = pair->material_of_type(atom->type[i]);
+    const double p = (mat.gamma - 1.0) * rho * e;
+    // standard SPH (the baseline solver mean) overshoots at strong contacts for a step or
+    // two (the blast wave of doc/validation.md section 6 at its first step) and recovers:
+    // a warning, once per run; the contact solvers must not get there
+    if (pair->contact_solver() == PairSPHRiemann::MEAN) {
+      if (!negative_energy_warned)
+        error->warning(FLERR,
+                       "Fix sph/riemann: atom {} of ideal gas '{}' has internal energy E = {} < 0 "
+                       "at step {} (pressure {}): standard SPH (solver mean) overshoots at a "
+                       "strong contact; results near it are unreliable (reported once per run)",
+                       atom->tag[i], mat.name, e, update->ntimestep, p);
+      negative_energy_warned = 1;
+      return;
+    }
     error->one(FLERR,
                "Fix sph/riemann: atom {} of ideal gas '{}' has internal energy E = {} < 0 at step "
                "{}: its pressure (gamma - 1) rho E = {} would be negative (the integration is "
                "unstable: lower beta, now {}{})",
-               atom->tag[i], pair->material_of_type(atom->type[i]).name, e, update->ntimestep,
-               (pair->material_of_type(atom->type[i]).gamma - 1.0) * rho * e, beta,
+               atom->tag[i], mat.name, e, update->ntimestep, p, beta,
                pair->heat_model() == PairSPHRiemann::HEAT_NONE
                    ? std::string()
                    : fmt::format(", or beta_heat, now {}", beta_heat));
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -433,8 +449,8 @@ void FixSPHRiemann::check_initial_state()
 /* ----------------------------------------------------------------------
    a kernel of lower dimension d than the simulation (pair_style kernel 1d in
    2d or 3d, kernel 2d in 3d) models a d-dimensional problem: its particles
-   must lie on one line along x (1d) or in one plane z = const (2d), within
-   half a particle diameter.  Particles of a 2d or 3d lattice with such a
+   must lie on one line (1d) or in one plane (2d) along the coordinate axes,
+   within half a particle diameter.  Particles of a 2d or 3d lattice with such a
    kernel have the diameters D = m/rho or sqrt(m/rho) of masses per unit
    length or area that their spacing does not have (D = dx^3 for kernel 1d
    with m = rho dx^3): none has a neighbour, and the neighbour bins of such a
@@ -459,19 +475,26 @@ void FixSPHRiemann::check_kernel_dimension()
   MPI_Allreduce(lo, lo_all, 3, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(hi, hi_all, 3, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(&dmax, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
-  const char *names = "xyz";
-  for (int k = kdim; k < dim; k++)
-    if (hi_all[k] - lo_all[k] > 0.5 * dmax_all)
-      error->all(FLERR,
-                 "Fix sph/riemann: with kernel {}d in a {}d simulation the particles must lie {} "
-                 "(a {}d problem), but they spread over {} = {:.6g} to {:.6g}, more than half "
-                 "the largest diameter D = {} = {:.6g}: the particle spacing does not match the "
-                 "diameter of a "
-                 "{}d kernel (mass per unit {}); on a {}d lattice of spacing dx use kernel {}d "
-                 "with m = rho dx^{}",
-                 kdim, dim, kdim == 1 ? "on one line along x" : "in one plane z = const", kdim,
-                 names[k], lo_all[k], hi_all[k], kdim == 1 ? "m/rho" : "sqrt(m/rho)", dmax_all,
-                 kdim, kdim == 1 ? "cross-section" : "thickness", dim, dim, dim);
+  // at most kdim of the extents may exceed half a diameter (the line or plane
+  // along coordinate axes)
+  std::string spread;
+  int nspread = 0;
+  for (int k = 0; k < dim; k++)
+    if (hi_all[k] - lo_all[k] > 0.5 * dmax_all) {
+      nspread++;
+      spread += fmt::format("{}{} = {:.6g} to {:.6g}", spread.empty() ? "" : ", ", "xyz"[k],
+                            lo_all[k], hi_all[k]);
+    }
+  if (nspread > kdim)
+    error->all(FLERR,
+               "Fix sph/riemann: with kernel {}d in a {}d simulation the particles must lie {} "
+               "(a {}d problem), but they spread over {}, more than half the largest diameter "
+               "D = {} = {:.6g}: the particle spacing does not match the diameter of a {}d kernel "
+               "(mass per unit {}); on a {}d lattice of spacing dx use kernel {}d with "
+               "m = rho dx^{}",
+               kdim, dim, kdim == 1 ? "on one line along x, y or z" : "in one coordinate plane",
+               kdim, spread, kdim == 1 ? "m/rho" : "sqrt(m/rho)", dmax_all, kdim,
+               kdim == 1 ? "cross-section" : "thickness", dim, dim, dim);
 }
 
 /* ----------------------------------------------------------------------

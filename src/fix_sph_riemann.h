@@ -75,6 +75,7 @@ class FixSPHRiemann : public Fix {
   void check_particle_spacing();
   void check_kernel_dimension();
   std::vector<char> type_ideal_gas;    // per atom type: the material is an ideal gas
+  int negative_energy_warned;          // solver mean: a negative gas energy was reported
   class NeighList *spacing_list;       // occasional full list for check_particle_spacing
   void update_temperature(int i);
   void update_stress(int i, double dt);

@@ -48,6 +48,7 @@ class PairSPHRiemann : public Pair {
   int heat_model() const { return heat; }
   int mechanics() const { return mechanics_on; }
   double smoothing_factor() const { return smoothing; }
+  int contact_solver() const { return solver; }
 
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;

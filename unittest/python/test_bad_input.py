@@ -63,12 +63,13 @@ set type 1 mass 1.2e-4
 
 # ---------------------------------------------------------------- kernel dimension
 
-@pytest.mark.parametrize("kernel,spread", [("1d", "y = 0.005 to 0.035"),
-                                           ("2d", "z = 0.005 to 0.035")])
+@pytest.mark.parametrize("kernel,spread", [
+    ("1d", "x = 0.005 to 0.035, y = 0.005 to 0.035, z = 0.005 to 0.035"),
+    ("2d", "x = 0.005 to 0.035, y = 0.005 to 0.035, z = 0.005 to 0.035")])
 def test_lower_dimensional_kernel_on_a_3d_lattice(kernel, spread):
     """m = rho dx^3 makes D = m/rho = dx^3 (1d) or dx^1.5 (2d): no particle would have a
     neighbour (and the neighbour bins of that cutoff overflow)."""
-    where = "on one line along x" if kernel == "1d" else "in one plane z = const"
+    where = "on one line along x, y or z" if kernel == "1d" else "in one coordinate plane"
     expect_error(air_run(pair=f"kernel {kernel}"),
                  f"with kernel {kernel} in a 3d simulation the particles must lie {where}",
                  f"spread over {spread}", f"does not match the diameter of a {kernel} kernel",
@@ -78,8 +79,25 @@ def test_lower_dimensional_kernel_on_a_3d_lattice(kernel, spread):
 def test_1d_kernel_on_a_2d_lattice():
     expect_error(AIR_SQUARE + f"pair_style sph/riemann kernel 1d\n{AIR}\n"
                  "fix integrate all sph/riemann\nrun 0",
-                 "with kernel 1d in a 2d simulation the particles must lie on one line along x",
-                 "spread over y = 0.005 to 0.095", "use kernel 2d with m = rho dx^2")
+                 "with kernel 1d in a 2d simulation the particles must lie on one line along x, y",
+                 "spread over x = 0.005 to 0.095, y = 0.005 to 0.095", "use kernel 2d with m = rho dx^2")
+
+
+def test_kernel_1d_on_a_line_along_y_runs():
+    assert expect_success(f"""
+units si
+atom_style sph/riemann
+region box block -0.005 0.005 0 0.2 -0.005 0.005 units box
+create_box 1 box
+lattice sc 0.01 origin 0.5 0.5 0.5
+create_atoms 1 box
+set type 1 sph/rho 1.2
+set type 1 sph/e 2e5
+set type 1 mass 0.012
+pair_style sph/riemann kernel 1d
+{AIR}
+fix integrate all sph/riemann
+run 2""") == []
 
 
 def test_masses_that_do_not_match_the_spacing():
@@ -218,3 +236,14 @@ fix integrate all sph/riemann beta_heat 1
 run 20""", "atom 22 of ideal gas 'conductive-gas' has internal energy E = ", "< 0 at step 1",
                  "its pressure (gamma - 1) rho E = ", "would be negative",
                  "lower beta, now 0.3, or beta_heat, now 1")
+
+
+def test_standard_sph_negative_energy_is_a_warning(tmp_path):
+    """The AV baseline (solver mean) drives one particle at the blast wave's contact below
+    E = 0 at its first step and recovers: a warning, not an error (doc/fix_sph_riemann.md)."""
+    from conftest import run_example
+    done = run_example("blast/in.blast", tmp_path, "solver", "mean", "smoothing", "1.5")
+    assert done.returncode == 0, done.stdout[-3000:]
+    warnings = [line for line in done.stdout.splitlines() if line.startswith("WARNING")]
+    assert any("internal energy E = " in w and "standard SPH (solver mean) overshoots" in w
+               for w in warnings), warnings

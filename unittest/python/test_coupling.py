@@ -94,6 +94,7 @@ def test_mie_gruneisen_pressure_through_the_compute(lmp):
              .replace(f"set type 1 sph/e {2.0833e5}", "set type 1 sph/e 1.0e5"))
     lmp.command("set type 1 sph/rho 8300.0")
     lmp.command("set type 1 sph/e 1.0e5")
+    lmp.command("set type 1 mass 8.3e-3")    # rho dx^3: the diameters match the spacing
     lmp.command("compute eos all sph/riemann/atom")
     lmp.command("run 0")
     p = np.array(lmp.numpy.extract_compute("eos", 1, 2))[:, 0]
