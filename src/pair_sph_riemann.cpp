@@ -227,6 +227,13 @@ void PairSPHRiemann::settings(int narg, char **arg)
     error->all(FLERR,
                "Pair style sph/riemann: mechanics no leaves nothing to compute without a "
                "heat model (heat cleary or heat contact)");
+  const double smoothing_given = smoothing_choice > 0.0 ? smoothing_choice : 1.0;
+  if (solver_choice == MEAN && smoothing_given <= 1.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style sph/riemann: solver mean with smoothing {}: standard SPH needs "
+                   "smoothing > 1 (with h <= D its pressure gradient and viscosity cannot damp "
+                   "particle-scale noise; doc/validation.md section 6); use e.g. smoothing 1.5",
+                   smoothing_given);
   if (viscosity_given && solver_choice != MEAN)
     error->all(FLERR,
                "Pair style sph/riemann: viscosity applies to solver mean only (the contact "

@@ -95,6 +95,7 @@ def test_mie_gruneisen_pressure_through_the_compute(lmp):
         assert old in text
         text = text.replace(old, new)
     commands(lmp, text)
+    lmp.command("set type 1 mass 8.3e-3")    # rho dx^3: the diameters match the spacing
     lmp.command("compute eos all sph/riemann/atom")
     lmp.command("run 0")
     p = np.array(lmp.numpy.extract_compute("eos", 1, 2))[:, 0]
