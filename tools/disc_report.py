@@ -15,8 +15,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from rubber_report import frames  # noqa: E402
+from riemann_sph_tools.dumps import frames
 
 PAPER = {0.33e-3: (0.64, np.pi / 4), 0.65e-3: (0.26, np.pi / 2), 1.74e-3: (0.017, 2 * np.pi / 3)}
 TIMES = [0.0, 0.33e-3, 0.65e-3, 1.74e-3]

@@ -22,8 +22,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import sod_report  # noqa: E402  (dump reader)
+from riemann_sph_tools.dumps import read_last_snapshot
+from riemann_sph_tools.profile_errors import length_weights
 
 K, G, RHO0, Y0 = 73e9, 23e9, 2700.0, 0.3e9
 
@@ -78,7 +78,7 @@ def main(argv=None):
     ap.add_argument("--json")
     args = ap.parse_args(argv)
     sol = solution(args.sigma_left, args.sigma_right)
-    _, _, cols = sod_report.read_last_snapshot(args.dump)
+    _, _, cols = read_last_snapshot(args.dump)
     x = np.asarray(cols["x"], float)
     order = np.argsort(x)
     x = x[order]
@@ -86,7 +86,7 @@ def main(argv=None):
     u = np.asarray(cols["vx"], float)[order]
     inside = (x >= args.xmin) & (x <= args.xmax)
     exact_sigma, exact_u = sample(x, args.t, args.x0, sol)
-    w = sod_report.length_weights(x[inside])
+    w = length_weights(x[inside])
     jump = abs(args.sigma_left - args.sigma_right)
     l1 = float((w * np.abs(sigma[inside] - exact_sigma[inside])).sum() / w.sum() / jump)
 

@@ -23,14 +23,12 @@ particles next to the contact.
 import argparse
 import json
 import math
-import os
 import pathlib
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sod_report  # noqa: E402  (dump reader)
+from riemann_sph_tools.dumps import read_last_snapshot
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 
@@ -180,7 +178,7 @@ def main(argv=None):
     mats = read_materials(args.materials)
     left = Side(args.left[0], args.left[1], mats[args.left[2]])
     right = Side(args.right[0], args.right[1], mats[args.right[2]])
-    _, _, cols = sod_report.read_last_snapshot(args.dump)
+    _, _, cols = read_last_snapshot(args.dump)
     x = np.asarray(cols[args.col_x], dtype=float)
     temperature = np.asarray(cols[args.col_T], dtype=float)
     e = errors(x, temperature, args.t, args.x0, left, right, args.length)

@@ -26,8 +26,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from rubber_report import frames  # noqa: E402
+from riemann_sph_tools.dumps import frames
 
 
 def groups(points, reach):

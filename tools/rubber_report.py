@@ -15,21 +15,7 @@ import sys
 
 import numpy as np
 
-
-def frames(path):
-    lines = pathlib.Path(path).read_text().splitlines()
-    out, k = [], 0
-    while k < len(lines):
-        if lines[k].startswith("ITEM: TIMESTEP"):
-            step = int(lines[k + 1])
-            n = int(lines[k + 3])
-            header = lines[k + 8].split()[2:]
-            data = np.array([[float(w) for w in l.split()] for l in lines[k + 9:k + 9 + n]])
-            out.append((step, {name: data[:, c] for c, name in enumerate(header)}))
-            k += 9 + n
-        else:
-            k += 1
-    return out
+from riemann_sph_tools.dumps import frames
 
 
 def connected(x, y, reach):

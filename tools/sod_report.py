@@ -44,163 +44,14 @@ Example::
 
 import argparse
 import json
-import math
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import exact_riemann  # noqa: E402  (tools/ sibling module)
-
-QUANTITIES = ("rho", "u", "p", "e")
-
-
-# ---------------------------------------------------------------------------
-# Dump reading
-# ---------------------------------------------------------------------------
-
-def _snapshots(lines):
-    """Yield (timestep, time or None, column names, data lines) for every
-    complete snapshot; a truncated final snapshot is skipped."""
-    timestep, time, natoms, i = None, None, None, 0
-    while i < len(lines):
-        item = lines[i].strip()
-        if item.startswith("ITEM: TIMESTEP"):
-            timestep, time, i = int(lines[i + 1].split()[0]), None, i + 2
-        elif item.startswith("ITEM: TIME"):
-            time, i = float(lines[i + 1].split()[0]), i + 2
-        elif item.startswith("ITEM: NUMBER OF ATOMS"):
-            natoms, i = int(lines[i + 1].split()[0]), i + 2
-        elif item.startswith("ITEM: BOX BOUNDS"):
-            i += 4
-        elif item.startswith("ITEM: ATOMS"):
-            rows = lines[i + 1:i + 1 + natoms]
-            if len(rows) < natoms:
-                return
-            yield timestep, time, item.split()[2:], rows
-            i += 1 + natoms
-        else:
-            i += 1
-
-
-def read_last_snapshot(path):
-    """Return (timestep, time, columns) of the last complete snapshot.
-
-    columns maps each ITEM: ATOMS column name to a float numpy array; time is
-    the value of an 'ITEM: TIME' section or None if the dump has none."""
-    with open(path) as fh:
-        lines = fh.readlines()
-    last = None
-    for last in _snapshots(lines):
-        pass
-    if last is None:
-        raise ValueError("no complete snapshot found in %s" % path)
-    timestep, time, names, rows = last
-    data = np.loadtxt(rows, dtype=float, ndmin=2)
-    if data.shape[1] != len(names):
-        raise ValueError("%s: %d columns in the ATOMS header but %d in the rows"
-                         % (path, len(names), data.shape[1]))
-    return timestep, time, {name: data[:, k] for k, name in enumerate(names)}
-
-
-def pick_columns(columns, names):
-    """Return {quantity: array} for names = {quantity: column name}."""
-    missing = [col for col in names.values() if col not in columns]
-    if missing:
-        raise ValueError("column(s) %s not in dump; available: %s"
-                         % (", ".join(missing), " ".join(columns)))
-    return {q: columns[col] for q, col in names.items()}
-
-
-# ---------------------------------------------------------------------------
-# Errors
-# ---------------------------------------------------------------------------
-
-def contact_position(t, x0, left, right):
-    """Exact contact position x0 + u* t."""
-    left, right = exact_riemann.as_state(left), exact_riemann.as_state(right)
-    u_star = exact_riemann.star_state(*left, *right)[1]
-    return x0 + u_star * t
-
-
-def particle_pressure(x, rho, e, x_contact, gamma_l, gamma_r):
-    """P = (gamma - 1) rho e with the gamma of the particle's side."""
-    gamma = np.where(np.asarray(x) <= x_contact, gamma_l, gamma_r)
-    return (gamma - 1.0) * np.asarray(rho) * np.asarray(e)
-
-
-def _first_nonzero(*values):
-    for v in values:
-        if v > 0.0:
-            return v
-    return 1.0
-
-
-def _window(x, xmin, xmax):
-    lo = -math.inf if xmin is None else xmin
-    hi = math.inf if xmax is None else xmax
-    mask = (x >= lo) & (x <= hi)
-    if not mask.any():
-        raise ValueError("no particles in [%s, %s]" % (xmin, xmax))
-    return mask
-
-
-def length_weights(x):
-    """Length along x of each particle: half the distance between its
-    neighbours in x (one-sided at the ends of the set)."""
-    x = np.asarray(x, dtype=float)
-    if x.size < 2:
-        return np.ones_like(x)
-    order = np.argsort(x)
-    xs = x[order]
-    edges = np.concatenate(([xs[0] - 0.5 * (xs[1] - xs[0])], 0.5 * (xs[1:] + xs[:-1]),
-                            [xs[-1] + 0.5 * (xs[-1] - xs[-2])]))
-    w = np.empty_like(x)
-    w[order] = np.diff(edges)
-    return w
-
-
-def exact_scales(t, x0, left, right, xmin, xmax, n=20001):
-    """Range of each exact profile over the window (see module docstring)."""
-    grid = np.linspace(xmin, xmax, n)
-    exact = exact_riemann.sample(grid, t, x0, left, right)
-    scales = {}
-    for q in QUANTITIES:
-        scales[q] = _first_nonzero(float(np.ptp(exact[q])), float(np.abs(exact[q]).max()))
-    return scales
-
-
-def l1_errors(x, num, t, x0, left, right, xmin=None, xmax=None):
-    """Normalised, length-weighted L1 errors of num = {'rho','u','p','e':
-    arrays} against the exact solution at the particle positions x.  Returns
-    a dict with keys rho, u, p, e, n_particles (particles in the window), t
-    and scales."""
-    x = np.asarray(x, dtype=float)
-    mask = _window(x, xmin, xmax)
-    exact = exact_riemann.sample(x[mask], t, x0, left, right)
-    lo = x[mask].min() if xmin is None else xmin
-    hi = x[mask].max() if xmax is None else xmax
-    scales = exact_scales(t, x0, left, right, lo, hi)
-    w = length_weights(x[mask])
-    out = {}
-    for q in QUANTITIES:
-        diff = np.abs(np.asarray(num[q], dtype=float)[mask] - exact[q])
-        out[q] = float((w * diff).sum() / w.sum() / scales[q])
-    out["n_particles"] = int(mask.sum())
-    out["t"] = float(t)
-    out["scales"] = scales
-    return out
-
-
-def numerical_profiles(columns, t, x0, left, right):
-    """{'x','rho','u','p','e'} from picked dump columns (x, u, rho, e)."""
-    left, right = exact_riemann.as_state(left), exact_riemann.as_state(right)
-    x_c = contact_position(t, x0, left, right)
-    prof = {k: np.asarray(columns[k], dtype=float) for k in ("x", "u", "rho", "e")}
-    prof["p"] = particle_pressure(prof["x"], prof["rho"], prof["e"], x_c,
-                                  left.gamma, right.gamma)
-    return prof
+import exact_riemann
+from riemann_sph_tools.dumps import pick_columns, read_last_snapshot
+from riemann_sph_tools.profile_errors import (QUANTITIES, l1_errors, numerical_profiles,
+                                              window)
 
 
 # ---------------------------------------------------------------------------
@@ -222,7 +73,7 @@ def plot_profiles(path, prof, t, x0, left, right, xmin=None, xmax=None,
     hi = prof["x"].max() if xmax is None else xmax
     xf = np.linspace(lo, hi, 4001)
     exact = exact_riemann.sample(xf, t, x0, left, right)
-    mask = _window(prof["x"], xmin, xmax)
+    mask = window(prof["x"], xmin, xmax)
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True)
     for ax, q in zip(axes.flat, QUANTITIES):
         ax.plot(xf, exact[q], "k-", lw=1.2, label="exact")

@@ -23,13 +23,11 @@ import tempfile
 import numpy as np
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "tools"))
 sys.path.insert(0, str(REPO / "unittest/python"))
 import convergence  # noqa: E402
 import heat_report  # noqa: E402
 import exact_riemann  # noqa: E402
-import shock_tube_compare  # noqa: E402
-import sod_report  # noqa: E402
+from riemann_sph_tools import dumps as sod_report, shock_tube  # noqa: E402
 
 FIGURES = REPO / "doc/figures"
 LMP = pathlib.Path(os.environ["LAMMPS_BINARY_DIR"]) / "lmp"
@@ -167,10 +165,11 @@ def plot_convergence(path, ns, results):
 def shock_tube_section(tmp):
     result = {}
     out = tmp / "shock2d"
-    ideal, ideal_profile = shock_tube_compare.run_idealgas(out)
-    riemann, riemann_profile = shock_tube_compare.run_riemann(out)
-    shock_tube_compare.plot(FIGURES / "shock2d.png", {"sph/idealgas": ideal_profile,
-                                                     "sph/riemann": riemann_profile})
+    source = os.environ["LAMMPS_SOURCE_DIR"]
+    ideal, ideal_profile = shock_tube.run_idealgas(out, source)
+    riemann, riemann_profile = shock_tube.run_riemann(out, source)
+    shock_tube.plot_profiles(FIGURES / "shock2d.png", {"sph/idealgas": ideal_profile,
+                                                      "sph/riemann": riemann_profile}, source)
     lines = ["## 2. LAMMPS's own SPH shock tube against pair sph/idealgas", "",
              "LAMMPS's examples/PACKAGES/sph/shock_tube/shock2d.lmp (run unchanged, pair sph/rhosum + "
              "sph/idealgas, h = 4 lattice spacings, fixed dt = 0.05) and examples/lammps-shock-tube/in.shock2d "
@@ -205,9 +204,8 @@ def shock_tube_section(tmp):
 def shock_tube_variants(tmp):
     """The star-state plateaus of in.shock2d (s = 1) for smoothing and transport variants, and
     the kernel's gradient moment on a stretched lattice (tools/kernel_moments.py)."""
-    import bench
     import kernel_moments
-    dat = bench.shock_dat(os.environ["LAMMPS_SOURCE_DIR"])
+    dat = shock_tube.exact_solution_dat(os.environ["LAMMPS_SOURCE_DIR"])
     aspects = [0.625, 0.8, 1.0, 1.25, 1.67]
     lines = ["### Why the 2D plateaus are off: the kernel on a stretched lattice", "",
              "The flow is quasi-1D (`fix setforce NULL 0 0`): the rows keep their spacing d while "
@@ -242,8 +240,8 @@ def shock_tube_variants(tmp):
                                  correction=correction, out=out)
             _, _, c = sod_report.read_last_snapshot(out / "riemann.dump")
             x, rho = np.asarray(c["x"]), np.asarray(c["c_state[1]"])
-            l1, _, _ = bench.shock_l1(x, rho, 1.0, dat)
-            left, right = bench.shock_plateaus(x, rho, 1.0)
+            l1, _, _ = shock_tube.l1(x, rho, 1.0, dat)
+            left, right = shock_tube.plateaus(x, rho, 1.0)
             wall = float(LOOP.findall(stdout)[-1][0])
             lines.append(f"| {smoothing} | {continuity} | {transport} | {correction} | "
                          f"{wall:.3f} | {l1:.4f} | "

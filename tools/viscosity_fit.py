@@ -17,8 +17,7 @@ import numpy as np
 from scipy.optimize import curve_fit
 from scipy.special import erf
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import rubber_report  # noqa: E402  (multi-frame dump reader)
+from riemann_sph_tools import dumps
 
 
 def fit_viscosity(y, u, u0, t):
@@ -36,7 +35,7 @@ def main(argv=None):
     ap.add_argument("--png")
     ap.add_argument("--json")
     args = ap.parse_args(argv)
-    frames = rubber_report.frames(args.dump)
+    frames = dumps.frames(args.dump)
     if len(frames) != len(args.times):
         print(f"expected {len(args.times)} frames, found {len(frames)}", file=sys.stderr)
         return 2

@@ -18,7 +18,6 @@ import numpy as np
 import pytest
 
 TOOLS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
-sys.path.insert(0, os.path.abspath(TOOLS))
 
 import convergence  # noqa: E402
 import exact_riemann as er  # noqa: E402

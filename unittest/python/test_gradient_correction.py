@@ -15,15 +15,13 @@ Bounds and why:
   round-off; 1 and 2 MPI ranks agree to round-off (L goes to ghosts).
 """
 
-import sys
 
 import numpy as np
 import pytest
 from lammps import LMP_STYLE_ATOM, LMP_TYPE_ARRAY
 
-from conftest import REPO, commands, gas_box_commands, new_lammps, one_and_two_ranks, per_atom, totals
+from conftest import commands, gas_box_commands, new_lammps, one_and_two_ranks, per_atom, totals
 
-sys.path.insert(0, str(REPO / "tools"))
 import kernel_moments  # noqa: E402
 
 

@@ -24,7 +24,6 @@ Bounds and why:
   documented; the contact solution's tangential part damps rigid rotation).
 """
 
-import sys
 
 import numpy as np
 import pytest
@@ -32,7 +31,6 @@ from lammps import LMP_STYLE_ATOM, LMP_STYLE_GLOBAL, LMP_TYPE_ARRAY, LMP_TYPE_SC
 
 from conftest import REPO, commands, new_lammps, one_and_two_ranks, per_atom, totals
 
-sys.path.insert(0, str(REPO / "tools"))
 import kernel_moments  # noqa: E402
 
 K, G, RHO = 73e9, 23e9, 2700.0
