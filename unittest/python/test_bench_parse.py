@@ -4,14 +4,12 @@ Also the parsers and measures of its sections 5-8: callgrind and objdump
 output (tools/flops.py), the flop rule, the elastic bar's errors."""
 
 import subprocess
-import sys
 
 import pytest
 
 from conftest import LMP, REPO, clean_environment
 
-sys.path.insert(0, str(REPO / "tools"))
-import bench  # noqa: E402
+import benchmarks as bench  # noqa: E402  (tools/benchmarks, on the path from conftest)
 
 
 def test_parse_output_of_a_real_run(tmp_path):

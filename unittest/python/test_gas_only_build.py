@@ -9,14 +9,12 @@ on 2 cores), and is shared with tools/bench."""
 import os
 import shutil
 import subprocess
-import sys
 
 import pytest
 
 from conftest import LMP, REPO, clean_environment
 
-sys.path.insert(0, str(REPO / "tools"))
-import bench  # noqa: E402
+import benchmarks as bench  # noqa: E402  (tools/benchmarks, on the path from conftest)
 
 REFUSAL = ("this build has the strength/heat paths compiled out (RIEMANN_SPH_PHYSICS=gas)")
 
