@@ -222,6 +222,56 @@ def parse_callgrind(text, function):
     return counts, calls
 
 
+def template_instance(name, prefix):
+    """The part of a demangled NAME from PREFIX (which ends with the template's '<') to the
+    '>' that closes its argument list, or None: 'PairSPHRiemann::eval<3, 1, 0, 0, 0>' of
+    'void LAMMPS_NS::PairSPHRiemann::eval<3, 1, 0, 0, 0>() [clone .cold]'."""
+    start = name.find(prefix)
+    if start < 0:
+        return None
+    depth = 0
+    for k in range(start + len(prefix) - 1, len(name)):
+        depth += {"<": 1, ">": -1}.get(name[k], 0)
+        if depth == 0:
+            return name[start:k + 1]
+    return None
+
+
+def hottest_instance(text, prefix):
+    """The instantiation of a function template (PREFIX: its qualified name and '<', e.g.
+    'PairSPHRiemann::eval<') that executed the most instructions of its own in a callgrind
+    output file, as template_instance() names it; None if none ran. Its clones (the
+    compiler's split-off '.cold' parts) count with it."""
+    names = {}
+    cost = {}
+    current = None
+    after_calls = False
+    for line in text.splitlines():
+        if not line or line.startswith("#"):
+            continue
+        head = line.split("=", 1)[0]
+        if head in ("fn", "cfn", "cfni"):
+            m = re.match(r"^c?fni?=\((\d+)\)(?: (.*))?$", line)
+            if m:
+                if m.group(2):
+                    names[m.group(1)] = m.group(2)
+                if head == "fn":
+                    current = template_instance(names.get(m.group(1), ""), prefix)
+            continue
+        if head == "calls":
+            after_calls = True
+            continue
+        if "=" in head or not (line[0] in "+-*0123456789"):
+            continue
+        if after_calls:             # the inclusive cost of a call, not the caller's own
+            after_calls = False
+            continue
+        fields = line.split()
+        if current is not None and len(fields) >= 3:
+            cost[current] = cost.get(current, 0) + int(fields[2])
+    return max(cost, key=cost.get) if cost else None
+
+
 def machine_count(counts, instructions):
     """Executed flops by class, executed instructions, executed square roots."""
     flops = {c: 0 for c in CLASSES}

@@ -1,8 +1,14 @@
 """Section 7: flops per pair interaction, by hand and by callgrind (tools/flops.py), against
-the machine's peak."""
+the machine's peak.
+
+The eval<> instantiation of each case is found under callgrind, not named: the run collects
+every function whose demangled name holds EVAL_PATTERN ('PairSPHRiemann::eval<'), and the
+instantiation that executed the most instructions of its own is the scene's pair loop. So
+the tool does not depend on the order or the values of the pair loop's template arguments."""
 
 import dataclasses
 import os
+import re
 import shlex
 import shutil
 import time
@@ -16,11 +22,11 @@ from benchmarks.common import GASBOX_INPUT, SOLIDBOX_INPUT
 
 
 # flops per pair (section 7): callgrind on these small runs (no neighbour-list rebuild)
+EVAL_PATTERN = "PairSPHRiemann::eval<"   # the pair loop, a function template
+# (kind of flops.HAND_COUNTS, label, input, scene whose throughput table times the pairs)
 FLOP_CASES = (
-    ("acoustic", "gas ACOUSTIC", GASBOX_INPUT, r"PairSPHRiemann::eval<3, 1, 0, 0, 0>\(\)",
-     "PairSPHRiemann::eval<3, 1, 0, 0, 0>", "gas"),
-    ("elastic", "solid ELASTIC", SOLIDBOX_INPUT, r"PairSPHRiemann::eval<3, 1, 0, 4, 0>\(\)",
-     "PairSPHRiemann::eval<3, 1, 0, 4, 0>", "solid"),
+    ("acoustic", "gas ACOUSTIC", GASBOX_INPUT, "gas"),
+    ("elastic", "solid ELASTIC", SOLIDBOX_INPUT, "solid"),
 )
 FLOP_N = 8
 FLOP_STEPS = 3
@@ -56,22 +62,21 @@ class FlopCount:
 
 
 def count_flops(runner):
-    """Each FLOP_CASES eval<> instantiation under callgrind on a small box (FLOP_N^3,
-    FLOP_STEPS steps, one rank, no mpirun): its executed instructions, named by objdump.
-    Returns (list of FlopCount, None) or ([], why not)."""
+    """The pair loop of each FLOP_CASES scene under callgrind on a small box (FLOP_N^3,
+    FLOP_STEPS steps, one rank, no mpirun): the eval<> instantiation that ran the most
+    instructions of its own (flops.hottest_instance), its executed instructions, named by
+    objdump. Returns (list of FlopCount, None) or ([], why not)."""
     valgrind = shutil.which("valgrind")
     if valgrind is None or shutil.which("objdump") is None or shutil.which("nm") is None:
         return [], "valgrind, objdump or nm is not installed"
     library = runner.plugin_dir / "riemannsphplugin.so"
     results = []
-    for kind, label, path, symbol, name, scene in FLOP_CASES:
-        start, size, demangled = flops.function_symbol(library, symbol)
-        instructions = flops.disassemble(library, start, size)
+    for kind, label, path, scene in FLOP_CASES:
         outfile = runner.workdir / ("callgrind_%s.out" % kind)
         log = runner.workdir / "logs" / ("callgrind_%s.log" % kind)
         log.parent.mkdir(parents=True, exist_ok=True)
         cmd = [valgrind, "--tool=callgrind", "--dump-instr=yes", "--collect-atstart=no",
-               "--toggle-collect=*%s*" % name, "--callgrind-out-file=%s" % outfile,
+               "--toggle-collect=*%s*" % EVAL_PATTERN, "--callgrind-out-file=%s" % outfile,
                runner.lmp, "-in", str(path), "-var", "n", str(FLOP_N), "-var", "steps",
                str(FLOP_STEPS), "-log", str(log)]
         t0 = time.monotonic()
@@ -81,7 +86,14 @@ def count_flops(runner):
             raise LammpsError("callgrind run failed (exit status %d):\n  %s\n%s"
                               % (proc.returncode, shlex.join(cmd), proc.stderr[-3000:]))
         run = parse_output(proc.stdout, cmd, REPO, wall, log.read_text(errors="replace"))
-        counts, calls = flops.parse_callgrind(outfile.read_text(errors="replace"), name)
+        text = outfile.read_text(errors="replace")
+        name = flops.hottest_instance(text, EVAL_PATTERN)
+        if name is None:
+            raise LammpsError("callgrind of %s: no %s...> function ran:\n  %s"
+                              % (label, EVAL_PATTERN, shlex.join(cmd)))
+        start, size, demangled = flops.function_symbol(library, re.escape(name) + r"\(")
+        instructions = flops.disassemble(library, start, size)
+        counts, calls = flops.parse_callgrind(text, name)
         machine, executed, sqrts, unknown = flops.machine_count(counts, instructions)
         if unknown or not calls or not sqrts:
             raise LammpsError("callgrind of %s: %d calls, %d square roots, %d executions "
