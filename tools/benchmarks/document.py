@@ -94,6 +94,8 @@ def display_command(run, workdir):
 
 def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, doc_path,
                    workdir, lammps_source, extra):
+    """Writes DOC_PATH from the measurements of every section: the summary, the setup, the
+    sections' own lines in order, the targets and the command lines of the fastest runs."""
     mode = prov.mode
     stamp_md = ("Machine: %s, %d cores, %.0f GB. LAMMPS %s. Measured %s. Regenerate: `%s`."
                 % (prov.cpu, prov.cores, prov.mem_gb, prov.version, prov.date, prov.command))
