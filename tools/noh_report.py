@@ -16,13 +16,12 @@ in unchanged (planar: rho 1).  Printed (and with --json written):
 
 import argparse
 import json
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sod_report import length_weights, read_last_snapshot  # noqa: E402
+from riemann_sph_tools.dumps import read_last_snapshot
+from riemann_sph_tools.profile_errors import length_weights
 
 X0, RHO_SHOCKED, SHOCK_SPEED = 0.5, 4.0, 1.0 / 3.0
 

@@ -9,15 +9,13 @@ on 2 cores), and is shared with tools/bench."""
 import os
 import shutil
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 from conftest import LMP, REPO, clean_environment, gas_box_commands
 
-sys.path.insert(0, str(REPO / "tools"))
-import bench  # noqa: E402
+import benchmarks as bench  # noqa: E402  (tools/benchmarks, on the path from conftest)
 
 REFUSAL = ("this build has the strength/heat paths compiled out (RIEMANN_SPH_PHYSICS=gas)")
 
