@@ -38,9 +38,15 @@
 using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
-// method muscl: h = eta (D_i + D_j)/2 with this eta unless smoothing is given
-// (doc/pair_sph_riemann.md: chosen from the Noh, Sod and shock2d convergence studies)
-static constexpr double MUSCL_SMOOTHING = 1.0;
+// method muscl: h = eta (D_i + D_j)/2 with this eta (by kernel dimension) unless smoothing
+// is given.  A uniform lattice at rest with the summed density is stable only in windows of
+// eta: measured (test_quiescent.py, doc/pair_sph_riemann.md) round-off growing to 1e-4 of
+// the sound speed within 10^3 steps at eta = 1 in 2D and 3D and at 1.35-1.5, staying at
+// round-off at 1 (1D), 1.25 (2D), 1.3 (3D)
+static constexpr double MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.25, 1.3};
+// method muscl: density sums per force call (each with the diameters of the last)
+static constexpr int DENSITY_PASSES = 2;
+static constexpr int DENSITY_SETUP_PASSES = 50;
 
 /* ---------------------------------------------------------------------- */
 
@@ -490,7 +496,8 @@ void PairSPHRiemann::resolve_method()
     continuity_mean = 1;
     gradient_correction = given_or(correction_choice, 1);
     limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
-    smoothing = smoothing_choice > 0.0 ? smoothing_choice : MUSCL_SMOOTHING;
+    const int dim = kernel_dim ? kernel_dim : domain->dimension;
+    smoothing = smoothing_choice > 0.0 ? smoothing_choice : MUSCL_SMOOTHING[dim];
   } else {
     if (limiter_choice != NOT_GIVEN && limiter_choice != static_cast<int>(Limiter::NONE))
       error->all(FLERR,
@@ -690,46 +697,13 @@ void PairSPHRiemann::compute(int eflag, int vflag)
       mechanics_on && solver == MEAN && (viscosity_quadratic > 0.0 || viscosity_linear > 0.0);
   switch (kernel_dim) {
     case 1:
-      compute_diameters<1>(nall);
-      if (density_summation()) {
-        sum_density<1>();
-        compute_particle_states(nall);
-        compute_diameters<1>(nall);
-      }
-      if (reconstruct())
-        compute_gradients<1, true>();
-      else if (gradient_correction)
-        compute_gradients<1, false>();
-      if (viscous) add_artificial_viscosity<1>();
-      eval_dispatch<1>();
+      compute_passes<1>(nall, viscous);
       break;
     case 2:
-      compute_diameters<2>(nall);
-      if (density_summation()) {
-        sum_density<2>();
-        compute_particle_states(nall);
-        compute_diameters<2>(nall);
-      }
-      if (reconstruct())
-        compute_gradients<2, true>();
-      else if (gradient_correction)
-        compute_gradients<2, false>();
-      if (viscous) add_artificial_viscosity<2>();
-      eval_dispatch<2>();
+      compute_passes<2>(nall, viscous);
       break;
     default:
-      compute_diameters<3>(nall);
-      if (density_summation()) {
-        sum_density<3>();
-        compute_particle_states(nall);
-        compute_diameters<3>(nall);
-      }
-      if (reconstruct())
-        compute_gradients<3, true>();
-      else if (gradient_correction)
-        compute_gradients<3, false>();
-      if (viscous) add_artificial_viscosity<3>();
-      eval_dispatch<3>();
+      compute_passes<3>(nall, viscous);
       break;
   }
 
@@ -743,6 +717,37 @@ void PairSPHRiemann::compute(int eflag, int vflag)
   }
   if (plane_stress_on) apply_plane_stress();
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   the neighbour passes of one force call in their order: the diameters,
+   the summed density (method muscl), the correction matrices and gradients,
+   the viscous pressure of solver mean, the pair loop
+------------------------------------------------------------------------- */
+
+template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
+{
+  compute_diameters<DIM>(nall);
+  if (density_summation()) {
+    // the density sums with the diameters of the last density, twice: once more with the
+    // diameters they give, since a shock compresses the gas by more than the kernel's
+    // lag within a step (measured on Noh, doc/validation.md)
+    // at a run's setup the sums are iterated to their fixed point (the density that the
+    // diameters it gives reproduce), so that a lattice at rest starts in equilibrium
+    const int passes = update->setupflag ? DENSITY_SETUP_PASSES : DENSITY_PASSES;
+    for (int pass = 0; pass < passes; pass++) {
+      const double change = sum_density<DIM>();
+      compute_diameters<DIM>(nall);
+      if (update->setupflag && change <= 1.0e-15) break;
+    }
+    compute_particle_states(nall);
+  }
+  if (reconstruct())
+    compute_gradients<DIM, true>();
+  else if (gradient_correction)
+    compute_gradients<DIM, false>();
+  if (viscous) add_artificial_viscosity<DIM>();
+  eval_dispatch<DIM>();
 }
 
 /* ----------------------------------------------------------------------

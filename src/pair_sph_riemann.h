@@ -155,9 +155,10 @@ class PairSPHRiemann : public Pair {
   double longitudinal_wave_speed(double bulk_speed, double shear_modulus, double rho) const;
   void grow_per_atom_arrays();
   template <int DIM, bool FIELDS> void compute_gradients();
-  template <int DIM> void sum_density();
+  template <int DIM> double sum_density();
   double *density_sums;    // density summation: sum_j W_ij of each particle
   template <int DIM> void compute_diameters(int nall);
+  template <int DIM> void compute_passes(int nall, bool viscous);
   template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT, bool RECONSTRUCT>
   void eval();
   template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, bool RECONSTRUCT>

@@ -27,13 +27,15 @@
 #include "force.h"
 #include "neigh_list.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
-template <int DIM> void PairSPHRiemann::sum_density()
+// returns the largest relative change of an owned density (over all ranks)
+template <int DIM> double PairSPHRiemann::sum_density()
 {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -61,13 +63,19 @@ template <int DIM> void PairSPHRiemann::sum_density()
   }
   comm_payload = CommPayload::DENSITY;
   if (newton) comm->reverse_comm(this, 1);
+  double change = 0.0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    rho[i] = rmass[i] * density_sums[i];
+    const double summed = rmass[i] * density_sums[i];
+    change = std::max(change, std::fabs(summed - rho[i]) / summed);
+    rho[i] = summed;
   }
   comm->forward_comm(this, 1);
+  double change_all = 0.0;
+  MPI_Allreduce(&change, &change_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  return change_all;
 }
 
-template void PairSPHRiemann::sum_density<1>();
-template void PairSPHRiemann::sum_density<2>();
-template void PairSPHRiemann::sum_density<3>();
+template double PairSPHRiemann::sum_density<1>();
+template double PairSPHRiemann::sum_density<2>();
+template double PairSPHRiemann::sum_density<3>();

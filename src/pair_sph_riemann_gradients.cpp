@@ -31,7 +31,7 @@ using namespace RiemannSPH;
 template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
 {
   constexpr int COLUMNS = FIELDS ? GRADIENT_COLUMNS : 6;
-  gradient_columns = COLUMNS;
+
   comm_payload = CommPayload::GRADIENTS;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -39,7 +39,8 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
   const double *const *x = atom->x;
   const double *const *vest = atom->vest;
   const double *rmass = atom->rmass, *rho = atom->rho;
-  if (nall > 0) memset(&gradients[0][0], 0, sizeof(double) * GRADIENT_COLUMNS * nall);
+  // the array has COLUMNS columns (grow_per_atom_arrays allocates by the same rule)
+  if (nall > 0) memset(&gradients[0][0], 0, sizeof(double) * COLUMNS * nall);
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];

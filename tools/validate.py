@@ -4,6 +4,8 @@
 Sections (one module each in tools/validation/, which runs its cases, analyses and
 plots them and writes its part of the document):
 
+ 0. muscl: the default method for ideal gases against the paper's scheme (Noh, Sod, blast,
+    shock2d, the gas box's cost);
  1. sod: the paper's Fig. 3 shock tube (errors, convergence, schemes, plateaus);
  2. lammps_shock_tube: LAMMPS's own SPH shock tube against sph/idealgas, and the kernel on a
     stretched lattice with the smoothing / transport / correction variants;
@@ -33,7 +35,7 @@ import tempfile
 
 from riemann_sph_tools import REPO, runner as lammps
 from validation import (blast, conservation, contact, fig4, heat, impact, lammps_shock_tube,
-                        plate, rubber, sliding, sod, stability)
+                        muscl, plate, rubber, sliding, sod, stability)
 from validation.common import FIGURES
 
 
@@ -58,6 +60,7 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         lines = header()
+        lines += muscl.section(tmp)
         lines += sod.section(tmp, ns)
         lines += lammps_shock_tube.section(tmp)
         blast_lines = blast.section(tmp)

@@ -78,7 +78,7 @@ def count_flops(runner):
         cmd = [valgrind, "--tool=callgrind", "--dump-instr=yes", "--collect-atstart=no",
                "--toggle-collect=*%s*" % EVAL_PATTERN, "--callgrind-out-file=%s" % outfile,
                runner.lmp, "-in", str(path), "-var", "n", str(FLOP_N), "-var", "steps",
-               str(FLOP_STEPS), "-log", str(log)]
+               str(FLOP_STEPS), "-var", "method", "paper", "-log", str(log)]
         t0 = time.monotonic()
         proc = lammps.run(cmd, cwd=REPO, env=runner.environment())
         wall = time.monotonic() - t0

@@ -31,19 +31,22 @@ class Method:
     variables: tuple     # -var NAME VALUE pairs of in.shock2d (riemann only)
 
 
+PAPER = (("method", "paper"),)
 METHODS = (
     Method("idealgas", "sph/idealgas (LAMMPS)", False, ()),
-    Method("acoustic", "sph/riemann acoustic euler", True, ()),
-    Method("exact", "sph/riemann exact euler", True, (("solver", "exact"),)),
-    Method("kdk", "sph/riemann acoustic kdk", True, (("scheme", "kdk"),)),
-    Method("mean", "sph/riemann acoustic euler, continuity mean", True,
-           (("continuity", "mean"),)),
-    Method("transport", "sph/riemann acoustic euler, transport contact", True,
-           (("transport", "contact"),)),
-    Method("transport15", "sph/riemann acoustic euler, transport contact, smoothing 1.5", True,
-           (("transport", "contact"), ("smoothing", "1.5"))),
-    Method("corrected", "sph/riemann acoustic euler, transport contact, correction gradient",
-           True, (("transport", "contact"), ("correction", "gradient"))),
+    Method("muscl", "sph/riemann default (method muscl, kdk)", True, (("method", "muscl"),)),
+    Method("acoustic", "sph/riemann paper, acoustic euler", True, PAPER),
+    Method("exact", "sph/riemann paper, exact euler", True, PAPER + (("solver", "exact"),)),
+    Method("kdk", "sph/riemann paper, acoustic kdk", True, PAPER + (("scheme", "kdk"),)),
+    Method("mean", "sph/riemann paper, acoustic euler, continuity mean", True,
+           PAPER + (("continuity", "mean"),)),
+    Method("transport", "sph/riemann paper, acoustic euler, transport contact", True,
+           PAPER + (("transport", "contact"),)),
+    Method("transport15", "sph/riemann paper, acoustic euler, transport contact, smoothing 1.5",
+           True, PAPER + (("transport", "contact"), ("smoothing", "1.5"))),
+    Method("corrected",
+           "sph/riemann paper, acoustic euler, transport contact, correction gradient", True,
+           PAPER + (("transport", "contact"), ("correction", "gradient"))),
 )
 METHOD = {m.key: m for m in METHODS}
 
@@ -174,7 +177,7 @@ def orders(points, attr="l1"):
 
 
 MARKERS = {"idealgas": ("k", "o", "-"), "acoustic": ("C0", "s", "-"), "exact": ("C1", "^", "-"),
-           "kdk": ("C2", "D", "--"), "mean": ("C3", "v", ":"), "transport": ("C4", "P", "-"),
+           "kdk": ("C2", "D", "--"), "muscl": ("C5", "*", "-"), "mean": ("C3", "v", ":"), "transport": ("C4", "P", "-"),
            "transport15": ("C5", "X", "-."), "corrected": ("C6", "*", "-")}
 
 

@@ -101,7 +101,7 @@ set type 1 mass {rho_left * PAIR_DX}
 set type 2 sph/rho {rho_right}
 set type 2 sph/e {e_right}
 set type 2 mass {rho_right * PAIR_DX}
-pair_style sph/riemann kernel 1d
+pair_style sph/riemann kernel 1d method paper
 pair_coeff * * parshikov-medin.materials gas-gamma1.4 gas-gamma1.4
 fix integrate all sph/riemann
 run 0

@@ -146,11 +146,13 @@ def run_idealgas(out, lammps_source):
                     lammps_source)
 
 
-def run_riemann(out, lammps_source):
-    """examples/lammps-shock-tube/in.shock2d through tools/lmp (which builds the plugin first),
-    its dump in OUT: (result dict, (x, rho) at t = 20)."""
+def run_riemann(out, lammps_source, method="muscl"):
+    """examples/lammps-shock-tube/in.shock2d through tools/lmp (which builds the plugin first)
+    with pair method METHOD (the default muscl, or paper), its dump in OUT: (result dict,
+    (x, rho) at t = 20)."""
     output = _run(runner.command(["-in", "examples/lammps-shock-tube/in.shock2d", "-log", "none",
-                                  "-nocite", "-var", "out", out], lmp=REPO / "tools/lmp"), REPO)
+                                  "-nocite", "-var", "out", out, "-var", "method", method],
+                                 lmp=REPO / "tools/lmp"), REPO)
     _, _, cols = dumps.read_last_snapshot(out / "riemann.dump")
     return _measure(output, "sph/riemann", cols["x"], cols["c_state[1]"], lammps_source)
 

@@ -12,7 +12,7 @@ from validation.common import FIGURES
 
 
 def run_blast(out, solver, factor="2.0", smoothing="1.0"):
-    done = lammps.run_example("blast/in.blast", [("out", out), ("solver", solver),
+    done = lammps.run_example("blast/in.blast", [("out", out), ("method", "paper"), ("solver", solver),
                                                  ("factor", factor), ("smoothing", smoothing)],
                               check=False)
     loop = lammps.loops(done.stdout)

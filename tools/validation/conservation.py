@@ -6,10 +6,14 @@ import numpy as np
 from riemann_sph_tools.scenes import commands, gas_box_commands, new_lammps, per_atom, totals
 
 
-def box_run(steps, scheme="euler", energy="conservative", beta=None, speed=20.0, stats=False, n=6):
+def box_run(steps, scheme="euler", energy="conservative", beta=None, speed=20.0, stats=False, n=6,
+            method="paper"):
+    """The gas box with pair method METHOD (the paper's unless told: sections 4 and 5
+    describe its continuity equation (14) and the schemes of its fix)."""
     volume = (n * 0.01) ** 3    # gas_box_commands: n x n x n particles of 1 cm
     lmp = new_lammps()
-    text = gas_box_commands(n=n, speed=speed, scheme=scheme, energy=energy)
+    text = gas_box_commands(n=n, speed=speed, scheme=scheme, energy=energy,
+                            extra_pair="method " + method)
     if beta is not None:
         text = text.replace(f"energy {energy}", f"energy {energy} beta {beta}")
     commands(lmp, text)

@@ -15,7 +15,7 @@ def section(tmp):
     out = tmp / "shock2d"
     source = os.environ["LAMMPS_SOURCE_DIR"]
     ideal, ideal_profile = shock_tube.run_idealgas(out, source)
-    riemann, riemann_profile = shock_tube.run_riemann(out, source)
+    riemann, riemann_profile = shock_tube.run_riemann(out, source, method="paper")
     shock_tube.plot_profiles(FIGURES / "shock2d.png", {"sph/idealgas": ideal_profile,
                                                       "sph/riemann": riemann_profile}, source)
     lines = ["## 2. LAMMPS's own SPH shock tube against pair sph/idealgas", "",
@@ -84,6 +84,7 @@ def shock_tube_variants(tmp):
             out = tmp / f"shock2d_{smoothing}_{continuity}_{transport}_{correction}"
             out.mkdir(parents=True)
             stdout = run_example("lammps-shock-tube/in.shock2d", growth=4, smoothing=smoothing,
+                                 method="paper",
                                  continuity=continuity, transport=transport,
                                  correction=correction, out=out)
             _, _, c = dumps.read_last_snapshot(out / "riemann.dump")

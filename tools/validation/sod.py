@@ -20,7 +20,7 @@ SOD_RIGHT = (1200.0, 0.0, 1.0e4, 3.0)
 
 def run_sod(out, n, scheme="euler", continuity="contact"):
     transport = "contact" if continuity.endswith("-transport") else "particle"
-    stdout = run_example("sod/in.sod", N=n, out=out, scheme=scheme,
+    stdout = run_example("sod/in.sod", N=n, out=out, scheme=scheme, method="paper",
                          continuity=continuity.replace("-transport", ""), transport=transport)
     stem = out / f"sod_N{n}_{scheme}_{continuity}"
     errors = json.loads(stem.with_suffix(".json").read_text())

@@ -1,5 +1,7 @@
 """Memory errors: a second atom_style command and clear (with the plugin
-auto-loaded through LAMMPS_PLUGIN_PATH) run clean under valgrind memcheck.
+auto-loaded through LAMMPS_PLUGIN_PATH) run clean under valgrind memcheck, through the
+passes of both methods (the default muscl first, then the paper's with the correction
+gradient: arrays of other widths).
 
 Open MPI's own start-up is silenced by its shipped suppression file; any
 invalid read or write, or use of uninitialised memory, fails the test."""
@@ -18,7 +20,7 @@ run 5
 write_restart {restart}
 clear
 read_restart {restart}
-pair_style sph/riemann
+pair_style sph/riemann method paper correction gradient
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
 fix integrate all sph/riemann
 run 5

@@ -1,0 +1,210 @@
+"""Section 0: method muscl, the default for ideal gases, against the paper's scheme (method
+paper) on the shock problems of the issue "Shocks that converge": the planar Noh problem,
+Sod's problems, the blast shell, LAMMPS's shock2d, and the cost on the 3D gas box."""
+
+import json
+import os
+import shutil
+
+import numpy as np
+
+import exact_riemann
+from riemann_sph_tools import dumps, runner as lammps, shock_tube
+from validation.common import FIGURES
+
+NOH_NS = (100, 200, 400, 800)
+SOD_NS = (100, 200, 400, 800)
+BLAST_LEFT = (1.0, 0.0, 3.0e10, 1.3)
+BLAST_RIGHT = (1.0, 0.0, 1.0e5, 1.4)
+
+
+def _run(example, variables, check=False):
+    done = lammps.run_example(example, variables, check=check)
+    loops = lammps.loops(done.stdout)
+    return done, (loops[-1].time if loops else None)
+
+
+def noh(tmp):
+    rows = []
+    for method in ("muscl", "paper"):
+        for n in NOH_NS if method == "muscl" else (100, 400):
+            out = tmp / ("noh_%s_%d" % (method, n))
+            done, loop = _run("noh/in.noh", [("N", n), ("method", method), ("out", out)])
+            if done.returncode != 0:
+                rows.append({"method": method, "n": n, "error": lammps.error_line(done.stdout)})
+                continue
+            m = json.loads((out / ("noh_N%d_%s.json" % (n, method))).read_text())
+            m.update(method=method, n=n, loop=loop)
+            rows.append(m)
+            if n in (100, 400):
+                shutil.copy(out / ("noh_N%d_%s.png" % (n, method)),
+                            FIGURES / ("noh_N%d_%s.png" % (n, method)))
+    return rows
+
+
+def sod(tmp):
+    rows = []
+    for case in ("paper", "sod"):
+        for method in ("muscl", "paper"):
+            for n in SOD_NS:
+                out = tmp / ("sod_%s_%s_%d" % (case, method, n))
+                done, loop = _run("sod/in.sod", [("N", n), ("method", method), ("case", case),
+                                                 ("out", out)])
+                row = {"case": case, "method": method, "n": n, "loop": loop}
+                if done.returncode != 0:
+                    row["error"] = lammps.error_line(done.stdout)
+                else:
+                    stem = ("sod1978" if case == "sod" else "sod") + "_N%d_default_%s" % (
+                        n, "muscl" if method == "muscl" else "contact")
+                    row.update(json.loads((out / (stem + ".json")).read_text()))
+                rows.append(row)
+    return rows
+
+
+def order(l1, ns):
+    return float(-np.polyfit(np.log(ns), np.log(l1), 1)[0])
+
+
+def blast(tmp):
+    rows = []
+    wave = exact_riemann.wave_pattern(BLAST_LEFT, BLAST_RIGHT)
+    for method, solver in (("muscl", "twoshock"), ("muscl", "exact"), ("paper", "exact")):
+        out = tmp / ("blast_%s_%s" % (method, solver))
+        done, loop = _run("blast/in.blast", [("N", 400), ("method", method), ("solver", solver),
+                                             ("out", out)])
+        row = {"method": method, "solver": solver, "loop": loop}
+        if done.returncode != 0:
+            row["error"] = lammps.error_line(done.stdout)
+        else:
+            stem = str(out / ("blast_N400_%s_f2.0" % solver))
+            errors = json.loads(open(stem + ".json").read())
+            _, _, c = dumps.read_last_snapshot(stem + ".dump")
+            t = errors["t"]
+            x, rho = c["x"], c["c_state[1]"]
+            shell = (x > 0.05 + wave["u_star"] * t) & (x < 0.05 + wave["right"][1] * t)
+            row.update(l1_rho=errors["rho"], median=float(np.median(rho[shell])),
+                       peak=float(rho[(x > 0.05) & (x < 0.1)].max()))
+        rows.append(row)
+    return rows, wave["rho_star_r"]
+
+
+def shock2d(tmp):
+    source = os.environ["LAMMPS_SOURCE_DIR"]
+    out = tmp / "shock2d_muscl"
+    ideal, _ = shock_tube.run_idealgas(out, source)
+    muscl, _ = shock_tube.run_riemann(out, source, method="muscl")
+    out2 = tmp / "shock2d_paper"
+    paper, _ = shock_tube.run_riemann(out2, source, method="paper")
+    return {"sph/idealgas": ideal, "method muscl": muscl, "method paper": paper}
+
+
+def gasbox_cost(tmp):
+    """Loop time of 100 steps of the 8000-particle gas box, each method, the same run."""
+    rows = {}
+    for method in ("muscl", "paper"):
+        times = []
+        for _ in range(3):
+            done, loop = _run("gas-box/in.gasbox", [("n", 20), ("steps", 100), ("method", method)],
+                              check=True)
+            times.append(loop)
+        rows[method] = min(times)
+    return rows
+
+
+def fmt(v, spec="%.4g"):
+    return "-" if v is None else spec % v
+
+
+def section(tmp):
+    noh_rows = noh(tmp)
+    sod_rows = sod(tmp)
+    blast_rows, rho_shell = blast(tmp)
+    s2d = shock2d(tmp)
+    cost = gasbox_cost(tmp)
+    muscl_noh = [r for r in noh_rows if r["method"] == "muscl" and "l1_rho" in r]
+    lines = ["## 0. Method muscl (the default for ideal gases) against the paper's scheme", ""]
+    # summary against the targets of the issue
+    l1 = {r["n"]: r["l1_rho"] for r in muscl_noh}
+    orders = {}
+    for case in ("paper", "sod"):
+        for method in ("muscl", "paper"):
+            pts = [(r["n"], r["rho"]) for r in sod_rows
+                   if r["case"] == case and r["method"] == method and "rho" in r]
+            orders[(case, method)] = order([p[1] for p in pts], [p[0] for p in pts]) \
+                if len(pts) >= 2 else None
+    muscl_blast = next(r for r in blast_rows if r["method"] == "muscl" and "median" in r)
+    s2d_l1 = s2d["method muscl"]["l1_rho"]
+    lines += ["Targets (issue \"Shocks that converge\"), method muscl with the defaults:", "",
+              "| target | measured | met |", "|---|---|---|",
+              "| Noh L1 <= 0.035 at N = 100 | %s | %s |" % (fmt(l1.get(100)), "yes" if l1.get(100, 1) <= 0.035 else "no"),
+              "| Noh L1 <= 0.013 at N = 400 | %s | %s |" % (fmt(l1.get(400)), "yes" if l1.get(400, 1) <= 0.013 else "no"),
+              "| Noh order >= 0.7 (100 to 800) | %s | %s |" % (
+                  fmt(order([l1[n] for n in sorted(l1)], sorted(l1)), "%.2f") if len(l1) > 1 else "-",
+                  "yes" if len(l1) > 1 and order([l1[n] for n in sorted(l1)], sorted(l1)) >= 0.7 else "no"),
+              "| Sod (Fig. 3) L1(rho) order >= 0.6 | %s | %s |" % (
+                  fmt(orders[("paper", "muscl")], "%.2f"), "yes" if (orders[("paper", "muscl")] or 0) >= 0.6 else "no"),
+              "| Sod (1978) L1(rho) order >= 0.6 | %s | %s |" % (
+                  fmt(orders[("sod", "muscl")], "%.2f"), "yes" if (orders[("sod", "muscl")] or 0) >= 0.6 else "no"),
+              "| blast shell within 10 %% of %.2f at 400 particles (median) | %.4f | %s |" % (
+                  rho_shell, muscl_blast["median"], "yes" if abs(muscl_blast["median"] / rho_shell - 1) <= 0.1 else "no"),
+              "| shock2d L1(rho)/0.75 <= 0.008 at s = 1 | %.4f | %s |" % (s2d_l1, "yes" if s2d_l1 <= 0.008 else "no"),
+              "", "Why the misses: the Noh error stops falling beyond N = 200 because entropy "
+              "left unevenly by the shock's formation near the centre (pressure uniform, "
+              "density in a zig-zag) is not in equilibrium with a summed density between "
+              "particles of equal mass: the zig-zag grows instead of staying frozen "
+              "(`doc/pair_sph_riemann.md`). On shock2d the 2D lattice's free ends and the "
+              "rarefaction keep part of the paper scheme's plateau bias.", ""]
+    lines += ["### Planar Noh (`examples/noh`, `tools/noh_report.py`)", "",
+              "gamma 5/3, cold gas at u = +1 | -1, t = 0.6; L1 = integral over [0.5, 1.5] of "
+              "|rho - rho_exact| dx (Spheral's measure: GSPH 0.0484, CRKSPH 0.0506, SPH 0.0538 at "
+              "N = 100); plateau: the mean density of the shocked gas away from the centre and "
+              "the shock (exact 4); dip: the lowest density at the centre (wall heating).", "",
+              "| method | N | L1 rho | L1 u | plateau | largest deviation | dip | loop s |",
+              "|---|---|---|---|---|---|---|---|"]
+    for r in noh_rows:
+        if "error" in r:
+            lines.append("| %s | %d | stopped: %s | | | | | |" % (r["method"], r["n"], r["error"]))
+        else:
+            lines.append("| %s | %d | %.4g | %.3g | %.4f | %.3g | %.3f | %s |" % (
+                r["method"], r["n"], r["l1_rho"], r["l1_u"], r["plateau_rho"],
+                r["plateau_deviation"], r["dip_rho"], fmt(r["loop"], "%.3g")))
+    lines += ["", "![Noh N=100 muscl](figures/noh_N100_muscl.png)",
+              "![Noh N=400 muscl](figures/noh_N400_muscl.png)",
+              "![Noh N=100 paper](figures/noh_N100_paper.png)", ""]
+    lines += ["### Sod's problems (`examples/sod`: Fig. 3, and `-var case sod` for Sod 1978)", "",
+              "L1 errors normalised by each field's range (`tools/sod_report.py`).", "",
+              "| case | method | N | L1 rho | L1 u | L1 p | loop s |", "|---|---|---|---|---|---|---|"]
+    for r in sod_rows:
+        if "error" in r:
+            lines.append("| %s | %s | %d | stopped: %s | | | |" % (r["case"], r["method"], r["n"], r["error"]))
+        else:
+            lines.append("| %s | %s | %d | %.4g | %.4g | %.4g | %s |" % (
+                r["case"], r["method"], r["n"], r["rho"], r["u"], r["p"], fmt(r["loop"], "%.3g")))
+    lines += ["", "Observed orders of L1(rho) in N: " + ", ".join(
+        "%s %s %s" % (case, method, fmt(v, "%.2f")) for (case, method), v in orders.items()), ""]
+    lines += ["### Blast wave at 400 particles (`examples/blast -var N 400`)", "",
+              "| method | solver | L1 rho | shell median (exact %.3f) | peak | loop s |" % rho_shell,
+              "|---|---|---|---|---|---|"]
+    for r in blast_rows:
+        if "error" in r:
+            lines.append("| %s | %s | stopped: %s | | | |" % (r["method"], r["solver"], r["error"]))
+        else:
+            lines.append("| %s | %s | %.4g | %.4f | %.3f | %s |" % (
+                r["method"], r["solver"], r["l1_rho"], r["median"], r["peak"], fmt(r["loop"], "%.3g")))
+    lines += ["", "### LAMMPS's shock2d at s = 1", "",
+              "| style | L1 rho / 0.75 | steps | loop s | neighbours/atom |", "|---|---|---|---|---|"]
+    for name, r in s2d.items():
+        lines.append("| %s | %.4g | %d | %.3g | %s |" % (name, r["l1_rho"], r["steps"], r["loop_time"],
+                                                       fmt(r["neighbours_per_atom"], "%.1f")))
+    lines += ["", "### Cost on the 3D gas box (8000 particles, 100 steps, best of 3, one run)", "",
+              "| method | loop s | particle-steps/s |", "|---|---|---|"]
+    for method, t in cost.items():
+        lines.append("| %s | %.3g | %.3g |" % (method, t, 8000 * 100 / t))
+    lines += ["", "method muscl costs %.1fx the paper's scheme per step here (three neighbour "
+              "passes more: two density sums and the gradients, and smoothing 1.3 in 3D: %s)."
+              % (cost["muscl"] / cost["paper"], "more neighbours"), "",
+              "Quiescent states (a uniform gas at rest and a stationary contact 1.4 | 1 on one "
+              "lattice) stay at rest to round-off for 10^4 steps in 1D, 2D and 3D: "
+              "`unittest/python/test_quiescent.py`.", "",
+              "Regenerate: `tools/validate` (one case: `tools/lmp -in examples/noh/in.noh -var N 400`).", ""]
+    return lines

@@ -1,0 +1,79 @@
+"""Quiescent states with the default method muscl: a uniform gas at rest and a stationary
+contact discontinuity (density 1.4 | 1 at equal pressure 1, one lattice, the masses carrying
+the density step) stay at rest to round-off for 10^4 steps, in 1D, 2D and 3D (periodic
+boxes, two contacts).  Both hold exactly in the continuum; in method muscl the summed
+density of particles on one lattice keeps its step exactly, every pair sees the same
+pressure on both sides (no gradient, no reconstruction, P* = P), and the forces cancel by
+the lattice's symmetry, so only round-off remains: velocities below 1e-9 of the sound
+speed, densities unchanged to 1e-12.  This needs the default smoothing of each dimension
+(1, 1.25, 1.3): at others the uniform lattice is unstable (round-off grows to 1e-4 of the
+sound speed within 10^3 steps at eta = 1 in 2D and 3D, doc/pair_sph_riemann.md).  The paper's method fails the contact (its continuity
+equation (14) moves the interface: density errors of tens of per cent, doc/validation.md).
+"""
+
+import numpy as np
+import pytest
+
+from conftest import new_lammps, per_atom
+
+STEPS = 10000
+
+
+def box(dim, n, contact):
+    """n particles along x (4 across in 2D/3D) of spacing dx; the right half lighter when
+    contact, so that its density is 1 against 1.4."""
+    dx = 0.01
+    mass = dx ** dim
+    across = 4 if dim > 1 else 1
+    hy = 0.5 * across * dx
+    z = f"{-hy} {hy}" if dim == 3 else f"{-0.5 * dx} {0.5 * dx}"
+    boundary = "p p p" if dim > 1 else "p f f"
+    if dim == 2:
+        boundary = "p p p"
+    right = 1.0 if contact else 1.4
+    return f"""
+units si
+atom_style sph/riemann
+dimension {3 if dim != 2 else 2}
+boundary {boundary}
+atom_modify map array
+region box block 0 {n * dx} {-hy if dim > 1 else -0.5 * dx} {hy if dim > 1 else 0.5 * dx} {z} units box
+create_box 1 box
+lattice {"sq" if dim == 2 else "sc"} {dx} origin 0.5 0.5 {0.0 if dim == 2 else 0.5}
+create_atoms 1 box
+region right block {0.5 * n * dx} INF INF INF INF INF units box
+set group all sph/rho 1.4
+set group all mass {1.4 * mass}
+set region right sph/rho {right}
+set region right mass {right * mass}
+set group all sph/e {1.0 / (0.4 * 1.4)}
+set region right sph/e {1.0 / (0.4 * right)}
+pair_style sph/riemann kernel {dim}d
+pair_coeff * * gas-dynamics.materials diatomic-gas
+neighbor {0.3 * dx} bin
+fix integrate all sph/riemann
+{"fix line all setforce NULL 0 0" if dim == 1 else ""}
+"""
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("contact", [False, True], ids=["uniform", "contact"])
+def test_quiescent_state_stays_at_rest(dim, contact):
+    lmp = new_lammps()
+    try:
+        lmp.commands_string(box(dim, 40 if dim == 1 else 16, contact))
+        lmp.command("run 0")
+        rho0 = per_atom(lmp, "rho").copy()
+        lmp.command(f"run {STEPS}")
+        v = per_atom(lmp, "v")
+        rho = per_atom(lmp, "rho")
+        c = np.sqrt(1.4 * 1.0 / rho.max())    # the smallest sound speed
+        assert np.abs(v).max() < 1e-9 * c
+        assert np.abs(rho - rho0).max() < 1e-12 * rho0.max()
+        # the summed density is the given one times the lattice sum of kernel (47) at the
+        # default smoothing (within 0.5 %); a contact keeps its ratio 1.4 exactly
+        assert rho0.max() == pytest.approx(1.4, rel=5e-3)
+        if contact:
+            assert rho0.max() / rho0.min() == pytest.approx(1.4, rel=1e-12)
+    finally:
+        lmp.close()
