@@ -13,7 +13,7 @@
    of unequal masses on one lattice keep their density steps (a contact
    discontinuity stays sharp); through a shock the density follows the
    particle spacing, where a continuity equation integrated with SPH
-   divergences drifts from it (doc/theory.md).  At a free surface the sum
+   divergences drifts from it (doc/theory.md section 15).  At a free surface the sum
    loses part of its support: the density of the outermost particles is
    low (about 0.75 of the bulk in 1D at eta = 1).
 ------------------------------------------------------------------------- */
