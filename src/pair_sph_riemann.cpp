@@ -46,6 +46,7 @@ using namespace RiemannSPH;
 static constexpr double MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.25, 1.3};
 // method muscl: density sums per force call (each with the diameters of the last)
 static constexpr int DENSITY_PASSES = 2;
+static constexpr double MUSCL_FREE_SURFACE_GROWTH = 1.5;
 static constexpr int DENSITY_SETUP_PASSES = 50;
 
 /* ---------------------------------------------------------------------- */
@@ -80,7 +81,7 @@ void PairSPHRiemann::set_defaults()
   method = METHOD_PAPER;
   limiter = static_cast<int>(Limiter::NONE);
   kernel_dim = 0;
-  growth = 1.25;
+  growth_choice = 0.0;    // not given
   smoothing = 1.0;
   continuity_factor = 2.0;
   continuity_mean = 0;
@@ -211,8 +212,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
     } else if (key == "mechanics") {
       mechanics_on = utils::logical(FLERR, value, false, lmp);
     } else if (key == "growth") {
-      growth = utils::numeric(FLERR, value, false, lmp);
-      if (!(growth >= 1.0))
+      growth_choice = utils::numeric(FLERR, value, false, lmp);
+      if (!(growth_choice >= 1.0))
         error->all(FLERR, "Pair style sph/riemann: growth must be >= 1, not {}", value);
     } else if (key == "smoothing") {
       smoothing_choice = utils::numeric(FLERR, value, false, lmp);
@@ -447,6 +448,12 @@ void PairSPHRiemann::init_style()
   double dmax = 0.0;
   MPI_Allreduce(&dmax_local, &dmax, 1, MPI_DOUBLE, MPI_MAX, world);
   if (!(dmax > 0.0)) error->all(FLERR, "Pair style sph/riemann: no particles to size the cutoff");
+  // growth: as given, else 1.25; method muscl with a free surface (a non-periodic boundary)
+  // 1.5, since its summed density makes the outermost particles up to 1.33x larger in
+  // diameter at once (1D, doc/pair_sph_riemann.md)
+  growth = growth_choice > 0.0
+      ? growth_choice
+      : (method == METHOD_MUSCL && domain->nonperiodic ? MUSCL_FREE_SURFACE_GROWTH : 1.25);
   cut_global = kernel_support * smoothing * growth * dmax;
   choose_skin(dmax);
 }

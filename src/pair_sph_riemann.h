@@ -85,7 +85,7 @@ class PairSPHRiemann : public Pair {
   // the keywords as given (NOT_GIVEN: the default of the method, resolved in init_style)
   static constexpr int NOT_GIVEN = -1;
   int method_choice, solver_choice, continuity_choice, correction_choice, limiter_choice;
-  double smoothing_choice;
+  double smoothing_choice, growth_choice;
   // in effect for this run
   int method;                    // METHOD_PAPER or METHOD_MUSCL
   int limiter;                   // RiemannSPH::Limiter of the reconstruction (method muscl)
