@@ -699,7 +699,6 @@ void PairSPHRiemann::compute(int eflag, int vflag)
     comm_payload = CommPayload::DEVIATORIC_STRESS;
     comm->forward_comm(this, 6);
   }
-  compute_particle_states(nall);
   const bool viscous =
       mechanics_on && solver == MEAN && (viscosity_quadratic > 0.0 || viscosity_linear > 0.0);
   switch (kernel_dim) {
@@ -728,7 +727,8 @@ void PairSPHRiemann::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    the neighbour passes of one force call in their order: the diameters,
-   the summed density (method muscl), the correction matrices and gradients,
+   the summed density (method muscl), the particle states (pressure,
+   impedance) of that density, the correction matrices and gradients,
    the viscous pressure of solver mean, the pair loop
 ------------------------------------------------------------------------- */
 
@@ -747,8 +747,8 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
       compute_diameters<DIM>(nall);
       if (update->setupflag && change <= 1.0e-15) break;
     }
-    compute_particle_states(nall);
   }
+  compute_particle_states(nall);    // pressure, impedance (and T) of the density in use
   if (reconstruct())
     compute_gradients<DIM, true>();
   else if (gradient_correction)
