@@ -170,18 +170,14 @@ def parse_objdump(text):
     return instructions
 
 
-def parse_callgrind(text, function):
-    """Self cost (Ir: executions) per instruction address of the function whose name
-    contains `function`, and how often it was called, from a callgrind output file made
-    with --dump-instr=yes. The line after a calls= line is the inclusive cost of that
-    call and is not the function's own cost."""
+def callgrind_records(text):
+    """The records of a callgrind output file made with --dump-instr=yes, in order:
+    ('fn', name) where the costs of a function start, ('cfn', name) for the callee of the next
+    calls= line, ('calls', count), and ('cost', fields, inclusive) for each cost line, with
+    inclusive True for the line after a calls= line (the inclusive cost of that call, not the
+    function's own). Compressed names ('fn=(12)') are expanded."""
     names = {}
-    current = None
-    address = 0
     after_calls = False
-    counts = {}
-    calls = 0
-    callee = None
     for line in text.splitlines():
         if not line or line.startswith("#"):
             continue
@@ -191,34 +187,49 @@ def parse_callgrind(text, function):
             if m:
                 if m.group(2):
                     names[m.group(1)] = m.group(2)
-                name = names.get(m.group(1), "")
-                if head == "fn":
-                    current = name
-                else:
-                    callee = name
+                yield ("fn" if head == "fn" else "cfn", names.get(m.group(1), ""))
             continue
         if head == "calls":
             after_calls = True
-            if callee is not None and function in callee:
-                calls += int(line.split("=", 1)[1].split()[0])
+            yield ("calls", int(line.split("=", 1)[1].split()[0]))
             continue
         if "=" in head or not (line[0] in "+-*0123456789"):
             continue
-        fields = line.split()
-        pos = fields[0]
-        if pos.startswith("0x"):
-            address = int(pos, 16)
-        elif pos.startswith("+"):
-            address += int(pos[1:], 16) if pos[1:].startswith("0x") else int(pos[1:])
-        elif pos.startswith("-"):
-            address -= int(pos[1:], 16) if pos[1:].startswith("0x") else int(pos[1:])
-        elif pos != "*":
-            address = int(pos, 0)
-        if after_calls:
-            after_calls = False
-            continue
-        if current is not None and function in current and len(fields) >= 3:
-            counts[address] = counts.get(address, 0) + int(fields[2])
+        yield ("cost", line.split(), after_calls)
+        after_calls = False
+
+
+def parse_callgrind(text, function):
+    """Self cost (Ir: executions) per instruction address of the function whose name
+    contains `function`, and how often it was called, from a callgrind output file made
+    with --dump-instr=yes (callgrind_records)."""
+    current = None
+    callee = None
+    address = 0
+    counts = {}
+    calls = 0
+    for record in callgrind_records(text):
+        kind = record[0]
+        if kind == "fn":
+            current = record[1]
+        elif kind == "cfn":
+            callee = record[1]
+        elif kind == "calls":
+            if callee is not None and function in callee:
+                calls += record[1]
+        else:
+            fields, inclusive = record[1], record[2]
+            pos = fields[0]
+            if pos.startswith("0x"):
+                address = int(pos, 16)
+            elif pos.startswith("+"):
+                address += int(pos[1:], 16) if pos[1:].startswith("0x") else int(pos[1:])
+            elif pos.startswith("-"):
+                address -= int(pos[1:], 16) if pos[1:].startswith("0x") else int(pos[1:])
+            elif pos != "*":
+                address = int(pos, 0)
+            if not inclusive and current is not None and function in current and len(fields) >= 3:
+                counts[address] = counts.get(address, 0) + int(fields[2])
     return counts, calls
 
 
@@ -242,33 +253,15 @@ def hottest_instance(text, prefix):
     'PairSPHRiemann::eval<') that executed the most instructions of its own in a callgrind
     output file, as template_instance() names it; None if none ran. Its clones (the
     compiler's split-off '.cold' parts) count with it."""
-    names = {}
     cost = {}
     current = None
-    after_calls = False
-    for line in text.splitlines():
-        if not line or line.startswith("#"):
-            continue
-        head = line.split("=", 1)[0]
-        if head in ("fn", "cfn", "cfni"):
-            m = re.match(r"^c?fni?=\((\d+)\)(?: (.*))?$", line)
-            if m:
-                if m.group(2):
-                    names[m.group(1)] = m.group(2)
-                if head == "fn":
-                    current = template_instance(names.get(m.group(1), ""), prefix)
-            continue
-        if head == "calls":
-            after_calls = True
-            continue
-        if "=" in head or not (line[0] in "+-*0123456789"):
-            continue
-        if after_calls:             # the inclusive cost of a call, not the caller's own
-            after_calls = False
-            continue
-        fields = line.split()
-        if current is not None and len(fields) >= 3:
-            cost[current] = cost.get(current, 0) + int(fields[2])
+    for record in callgrind_records(text):
+        if record[0] == "fn":
+            current = template_instance(record[1], prefix)
+        elif record[0] == "cost":
+            fields, inclusive = record[1], record[2]
+            if not inclusive and current is not None and len(fields) >= 3:
+                cost[current] = cost.get(current, 0) + int(fields[2])
     return max(cost, key=cost.get) if cost else None
 
 

@@ -13,20 +13,9 @@ c_state[1] = density, c_state[2] = specific internal energy; see --col-*).
 Pressure of each particle: P = (gamma - 1) rho e, with gamma_L for particles
 left of (or on) the exact contact position x0 + u* t and gamma_R right of it.
 
-Error measure.  For q in rho, u, p, e:
-
-    L1(q) = sum_i w_i |q_num,i - q_exact(x_i)| / sum_i w_i   (xmin <= x_i <= xmax)
-            divided by a scale of q,
-
-with w_i the particle's length along x (half the distance between its two
-neighbours in x), so that the norm is the usual integral over x, whatever
-the particle spacing (a compressed shell of many particles is not
-over-weighted).  The scale of q is the range (max - min) of the exact
-solution over [xmin, xmax]: for a Sod-type problem that is the initial jump
-of rho, p and e and |u*| for the velocity; for a blast wave with equal
-initial densities it is the height of the density spike.  Should a range
-vanish it falls back to max |q_exact| and then to 1; the scales used are
-printed as comment lines.
+Error measure: the length-weighted L1 error of rho, u, p and e over [xmin, xmax], each
+divided by the range of its exact profile (riemann_sph_tools/profile_errors.py); the
+scales used are printed as comment lines.
 
 The exact solution is exact_riemann.sample (Toro, "Riemann Solvers and
 Numerical Methods for Fluid Dynamics", ch. 4).
