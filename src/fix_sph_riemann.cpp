@@ -79,10 +79,10 @@ static constexpr double BETA_HEAT_CLEARY_DEFAULT = 0.15;
 ------------------------------------------------------------------------- */
 
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), scheme(KDK), scheme_given(0), kdk_storage(0), density_summed(0), beta(0.0),
-    beta_heat(0.0), beta_heat_given(0), from_temperature(0), energy_set_from_temperature(0),
-    adapt(1), energy_paper(0), dtmax(0.0), tstop(0.0), have_prediction(0), stored(nullptr),
-    pair(nullptr), avec(nullptr), negative_energy_warned(0), spacing_list(nullptr), stress_set(0)
+    Fix(lmp, narg, arg), scheme(KDK), scheme_given(0), kdk_storage(0), beta(0.0), beta_heat(0.0),
+    beta_heat_given(0), from_temperature(0), energy_set_from_temperature(0), adapt(1),
+    energy_paper(0), dtmax(0.0), tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr),
+    avec(nullptr), negative_energy_warned(0), spacing_list(nullptr), stress_set(0)
 {
   avec = AtomVecSPHRiemann::instance(lmp);
   if (!avec) error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
@@ -208,7 +208,6 @@ void FixSPHRiemann::init()
     if (scheme == EULER) free_kdk_storage();
   }
   if (scheme == KDK && !kdk_storage) allocate_kdk_storage();
-  density_summed = pair->density_summation();
 
   // what the fix cannot do: minimisation (no potential energy; Minimize calls
   // no integrating fix, so the atoms would stay put or be lost) and rRESPA
@@ -362,7 +361,7 @@ void FixSPHRiemann::swap_stored()
   double *rho = atom->rho;
   double *esph = atom->esph;
   for (int i = 0; i < nlocal; i++) {
-    if (!density_summed) std::swap(rho[i], stored[i][0]);
+    if (!pair->density_summation()) std::swap(rho[i], stored[i][0]);
     std::swap(esph[i], stored[i][1]);
   }
 }
@@ -389,7 +388,7 @@ void FixSPHRiemann::kick(int i, double dt)
   double de = atom->desph[i];
   if (!energy_paper) de += work_correction / m;
   atom->esph[i] += dt * de;
-  if (density_summed) return;    // the pair sums rho at every force call
+  if (pair->density_summation()) return;    // the pair sums rho at every force call
   const double eps_dt = atom->drho[i] / atom->rho[i] * dt;
   atom->rho[i] *= (2.0 + eps_dt) / (2.0 - eps_dt);
 }
@@ -715,7 +714,7 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
       stored[i][0] = atom->rho[i];
       stored[i][1] = atom->esph[i];
       atom->esph[i] += dth * atom->desph[i];
-      if (density_summed) continue;    // the force call sums rho at the new positions
+      if (pair->density_summation()) continue;    // the force call sums rho at the new positions
       const double eps_dt = atom->drho[i] / atom->rho[i] * dth;
       atom->rho[i] *= (2.0 + eps_dt) / (2.0 - eps_dt);
     }
@@ -735,7 +734,7 @@ void FixSPHRiemann::final_integrate()
     if (!(mask[i] & groupbit)) continue;
     // back to the half-step state, keeping the prediction for restarts
     // (a summed density is that of the new positions already)
-    if (!density_summed) std::swap(atom->rho[i], stored[i][0]);
+    if (!pair->density_summation()) std::swap(atom->rho[i], stored[i][0]);
     std::swap(atom->esph[i], stored[i][1]);
     kick(i, dth);
     check_state(i);

@@ -52,8 +52,7 @@ class FixSPHRiemann : public Fix {
   enum Scheme { EULER = 0, KDK = 1 };
   int scheme;
   int scheme_given;    // scheme keyword given (else: kdk for method muscl, euler for paper)
-  int kdk_storage;
-  int density_summed;    // the pair sums the density (method muscl): rho is not integrated     // 'stored' allocated, with its callbacks and restart data
+  int kdk_storage;     // 'stored' allocated, with its callbacks and restart data
   void allocate_kdk_storage();
   void free_kdk_storage();
   double beta;    // Courant factor of (B.17)
