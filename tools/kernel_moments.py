@@ -13,9 +13,15 @@ of the two spacings, so with the paper's h = D the gradient, and with it the
 density rate of (14) and the pressure force, is off by g(a) - 1.
 
     /usr/bin/python3 tools/kernel_moments.py [--smoothing 1 1.5 2] [--aspect ...] [--json F]
+
+With --surfaces it prints instead det M, M = sum_j V grad_i W_ij (x) (x_j - x_i),
+of a particle of a square (2D) or cubic (3D) lattice with all its neighbours, at
+a plane free surface (half-space), an edge and a corner: the values that the
+determinant floors of src/core/gradient.h are set against.
 """
 
 import argparse
+import itertools
 import json
 import math
 import sys
@@ -49,13 +55,51 @@ def gradient_moment(aspect, smoothing, dim=2):
     return total
 
 
+def moment_determinant(dim, smoothing, keep):
+    """det M of a lattice particle (spacing 1) whose neighbours satisfy keep(offset)."""
+    norm = {2: 1.0 / (0.7 * math.pi * smoothing ** 2), 3: 1.0 / (math.pi * smoothing ** 3)}[dim]
+    reach = int(2.0 * smoothing) + 1
+    m = [[0.0] * dim for _ in range(dim)]
+    for offset in itertools.product(range(-reach, reach + 1), repeat=dim):
+        r = math.sqrt(sum(c * c for c in offset))
+        if r == 0.0 or not keep(offset):
+            continue
+        c = -shape_derivative(r / smoothing) * norm / (smoothing * r)
+        for a in range(dim):
+            for b in range(dim):
+                m[a][b] += c * offset[a] * offset[b]
+    if dim == 2:
+        return m[0][0] * m[1][1] - m[0][1] * m[1][0]
+    return (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]))
+
+
+def surface_table(smoothings):
+    """det M at the free surfaces of a lattice, by dimension and smoothing."""
+    places = {"full": lambda o: True,
+              "half-space": lambda o: o[0] <= 0,
+              "edge": lambda o: o[0] <= 0 and o[1] <= 0,
+              "corner": lambda o: all(c <= 0 for c in o)}
+    print("dim  smoothing  " + "  ".join(f"{p:>10}" for p in places))
+    for dim in (2, 3):
+        for s in smoothings:
+            row = [moment_determinant(dim, s, keep) for keep in places.values()]
+            print(f"{dim:<3}  {s:<9g}  " + "  ".join(f"{v:10.4f}" for v in row))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--smoothing", type=float, nargs="+", default=[1.0, 1.5, 2.0])
     ap.add_argument("--aspect", type=float, nargs="+",
                     default=[0.5, 0.625, 0.8, 1.0, 1.25, 1.6, 2.0])
     ap.add_argument("--json")
+    ap.add_argument("--surfaces", action="store_true",
+                    help="det M at the free surfaces of a lattice instead")
     args = ap.parse_args(argv)
+    if args.surfaces:
+        surface_table(args.smoothing)
+        return 0
     table = {s: {a: gradient_moment(a, s) for a in args.aspect} for s in args.smoothing}
     print("smoothing  " + "  ".join(f"a={a:<6g}" for a in args.aspect))
     for s, row in table.items():

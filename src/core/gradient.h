@@ -17,20 +17,26 @@
 
 namespace RiemannSPH {
 
-// Below this determinant of M (1 on a full lattice) a particle is taken to sit at a free
-// surface or among too few neighbours, and its correction is the identity.
+// Below this determinant of M (1 on a full lattice) a particle of a fluid is taken to sit at
+// a free surface or among too few neighbours, and its correction is the identity.
 constexpr double moment_determinant_floor = 0.7;
+// Solids (method muscl) need the correction at their free surfaces, where the velocity
+// gradient makes the stress: det M of a lattice's half-space is 0.29-0.43, of its corner
+// 0.14 (2D) and 0.021 (3D, smoothing 1.3) (tools/kernel_moments.py); a particle whose
+// neighbours lie nearly on a line or plane (det -> 0) keeps the identity.
+constexpr double moment_determinant_floor_solid = 0.01;
 
 // Makes a DIM-dimensional moment matrix a full 3x3 one (unit entries in the unused
 // directions), then replaces it by its inverse; the identity (and false) where the
-// determinant is below moment_determinant_floor.
-template <int DIM> inline bool invert_moment_matrix(double *a)
+// determinant is below floor.
+template <int DIM>
+inline bool invert_moment_matrix(double *a, double floor = moment_determinant_floor)
 {
   if constexpr (DIM < 3) a[2] = 1.0, a[4] = a[5] = 0.0;
   if constexpr (DIM < 2) a[1] = 1.0, a[3] = 0.0;
   const double det = a[0] * (a[1] * a[2] - a[5] * a[5]) - a[3] * (a[3] * a[2] - a[5] * a[4]) +
       a[4] * (a[3] * a[5] - a[1] * a[4]);
-  if (!(det > moment_determinant_floor)) {
+  if (!(det > floor)) {
     a[0] = a[1] = a[2] = 1.0;
     a[3] = a[4] = a[5] = 0.0;
     return false;
