@@ -15,8 +15,10 @@
      eps = (1/rho) drho/dt > 0 under compression, the consistent update of
      d ln rho / dt = eps is the one above (see doc/theory.md).
 
-   kdk: kick-drift-kick on (U, E, rho) with predicted values of U, E, rho
-     at the end of the step used in the force call (second order).
+   kdk: kick-drift-kick on (U, E, rho, S) with predicted values of U, E,
+     rho, S at the end of the step used in the force call (second order);
+     each half kick of S is (B.11) with the rotation (B.14) and the return
+     (A.9)-(A.10) over half the step.
 
    Energy: the pair's dE/dt uses the velocity at the force call; the
    default 'energy conservative' replaces it by the mean velocity of the
@@ -257,10 +259,6 @@ void FixSPHRiemann::init()
     else
       beta = (kdim == 1) ? 0.8 : 0.3;
   }
-  if (pair->strength() && scheme != EULER)
-    error->all(FLERR,
-               "Fix sph/riemann: materials with strength need scheme euler (kdk does not yet "
-               "integrate the deviatoric stress)");
   if (!force->newton_pair && comm->me == 0)
     error->warning(FLERR,
                    "Fix sph/riemann: with newton off the pair rates are computed twice "
@@ -346,6 +344,7 @@ void FixSPHRiemann::setup(int /*vflag*/)
       for (int i = 0; i < nlocal; i++) {
         stored[i][0] = atom->rho[i];
         stored[i][1] = atom->esph[i];
+        for (int k = 0; k < 6; k++) stored[i][2 + k] = avec->sdev[i][k];
       }
       have_prediction = 1;
     }
@@ -357,13 +356,16 @@ void FixSPHRiemann::setup(int /*vflag*/)
 
 void FixSPHRiemann::swap_stored()
 {
-  const int nlocal = atom->nlocal;
-  double *rho = atom->rho;
-  double *esph = atom->esph;
-  for (int i = 0; i < nlocal; i++) {
-    if (!pair->density_summation()) std::swap(rho[i], stored[i][0]);
-    std::swap(esph[i], stored[i][1]);
-  }
+  for (int i = 0; i < atom->nlocal; i++) swap_stored(i);
+}
+
+// the atom's state and the stored one exchanged (a summed density is not integrated)
+void FixSPHRiemann::swap_stored(int i)
+{
+  if (!pair->density_summation()) std::swap(atom->rho[i], stored[i][0]);
+  std::swap(atom->esph[i], stored[i][1]);
+  if (pair->strength())
+    for (int k = 0; k < 6; k++) std::swap(avec->sdev[i][k], stored[i][2 + k]);
 }
 
 /* ----------------------------------------------------------------------
@@ -702,7 +704,8 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
       if (!(mask[i] & groupbit)) continue;
       double shift[3] = {0.0, 0.0, 0.0};
       if (transport) pair->transport_correction(i, shift);
-      kick(i, dth);    // half kick: U, E, rho at n+1/2
+      kick(i, dth);    // half kick: U, E, rho (and S) at n+1/2
+      if (strength) update_stress(i, dth);
       check_state(i);
       if (heat_on) update_temperature(i);
       const double dtm = dth / atom->rmass[i];
@@ -714,6 +717,10 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
       stored[i][0] = atom->rho[i];
       stored[i][1] = atom->esph[i];
       atom->esph[i] += dth * atom->desph[i];
+      if (strength) {
+        for (int k = 0; k < 6; k++) stored[i][2 + k] = avec->sdev[i][k];
+        update_stress(i, dth);
+      }
       if (pair->density_summation()) continue;    // the force call sums rho at the new positions
       const double eps_dt = atom->drho[i] / atom->rho[i] * dth;
       atom->rho[i] *= (2.0 + eps_dt) / (2.0 - eps_dt);
@@ -727,6 +734,7 @@ void FixSPHRiemann::final_integrate()
 {
   if (scheme != KDK) return;
   const bool heat_on = pair->heat_model() != PairSPHRiemann::HEAT_NONE;
+  const bool strength = pair->strength();
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const double dth = 0.5 * update->dt;
@@ -734,9 +742,9 @@ void FixSPHRiemann::final_integrate()
     if (!(mask[i] & groupbit)) continue;
     // back to the half-step state, keeping the prediction for restarts
     // (a summed density is that of the new positions already)
-    if (!pair->density_summation()) std::swap(atom->rho[i], stored[i][0]);
-    std::swap(atom->esph[i], stored[i][1]);
+    swap_stored(i);
     kick(i, dth);
+    if (strength) update_stress(i, dth);
     check_state(i);
     if (heat_on) update_temperature(i);
   }
@@ -846,40 +854,36 @@ void FixSPHRiemann::restart(char *buf)
 
 double FixSPHRiemann::memory_usage()
 {
-  return kdk_storage ? 2.0 * atom->nmax * sizeof(double) : 0.0;
+  return kdk_storage ? double(STORED_COLUMNS) * atom->nmax * sizeof(double) : 0.0;
 }
 
 void FixSPHRiemann::grow_arrays(int nmax)
 {
-  memory->grow(stored, nmax, 2, "fix_sph_riemann:stored");
+  memory->grow(stored, nmax, STORED_COLUMNS, "fix_sph_riemann:stored");
 }
 
 void FixSPHRiemann::copy_arrays(int i, int j, int /*delflag*/)
 {
-  stored[j][0] = stored[i][0];
-  stored[j][1] = stored[i][1];
+  for (int k = 0; k < STORED_COLUMNS; k++) stored[j][k] = stored[i][k];
 }
 
 int FixSPHRiemann::pack_exchange(int i, double *buf)
 {
-  buf[0] = stored[i][0];
-  buf[1] = stored[i][1];
-  return 2;
+  for (int k = 0; k < STORED_COLUMNS; k++) buf[k] = stored[i][k];
+  return STORED_COLUMNS;
 }
 
 int FixSPHRiemann::unpack_exchange(int nlocal, double *buf)
 {
-  stored[nlocal][0] = buf[0];
-  stored[nlocal][1] = buf[1];
-  return 2;
+  for (int k = 0; k < STORED_COLUMNS; k++) stored[nlocal][k] = buf[k];
+  return STORED_COLUMNS;
 }
 
 int FixSPHRiemann::pack_restart(int i, double *buf)
 {
-  buf[0] = 3;    // number of values including this count
-  buf[1] = stored[i][0];
-  buf[2] = stored[i][1];
-  return 3;
+  buf[0] = STORED_COLUMNS + 1;    // number of values including this count
+  for (int k = 0; k < STORED_COLUMNS; k++) buf[1 + k] = stored[i][k];
+  return STORED_COLUMNS + 1;
 }
 
 void FixSPHRiemann::unpack_restart(int nlocal, int nth)
@@ -888,16 +892,15 @@ void FixSPHRiemann::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   m++;
-  stored[nlocal][0] = extra[nlocal][m++];
-  stored[nlocal][1] = extra[nlocal][m++];
+  for (int k = 0; k < STORED_COLUMNS; k++) stored[nlocal][k] = extra[nlocal][m++];
 }
 
 int FixSPHRiemann::size_restart(int /*nlocal*/)
 {
-  return 3;
+  return STORED_COLUMNS + 1;
 }
 
 int FixSPHRiemann::maxsize_restart()
 {
-  return 3;
+  return STORED_COLUMNS + 1;
 }

@@ -65,8 +65,10 @@ class FixSPHRiemann : public Fix {
   int energy_paper;                   // 1: E += dt dE/dt as printed; 0: energy-consistent update
   double dtmax;                       // upper bound on the adaptive time step (0 = none)
   double tstop;                       // adaptive steps land exactly on this time (0 = none)
-  int have_prediction;    // KDK: 'stored' holds the predicted rho, E of the last force call
-  double **stored;        // KDK: [0] density, [1] energy (half step or prediction)
+  int have_prediction;    // KDK: 'stored' holds the predicted state of the last force call
+  // KDK: [0] density, [1] energy, [2-7] deviatoric stress (half step or prediction)
+  static constexpr int STORED_COLUMNS = 8;
+  double **stored;
   class PairSPHRiemann *pair;
   class AtomVecSPHRiemann *avec;    // looked up once: kick and update_stress run per atom
 
@@ -74,6 +76,7 @@ class FixSPHRiemann : public Fix {
   void stable_timestep_set();
   double stable_timestep();
   void swap_stored();
+  void swap_stored(int i);
   void check_state(int i);
   void check_initial_state();
   void check_particle_spacing();

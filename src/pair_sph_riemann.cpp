@@ -44,6 +44,13 @@ using namespace RiemannSPH;
 // the sound speed within 10^3 steps at eta = 1 in 2D and 3D and at 1.35-1.5, staying at
 // round-off at 1 (1D), 1.25 (2D), 1.3 (3D)
 static constexpr double MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.25, 1.3};
+// method muscl for solids: the collocated velocity gradient cannot see particle-scale modes,
+// which only the limited contact dissipation holds; with eta = 1.25 they grew into a hinge
+// at the root of the 2D cantilever (12 rows, doc/validation.md section 13), with 1.5 they do
+// not; a wider kernel smooths the bending stress over more of the thickness (period 6.4 %,
+// 8.2 %, 10 % long at 1.5, 1.75, 2 with 12 rows).  1D has no transverse modes: the paper's 1
+// (Fig. 4 as accurate as the paper's scheme)
+static constexpr double SOLID_MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.5, 1.5};
 // method muscl: density sums per force call (each with the diameters of the last)
 static constexpr int DENSITY_PASSES = 2;
 static constexpr double MUSCL_FREE_SURFACE_GROWTH = 1.5;
@@ -384,7 +391,7 @@ void PairSPHRiemann::init_style()
                "(RIEMANN_SPH_PHYSICS=gas); {} needs a build with RIEMANN_SPH_PHYSICS=full",
                strength_on ? "a material with strength (G)" : "heat conduction");
 
-  if (gradient_correction && (!mechanics_on || strength_on))
+  if (gradient_correction && method == METHOD_PAPER && (!mechanics_on || strength_on))
     error->all(FLERR,
                "Pair style sph/riemann: correction gradient is implemented for fluids (no shear "
                "modulus) with mechanics yes");
@@ -448,12 +455,12 @@ void PairSPHRiemann::init_style()
   double dmax = 0.0;
   MPI_Allreduce(&dmax_local, &dmax, 1, MPI_DOUBLE, MPI_MAX, world);
   if (!(dmax > 0.0)) error->all(FLERR, "Pair style sph/riemann: no particles to size the cutoff");
-  // growth: as given, else 1.25; method muscl with a free surface (a non-periodic boundary)
+  // growth: as given, else 1.25; method muscl for fluids with a free surface (a non-periodic boundary)
   // 1.5, since its summed density makes the outermost particles up to 1.33x larger in
   // diameter at once (1D, doc/pair_sph_riemann.md)
   growth = growth_choice > 0.0
       ? growth_choice
-      : (method == METHOD_MUSCL && domain->nonperiodic ? MUSCL_FREE_SURFACE_GROWTH : 1.25);
+      : (density_summation() && domain->nonperiodic ? MUSCL_FREE_SURFACE_GROWTH : 1.25);
   cut_global = kernel_support * smoothing * growth * dmax;
   choose_skin(dmax);
 }
@@ -472,18 +479,14 @@ void PairSPHRiemann::resolve_method()
   const bool paper_keywords = solver_choice == MEAN || transport_contact;
   // the summed density of method muscl loses part of its support at a free surface: the
   // default for liquids (which have free surfaces) stays the paper's until the boundary
-  // work (doc/pair_sph_riemann.md, Restrictions)
+  // work (doc/pair_sph_riemann.md, Restrictions); solids integrate their density
   bool all_gases = true;
   for (int itype = 1; itype <= atom->ntypes; itype++)
     if (material_of_type(itype).eos != EosKind::IDEAL_GAS) all_gases = false;
   method = given_or(method_choice,
-                    strength_on || !mechanics_on || paper_keywords || !all_gases ? METHOD_PAPER
-                                                                                 : METHOD_MUSCL);
+                    mechanics_on && !paper_keywords && (all_gases || strength_on) ? METHOD_MUSCL
+                                                                                  : METHOD_PAPER);
   if (method == METHOD_MUSCL) {
-    if (strength_on)
-      error->all(FLERR,
-                 "Pair style sph/riemann: method muscl is implemented for fluids; materials with "
-                 "a shear modulus G need method paper (their default)");
     if (!mechanics_on)
       error->all(FLERR, "Pair style sph/riemann: method muscl needs mechanics yes");
     if (solver_choice == MEAN)
@@ -499,12 +502,19 @@ void PairSPHRiemann::resolve_method()
                  "Pair style sph/riemann: method muscl uses the continuity form (6) with the "
                  "particle velocities (continuity mean); continuity contact (14) belongs to method "
                  "paper");
-    solver = given_or(solver_choice, TWO_SHOCK);
+    if (strength_on && solver_choice != NOT_GIVEN && solver_choice != ACOUSTIC)
+      error->all(FLERR,
+                 "Pair style sph/riemann: method muscl for materials with a shear modulus G "
+                 "dissipates by the acoustic breakup (23)-(24): solver acoustic, not {}",
+                 solver_choice == EXACT ? "exact" : "twoshock");
+    solver = given_or(solver_choice, strength_on ? ACOUSTIC : TWO_SHOCK);
     continuity_mean = 1;
     gradient_correction = given_or(correction_choice, 1);
     limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
     const int dim = kernel_dim ? kernel_dim : domain->dimension;
-    smoothing = smoothing_choice > 0.0 ? smoothing_choice : MUSCL_SMOOTHING[dim];
+    smoothing = smoothing_choice > 0.0
+        ? smoothing_choice
+        : (strength_on ? SOLID_MUSCL_SMOOTHING[dim] : MUSCL_SMOOTHING[dim]);
   } else {
     if (limiter_choice != NOT_GIVEN && limiter_choice != static_cast<int>(Limiter::NONE))
       error->all(FLERR,
@@ -666,8 +676,8 @@ void PairSPHRiemann::grow_per_atom_arrays()
   else if (grow || !transport_sums)
     memory->grow(transport_sums, nmax, 4, "pair:transport_sums");
   // the correction matrix alone (6) or with the gradients of the reconstruction
-  const int columns = reconstruct() ? GRADIENT_COLUMNS : 6;
-  if (!gradient_correction && !reconstruct()) {
+  const int columns = gradient_fields() ? GRADIENT_COLUMNS : 6;
+  if (!gradient_correction && !gradient_fields()) {
     memory->destroy(gradients);
   } else if (grow || !gradients || columns != gradient_columns) {
     memory->destroy(gradients);
@@ -749,7 +759,7 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
     }
   }
   compute_particle_states(nall);    // pressure, impedance (and T) of the density in use
-  if (reconstruct())
+  if (gradient_fields())
     compute_gradients<DIM, true>();
   else if (gradient_correction)
     compute_gradients<DIM, false>();

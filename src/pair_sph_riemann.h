@@ -63,9 +63,12 @@ class PairSPHRiemann : public Pair {
   int transport() const { return transport_contact; }
   enum Method { METHOD_PAPER = 0, METHOD_MUSCL = 1 };
   int method_in_use() const { return method; }
-  // method muscl: the density is summed over the neighbours (pair_sph_riemann_density.cpp),
-  // the fix does not integrate it
-  bool density_summation() const { return method == METHOD_MUSCL; }
+  // method muscl for fluids: the density is summed over the neighbours
+  // (pair_sph_riemann_density.cpp), the fix does not integrate it; solids, whose bodies
+  // have free surfaces, integrate d rho/dt = -rho div v
+  bool density_summation() const { return method == METHOD_MUSCL && !strength_on; }
+  // method muscl for materials with a shear modulus (core/solid_gradient_terms.h)
+  bool solid_muscl() const { return method == METHOD_MUSCL && strength_on; }
   void transport_correction(int i, double *correction) const;
   int heat_model() const { return heat; }
   int mechanics() const { return mechanics_on; }
@@ -144,6 +147,9 @@ class PairSPHRiemann : public Pair {
   {
     return method == METHOD_MUSCL && limiter != static_cast<int>(RiemannSPH::Limiter::NONE);
   }
+  // the gradient pass computes the fields' gradients, not only L: for the reconstruction,
+  // and for the velocity gradient that the elastic terms of method muscl are made of
+  bool gradient_fields() const { return reconstruct() || solid_muscl(); }
   double **comm_array(int &columns) const;
   void set_defaults();
   void resolve_method();

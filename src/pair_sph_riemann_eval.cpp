@@ -18,6 +18,7 @@
 #include "core/reconstruction.h"
 #include "core/riemann_exact.h"
 #include "core/riemann_two_shock.h"
+#include "core/solid_gradient_terms.h"
 #include "core/strength.h"
 
 #include "atom.h"
@@ -40,8 +41,13 @@ template <int DIM> void PairSPHRiemann::eval_dispatch()
   const int solver = mechanics_on ? (strength_on ? ELASTIC : this->solver) : NO_MECHANICS;
   // solver mean is standard SPH: the continuity form makes no difference there
   if (solver == ELASTIC) {
+    // method muscl: the gradient form with the dissipation of the reconstructed contact
+    // (RECONSTRUCT true; limiter none gives it first-order normal velocities)
     if constexpr (STRENGTH_AND_HEAT_COMPILED) {
-      if (newton)
+      if (solid_muscl())
+        newton ? eval_heat_dispatch<DIM, 1, CONTINUITY_MEAN, ELASTIC, true>()
+               : eval_heat_dispatch<DIM, 0, CONTINUITY_MEAN, ELASTIC, true>();
+      else if (newton)
         continuity_mean ? eval_heat_dispatch<DIM, 1, CONTINUITY_MEAN, ELASTIC, false>()
                         : eval_heat_dispatch<DIM, 1, CONTINUITY_CONTACT, ELASTIC, false>();
       else
@@ -192,6 +198,19 @@ void PairSPHRiemann::eval()
     if constexpr (HEAT != HEAT_NONE)
       ti = {rmass[i], rho[i], temperature_local[i], type_lambda[itype], type_cv[itype]};
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
+    if constexpr (SOLVER == ELASTIC && RECONSTRUCT) {
+      // method muscl, the particle's own terms from its corrected velocity gradient
+      // (core/solid_gradient_terms.h): d rho/dt = -rho div v, dE/dt = sigma : grad v / rho,
+      // dS/dt = 2 G dev(sym grad v) and the rotation rate curl v / 2
+      const double *grad_v = correction[i] + 12;
+      drhoi -= rho[i] * velocity_divergence(grad_v);
+      desphi += stress_power(pressure[i], from_voigt(sdev[i]), grad_v) / rho[i];
+      add_voigt(rates[i], 2.0 * type_shear[itype], deviatoric_strain_rate(grad_v));
+      const Vec3 w = rotation_rate(grad_v);
+      rates[i][6] += w.x;
+      rates[i][7] += w.y;
+      rates[i][8] += w.z;
+    }
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -214,47 +233,90 @@ void PairSPHRiemann::eval()
       const bool j_owned_here = NEWTON_PAIR || j < nlocal;
 
       if constexpr (SOLVER == ELASTIC) {
-        // elastic-plastic contact, (23)-(28), in (31), (32), (14), (A.4), (A.6)
         const double inv_r = 1.0 / r;
         const Vec3 e{dx * inv_r, dy * inv_r, dz * inv_r};
         const Vec3 dr{dx, dy, dz};
         const Vec3 ui{vxi, vyi, vzi}, uj{vest[j][0], vest[j][1], vest[j][2]};
         const SymTensor si = from_voigt(sdev[i]), sj = from_voigt(sdev[j]);
-        Vec3 ti = stress_vector(pressure[i], si, e), tj = stress_vector(pressure[j], sj, e);
-        double zti = impedance_t[i], ztj = impedance_t[j];
         const bool slip = type_pair_slip[itype * (ntypes + 1) + type[j]];
-        if (slip) {
-          // free slip (55): no shear stress across a contact of different materials
-          ti = dot(ti, e) * e;
-          tj = dot(tj, e) * e;
-          zti = ztj = 0.0;
-        }
-        const SolidContact c =
-            solid_contact({ui, ti, impedance[i], zti}, {uj, tj, impedance[j], ztj}, e);
-        // separate bodies hold no tension: a slipping contact that would pull opens
-        if (slip && dot(c.traction, e) > 0.0) continue;
-        // F_i = -k sigma*, m_i dE_i = k sigma*.(U_i - U*); j sees the axis -e and the
-        // stress vector -sigma*: F_j = -F_i, m_j dE_j = -k sigma*.(U_j - U*)
-        const double k = 2.0 * rmass[i] * rmass[j] * dw / (rho[i] * rho[j] * h);
-        // across a slipping contact each side keeps its own tangential velocity
-        const Vec3 du_i = slip ? (dot(ui, e) - dot(c.velocity, e)) * e : ui - c.velocity;
-        const Vec3 du_j = slip ? (dot(uj, e) - dot(c.velocity, e)) * e : uj - c.velocity;
-        const double fx = -k * c.traction.x, fy = -k * c.traction.y, fz = -k * c.traction.z;
-        fxi += fx;
-        fyi += fy;
-        fzi += fz;
-        desphi += k * dot(c.traction, du_i) / rmass[i];
-        const double ustar = CONTINUITY == CONTINUITY_MEAN ? 0.5 * (dot(ui, e) + dot(uj, e))
-                                                           : dot(c.velocity, e);
-        drhoi -= continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw * (dot(ui, e) - ustar);
-        const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
-        add_stress_rates(rates[i], 2.0 * type_shear[itype], ci, du_i, dr, r);
-        if (j_owned_here) {
-          add_pair_force(f[j], fsph[j], -fx, -fy, -fz);
-          desph[j] -= k * dot(c.traction, du_j) / rmass[j];
-          drho[j] +=
-              continuity_factor * rmass[i] * rho[j] / (rho[i] * h) * dw * (dot(uj, e) - ustar);
-          add_stress_rates(rates[j], 2.0 * type_shear[type[j]], cj, du_j, -1.0 * dr, r);
+        if (RECONSTRUCT && !slip) {
+          // method muscl within a body (core/solid_gradient_terms.h): the Bonet-Lok force
+          // V_i V_j (sigma_i L_i + sigma_j L_j) grad_i W_ij, grad_i W_ij = |W'|/(h r) dr, and
+          // along e the upwind part of the acoustic breakup of the reconstructed normal
+          // velocities; its work is heat, shared at the pair mean velocity
+          const double vv = rmass[i] * rmass[j] / (rho[i] * rho[j]);
+          const double c = -dw / (h * r);
+          const Vec3 central = (vv * c) *
+              (corrected_stress_vector(pressure[i], si, correction[i], dr) +
+               corrected_stress_vector(pressure[j], sj, correction[j], dr));
+          const double uni = dot(ui, e), unj = dot(uj, e);
+          const double *gi = correction[i] + 12, *gj = correction[j] + 12;
+          // e . (grad v) dr of each particle: its estimate of the normal velocity change
+          auto normal_change = [&](const double *g) {
+            return e.x * (g[0] * dx + g[1] * dy + g[2] * dz) +
+                e.y * (g[3] * dx + g[4] * dy + g[5] * dz) +
+                e.z * (g[6] * dx + g[7] * dy + g[8] * dz);
+          };
+          const PairStates un =
+              reconstruct_pair(limiter_kind, uni, unj, normal_change(gi), normal_change(gj));
+          const double dissipation =
+              normal_contact_dissipation(impedance[i], impedance[j], un.left, un.right);
+          const double kd = 2.0 * vv * (-dw) / h * dissipation;    // |k| times the stress
+          const double fx = central.x + kd * e.x, fy = central.y + kd * e.y,
+                       fz = central.z + kd * e.z;
+          fxi += fx;
+          fyi += fy;
+          fzi += fz;
+          const double umean = 0.5 * (uni + unj);
+          desphi -= kd * (uni - umean) / rmass[i];
+          if (j_owned_here) {
+            add_pair_force(f[j], fsph[j], -fx, -fy, -fz);
+            desph[j] += kd * (unj - umean) / rmass[j];
+          }
+        } else {
+          // elastic-plastic contact, (23)-(28), in (31), (32), (14), (A.4), (A.6)
+          Vec3 ti = stress_vector(pressure[i], si, e), tj = stress_vector(pressure[j], sj, e);
+          double zti = impedance_t[i], ztj = impedance_t[j];
+          if (slip) {
+            // free slip (55): no shear stress across a contact of different materials
+            ti = dot(ti, e) * e;
+            tj = dot(tj, e) * e;
+            zti = ztj = 0.0;
+          }
+          const SolidContact c =
+              solid_contact({ui, ti, impedance[i], zti}, {uj, tj, impedance[j], ztj}, e);
+          // separate bodies hold no tension: a slipping contact that would pull opens
+          if (slip && dot(c.traction, e) > 0.0) continue;
+          // F_i = -k sigma*, m_i dE_i = k sigma*.(U_i - U*); j sees the axis -e and the
+          // stress vector -sigma*: F_j = -F_i, m_j dE_j = -k sigma*.(U_j - U*)
+          const double k = 2.0 * rmass[i] * rmass[j] * dw / (rho[i] * rho[j] * h);
+          // across a slipping contact each side keeps its own tangential velocity
+          const Vec3 du_i = slip ? (dot(ui, e) - dot(c.velocity, e)) * e : ui - c.velocity;
+          const Vec3 du_j = slip ? (dot(uj, e) - dot(c.velocity, e)) * e : uj - c.velocity;
+          const double fx = -k * c.traction.x, fy = -k * c.traction.y, fz = -k * c.traction.z;
+          fxi += fx;
+          fyi += fy;
+          fzi += fz;
+          desphi += k * dot(c.traction, du_i) / rmass[i];
+          if (j_owned_here) {
+            add_pair_force(f[j], fsph[j], -fx, -fy, -fz);
+            desph[j] -= k * dot(c.traction, du_j) / rmass[j];
+          }
+          // method muscl takes the density and stress rates from each body's velocity
+          // gradient, without its contacts with other bodies
+          if constexpr (!RECONSTRUCT) {
+            const double ustar = CONTINUITY == CONTINUITY_MEAN ? 0.5 * (dot(ui, e) + dot(uj, e))
+                                                               : dot(c.velocity, e);
+            drhoi -=
+                continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw * (dot(ui, e) - ustar);
+            const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
+            add_stress_rates(rates[i], 2.0 * type_shear[itype], ci, du_i, dr, r);
+            if (j_owned_here) {
+              drho[j] +=
+                  continuity_factor * rmass[i] * rho[j] / (rho[i] * h) * dw * (dot(uj, e) - ustar);
+              add_stress_rates(rates[j], 2.0 * type_shear[type[j]], cj, du_j, -1.0 * dr, r);
+            }
+          }
         }
       } else if constexpr (MECHANICS) {
         const double inv_r = 1.0 / r;

@@ -9,7 +9,11 @@
    each velocity component; then keeps L_i = M_i^-1 and the corrected
    gradients L_i times the sums, exact for linear fields.  The ghosts get
    the results by a forward communication (the reconstruction of a pair
-   reads both particles' gradients).
+   reads both particles' gradients).  In a solid (method muscl) a pair
+   across a free-slip contact (55) joins two bodies whose velocities need
+   not be continuous: it is left out, each body's particles at that
+   contact are at a free surface, and the determinant floor is that of
+   solids (core/gradient.h).
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_riemann.h"
@@ -39,6 +43,10 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
   const double *const *x = atom->x;
   const double *const *vest = atom->vest;
   const double *rmass = atom->rmass, *rho = atom->rho;
+  const int *type = atom->type;
+  const int ntypes = atom->ntypes;
+  const bool bodies = solid_muscl();
+  const double floor = bodies ? moment_determinant_floor_solid : moment_determinant_floor;
   // the array has COLUMNS columns (grow_per_atom_arrays allocates by the same rule)
   if (nall > 0) memset(&gradients[0][0], 0, sizeof(double) * COLUMNS * nall);
 
@@ -48,6 +56,7 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
     double *gi = gradients[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
+      if (bodies && type_pair_slip[type[i] * (ntypes + 1) + type[j]]) continue;
       const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
@@ -79,7 +88,7 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
 
   for (int i = 0; i < nlocal; i++) {
     double *g = gradients[i];
-    invert_moment_matrix<DIM>(g);
+    invert_moment_matrix<DIM>(g, floor);
     if constexpr (FIELDS) {
       for (int q = 0; q < 5; q++) {
         const double sum[3] = {g[6 + 3 * q], g[7 + 3 * q], g[8 + 3 * q]};

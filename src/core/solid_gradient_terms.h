@@ -55,7 +55,7 @@ inline double velocity_divergence(const double *g)
 inline SymTensor deviatoric_strain_rate(const double *g)
 {
   const double third = velocity_divergence(g) / 3.0;
-  return {g[0] - third,           g[4] - third,           g[8] - third,
+  return {g[0] - third,        g[4] - third,        g[8] - third,
           0.5 * (g[1] + g[3]), 0.5 * (g[2] + g[6]), 0.5 * (g[5] + g[7])};
 }
 

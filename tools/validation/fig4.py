@@ -35,7 +35,7 @@ def section(tmp):
     for n in ns:
         out = tmp / f"fig4_{n}"
         out.mkdir()
-        loop = lammps.loops(run_example("fig4/in.fig4", N=n, out=out))[-1]
+        loop = lammps.loops(run_example("fig4/in.fig4", N=n, out=out, method="paper"))[-1]
         r = json.loads((out / f"fig4_N{n}.json").read_text())
         l1s.append(r["l1_sigma"])
         lines.append(f"| {n} | {loop[2]} | {float(loop[0]):.3f} | {r['l1_sigma']:.3e} | "

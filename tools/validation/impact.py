@@ -51,7 +51,7 @@ def section(tmp):
     for angle in (0, 30, 80):
         out = tmp / f"impact_{angle}"
         out.mkdir()
-        stdout = run_example("impact/in.impact", angle=angle, out=out)
+        stdout = run_example("impact/in.impact", angle=angle, out=out, method="paper")
         r = json.loads((out / f"impact_{angle}.json").read_text())
         loops = lammps.loops(stdout)
         budget = (out / f"impact_{angle}_budget.txt").read_text()

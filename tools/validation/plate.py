@@ -30,7 +30,7 @@ def section(tmp):
     for mode in ("stress", "strain"):
         out = tmp / f"strip_{mode}"
         out.mkdir()
-        run_example("plate-wave/in.strip", mode=mode, out=out)
+        run_example("plate-wave/in.strip", mode=mode, out=out, method="paper")
         _, _, c = dumps.read_last_snapshot(out / f"strip_{mode}.dump")
         x, u = np.asarray(c["x"]), np.asarray(c["vx"])
         p = np.asarray(c["c_eos[1]"])
@@ -47,7 +47,7 @@ def section(tmp):
 
     out = tmp / "disc"
     out.mkdir()
-    stdout = run_example("disc/in.disc", out=out)
+    stdout = run_example("disc/in.disc", out=out, method="paper")
     r = json.loads((out / "disc.json").read_text())
     os.replace(out / "disc.png", FIGURES / "disc.png")
     loops = lammps.loops(stdout)

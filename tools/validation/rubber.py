@@ -12,7 +12,8 @@ def section(tmp):
     for n_rows in (3, 9):    # ~133 and ~1190 particles per ring (the paper: 135 and 1080)
         out = tmp / f"rubber_{n_rows}"
         out.mkdir()
-        stdout = run_example("rubber/in.rubber", out=out, rows=n_rows)
+        stdout = run_example("rubber/in.rubber", out=out, rows=n_rows, method="paper",
+                             rubber="rubber-fig10")
         r = json.loads((out / "rubber.json").read_text())
         loop = lammps.loops(stdout)[-1]
         rows.append(f"| {n_rows} | {int(loop[3]) // 2} | {loop[2]} | {float(loop[0]):.2f} | "

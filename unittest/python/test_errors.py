@@ -271,8 +271,10 @@ def test_strength_needs_the_acoustic_solver():
     expect_run_error("solver mean", "aluminium-elastic", "", "strength (G) need solver acoustic")
 
 
-def test_strength_needs_the_euler_scheme():
-    expect_run_error("", "aluminium-elastic", "scheme kdk", "strength need scheme euler")
+def test_solid_muscl_needs_the_acoustic_solver():
+    # method muscl dissipates in solids by the acoustic breakup (23)-(24) only
+    expect_run_error("method muscl solver twoshock", "aluminium-elastic", "",
+                     "solver acoustic, not twoshock")
 
 
 def test_yield_stress_without_shear_modulus(tmp_path):
@@ -392,7 +394,7 @@ def test_bad_transport_keyword():
 
 
 def test_gradient_correction_needs_fluids():
-    expect_run_error("correction gradient", "aluminium-elastic", "",
+    expect_run_error("method paper correction gradient", "aluminium-elastic", "",
                      "correction gradient is implemented for fluids")
 
 

@@ -15,8 +15,9 @@ Bounds and why:
   tangential (y) momentum stays zero to round-off until plate material is
   deformed enough that contacts cross the interface obliquely: checked after
   the first 20 steps (the cube has moved 3 us x 1000 m/s < D sideways);
-- normal impact perforates the plate with a plug (the paper's Fig. 13 outcome),
-  from tools/impact_report.py's connectivity analysis of the last frame.
+- normal impact perforates the plate with a plug (the paper's Fig. 13 outcome)
+  with the paper's scheme, from tools/impact_report.py's connectivity analysis of
+  the last frame.  The other checks run the default, method muscl.
 """
 
 import json
@@ -75,7 +76,10 @@ def test_impact_conserves_momentum_and_energy_within_the_yield_surface(angle):
 
 
 def test_normal_impact_perforates_with_a_plug(tmp_path):
-    done = run_example("impact/in.impact", tmp_path, "angle", 0, "images", "no")
+    """The paper's scheme reproduces Fig. 13 (method muscl's outcome differs:
+    doc/validation.md section 12)."""
+    done = run_example("impact/in.impact", tmp_path, "angle", 0, "images", "no",
+                       "method", "paper")
     assert done.returncode == 0, done.stdout[-3000:]
     r = json.loads((tmp_path / "impact_0.json").read_text())
     assert r["outcome"] == "perforation"

@@ -20,8 +20,12 @@ Bounds and why:
   from (47) by tools/kernel_moments.py, not from the plugin): interior particles (support inside the disc)
   accelerate at g Omega^2 r towards the axis, to 1e-9.
 - the disc conserves linear momentum (zero) and total energy to round-off over a
-  run; its angular momentum decays (the paper's Fig. 12 finding, reproduced and
-  documented; the contact solution's tangential part damps rigid rotation).
+  run; with the paper's scheme its angular momentum decays (the paper's Fig. 12
+  finding, reproduced and documented; the contact solution's tangential part damps
+  rigid rotation); method muscl keeps it to 1e-10 (its torques cancel exactly).
+- each case runs both methods; method muscl's corrected force is exact for the
+  disc's quadratic stresses (g = 1 instead of the lattice sum), and its fronts
+  start 1.45 spacings late (START_UP_SPACINGS).
 """
 
 
@@ -41,10 +45,10 @@ C_L = np.sqrt((K + 4 * G / 3) / RHO)
 LAME = K - 2 * G / 3
 
 
-def strip_commands(mode, n=200, v=1.0, tend=5e-6):
+def strip_commands(mode, n=200, v=1.0, tend=5e-6, method="muscl"):
     text = open(REPO / "examples/plate-wave/in.strip").read().split("\nshell")[0]
     return (f"variable mode string {mode}\nvariable N string {n}\nvariable v string {v}\n"
-            f"variable tend string {tend}\n" + text)
+            f"variable tend string {tend}\nvariable method string {method}\n" + text)
 
 
 def local_compute(lmp, name):
@@ -54,14 +58,10 @@ def local_compute(lmp, name):
     return data[np.argsort(ids)]
 
 
-@pytest.mark.parametrize("mode, speed, lateral",
-                         [("stress", C_PLATE, NU), ("strain", C_L, LAME / (LAME + 2 * G))])
-def test_plate_and_plane_strain_waves(mode, speed, lateral):
-    n, v, tend = 200, 1.0, 5e-6
-    dx = 0.1 / n
+def strip_state(mode, n, v, tend, method):
     lmp = new_lammps()
     try:
-        commands(lmp, strip_commands(mode, n=n, v=v, tend=tend))
+        commands(lmp, strip_commands(mode, n=n, v=v, tend=tend, method=method))
         x = per_atom(lmp, "x")[:, 0]
         vx = per_atom(lmp, "v")[:, 0]
         s = local_compute(lmp, "s")
@@ -69,11 +69,33 @@ def test_plate_and_plane_strain_waves(mode, speed, lateral):
     finally:
         lmp.close()
     right = x > 0.05
-    front = x[right][vx[right] > -0.5 * v].max()
-    assert abs((front - 0.05) / tend - speed) < dx / tend
+    return x, vx, s, p, x[right][vx[right] > -0.5 * v].max()
+
+
+@pytest.mark.parametrize("method", ["muscl", "paper"])
+@pytest.mark.parametrize("mode, speed, lateral",
+                         [("stress", C_PLATE, NU), ("strain", C_L, LAME / (LAME + 2 * G))])
+def test_plate_and_plane_strain_waves(mode, speed, lateral, method):
+    """Method paper: the front at v/2 within one spacing of C t.  Method muscl
+    starts its fronts late (its corrected, central gradient spreads the initial
+    velocity step over the neighbours: an offset of ~2 spacings that does not
+    grow), and rings behind them (the central force has no upwinding of its own):
+    its front speed is measured between t/2 and t, within one spacing over t/2,
+    and its plateau is the mean over the centre."""
+    n, v, tend = 200, 1.0, 5e-6
+    dx = 0.1 / n
+    x, vx, s, p, front = strip_state(mode, n, v, tend, method)
+    if method == "paper":
+        assert abs((front - 0.05) / tend - speed) < dx / tend
+    else:
+        front_half = strip_state(mode, n, v, 0.5 * tend, method)[4]
+        assert abs((front - front_half) / (0.5 * tend) - speed) < dx / (0.5 * tend)
     centre = np.abs(x - 0.05) < 0.01
     sxx, syy, szz = -p + s[:, 0], -p + s[:, 1], -p + s[:, 2]
-    np.testing.assert_allclose(sxx[centre], -RHO * speed * v, rtol=1e-3)
+    if method == "paper":
+        np.testing.assert_allclose(sxx[centre], -RHO * speed * v, rtol=1e-3)
+    else:
+        assert np.mean(sxx[centre]) == pytest.approx(-RHO * speed * v, rel=1e-3)
     assert np.mean(syy[centre] / sxx[centre]) == pytest.approx(lateral, rel=1e-2)
     if mode == "stress":
         assert np.all(szz == 0.0)
@@ -81,17 +103,19 @@ def test_plate_and_plane_strain_waves(mode, speed, lateral):
         assert np.mean(szz[centre] / sxx[centre]) == pytest.approx(lateral, rel=1e-2)
 
 
-def disc_commands(d):
+def disc_commands(d, method="muscl"):
     text = open(REPO / "examples/disc/in.disc").read().split("\nrun             0")[0]
-    return ("variable out string /tmp\n" +
+    return (f"variable out string /tmp\nvariable method string {method}\n" +
             text.replace("variable        d index 2.55e-3", f"variable        d index {d}"))
 
 
-def test_rotating_disc_stresses_balance_the_centripetal_acceleration():
+@pytest.mark.parametrize("method", ["muscl", "paper"])
+def test_rotating_disc_stresses_balance_the_centripetal_acceleration(method):
+    """Method muscl's corrected force divides by the lattice's M = g I: exact (g = 1)."""
     d, omega, b = 5.1e-3, 3.0e3, 0.1
     lmp = new_lammps()
     try:
-        commands(lmp, disc_commands(d))
+        commands(lmp, disc_commands(d, method))
         lmp.command("compute f all property/atom fsphx fsphy")
         lmp.command("run 0")
         x = per_atom(lmp, "x")[:, :2]
@@ -101,17 +125,22 @@ def test_rotating_disc_stresses_balance_the_centripetal_acceleration():
         lmp.close()
     r = np.hypot(x[:, 0], x[:, 1])
     interior = r < b - 2.5 * d
-    assert interior.sum() > 700
     g = kernel_moments.gradient_moment(1.0, 1.0)    # from (47), not from the plugin
     assert g == pytest.approx(1.0131, abs=1e-4)
+    if method == "muscl":
+        # two supports (3 d at smoothing 1.5) inside: the neighbours' L are the lattice's too
+        g, interior = 1.0, r < b - 6.0 * d
+    assert interior.sum() > 500
     np.testing.assert_allclose(f[interior] / m[interior, None], -g * omega ** 2 * x[interior],
                                rtol=0, atol=1e-9 * omega ** 2 * b)
 
 
-def test_rotating_disc_conserves_momentum_and_energy_and_spins_down():
+@pytest.mark.parametrize("method", ["muscl", "paper"])
+def test_rotating_disc_conserves_momentum_and_energy_and_spins_down(method):
+    """The paper's scheme spins down; method muscl keeps L_z to 1e-10."""
     lmp = new_lammps()
     try:
-        commands(lmp, disc_commands(5.1e-3))
+        commands(lmp, disc_commands(5.1e-3, method))
         lmp.command("run 0")
         _, p0, e0, pscale = totals(lmp)
         l0 = lmp.extract_compute("lz", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR)
@@ -123,7 +152,10 @@ def test_rotating_disc_conserves_momentum_and_energy_and_spins_down():
         lmp.close()
     np.testing.assert_allclose(p1, p0, rtol=0, atol=1e-11 * pscale)
     assert abs(e1 - e0) <= 1e-11 * abs(e0)
-    assert 0.0 < l1 < l0
+    if method == "paper":
+        assert 0.0 < l1 < l0
+    else:
+        assert abs(l1 - l0) <= 1e-10 * l0
 
 
 def test_rotating_disc_one_and_two_ranks_agree(tmp_path):

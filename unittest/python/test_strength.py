@@ -32,25 +32,44 @@ C_B = np.sqrt(K / RHO)
 T_END, DX = 5e-6, 0.1 / 400
 
 
-def run_bar(tmp_path, v, mat):
-    done = run_example("solid-bar/in.bar", tmp_path, "v", v, "mat", mat)
+def run_bar(tmp_path, v, mat, method="paper", tend=T_END):
+    done = run_example("solid-bar/in.bar", tmp_path, "v", v, "mat", mat, "method", method,
+                       "tend", tend)
     assert done.returncode == 0, done.stdout[-3000:]
     _, _, cols = sod_report.read_last_snapshot(tmp_path / f"bar_{mat}_v{v}.dump")
     order = np.argsort(cols["x"])
     return {k: np.asarray(v_)[order] for k, v_ in cols.items()}
 
 
-def test_elastic_wave_speed_and_stress(tmp_path):
-    c = run_bar(tmp_path, 1, "aluminium-elastic")
-    x, u, sxx = c["x"], c["vx"], c["c_s[1]"]
+def elastic_front(c):
+    x, u = c["x"], c["vx"]
     right = x > 0.05
-    front = x[right][u[right] > -0.5].max()
-    assert abs((front - 0.05) / T_END - C_L) < DX / T_END
+    return x[right][u[right] > -0.5].max()
+
+
+@pytest.mark.parametrize("method", ["paper", "muscl"])
+def test_elastic_wave_speed_and_stress(tmp_path, method):
+    """Method muscl's fronts start ~1.45 spacings late (its central gradient spreads
+    the initial velocity step; 1.47 at t/2, 1.45 at t: the offset does not grow): its
+    front speed is measured between t/2 and t, to one spacing over t/2."""
+    c = run_bar(tmp_path, 1, "aluminium-elastic", method)
+    x, sxx = c["x"], c["c_s[1]"]
+    front = elastic_front(c)
+    if method == "paper":
+        assert abs((front - 0.05) / T_END - C_L) < DX / T_END
+    else:
+        half = tmp_path / "half"
+        half.mkdir()
+        front_half = elastic_front(run_bar(half, 1, "aluminium-elastic", method, 0.5 * T_END))
+        assert abs((front - front_half) / (0.5 * T_END) - C_L) < DX / (0.5 * T_END)
     plateau = sxx[np.abs(x - 0.05) < 0.01]
     np.testing.assert_allclose(plateau, -4.0 / 3.0 * G * 1.0 / C_L, rtol=1e-3)
 
 
 def test_elastic_plastic_waves_and_yield(tmp_path):
+    """The paper's scheme (its Fig. 4 case); method muscl rings behind the plastic
+    front and unloads the plateau to 0.95 of the yield stress (doc/validation.md
+    section 8)."""
     c = run_bar(tmp_path, 100, "aluminium-fig4")
     x, u = c["x"], c["vx"]
     s = np.stack([c["c_s[1]"], c["c_s[2]"], c["c_s[3]"]])
@@ -234,7 +253,7 @@ set type * sph/e 0
 set type * mass 2.7    # 1D kernel: mass per unit area, rho dx
 variable vx atom 10.0*(y>0)-10.0*(y<0)
 velocity all set v_vx 0 0
-pair_style sph/riemann kernel 1d {interface}
+pair_style sph/riemann kernel 1d method {method} {interface}
 pair_coeff * * parshikov-medin.materials aluminium-elastic aluminium-elastic-b
 fix integrate all sph/riemann
 run 100
@@ -259,7 +278,8 @@ def test_interface_between_materials(keywords, interface):
     the pair axis, a geometric coupling that pairwise SPH keeps.)"""
     lmp = new_lammps()
     try:
-        commands(lmp, SLIDING.replace("{interface}", keywords).replace("run 100", "run 0"))
+        commands(lmp, SLIDING.replace("{interface}", keywords).replace("{method}", "paper")
+                 .replace("run 100", "run 0"))
         lmp.command("compute f all property/atom fsphx")
         lmp.command("run 0")
         ids = np.array(lmp.numpy.extract_atom("id")[:lmp.extract_global("nlocal")])
@@ -273,6 +293,35 @@ def test_interface_between_materials(keywords, interface):
             assert np.abs(fx).max() == pytest.approx(0.5 * z_t * 20.0, rel=1e-9)
     finally:
         lmp.close()
+
+
+@pytest.mark.parametrize("interface", ["bonded", "slip"])
+def test_muscl_bodies_slip_or_stick(interface):
+    """Method muscl on the column above (its bonded pairs carry shear only through
+    the stress that the velocity gradient builds): after 100 steps (~4 us, the
+    shear wave crosses ~13 particles) a bonded contact has slowed the two halves'
+    relative sliding (the x velocity of the particles next to the contact has
+    fallen below 0.9 of the initial 10 m/s), while across a slipping contact no
+    shear is carried: the column keeps its +/- 10 m/s to round-off."""
+    lmp = new_lammps()
+    try:
+        commands(lmp, SLIDING.replace("{interface}", f"interface {interface}")
+                 .replace("{method}", "muscl"))
+        ids = np.array(lmp.numpy.extract_atom("id")[:lmp.extract_global("nlocal")])
+        y = per_atom_sorted(lmp, "x", ids)[:, 1]
+        vx = per_atom_sorted(lmp, "v", ids)[:, 0]
+    finally:
+        lmp.close()
+    next_to_contact = np.abs(y) < 0.0015
+    if interface == "slip":
+        np.testing.assert_allclose(np.abs(vx), 10.0, rtol=1e-12)
+    else:
+        assert np.abs(vx[next_to_contact]).max() < 9.0
+
+
+def per_atom_sorted(lmp, name, ids):
+    n = lmp.extract_global("nlocal")
+    return np.array(lmp.numpy.extract_atom(name)[:n])[np.argsort(ids)]
 
 
 @pytest.mark.parametrize("interface", ["bonded", "slip"])
@@ -296,7 +345,7 @@ set type * sph/e 0
 set type * mass 2.7
 set type 1 vx -1.0
 set type 2 vx 1.0
-pair_style sph/riemann kernel 1d interface {interface}
+pair_style sph/riemann kernel 1d method paper interface {interface}
 pair_coeff * * parshikov-medin.materials aluminium-elastic aluminium-elastic-b
 fix integrate all sph/riemann
 compute f all property/atom fsphx
@@ -344,3 +393,49 @@ def test_sliding_half_spaces_spread_like_a_viscous_fluid(tmp_path):
     fits = json.loads((tmp_path / "sliding.json").read_text())
     assert fits[0]["rms_residual"] < 0.01
     assert fits[1]["nu"] == pytest.approx(fits[0]["nu"], rel=0.15)
+
+
+FREE_DISC = """
+units si
+dimension 2
+atom_style sph/riemann
+boundary f f p
+atom_modify map array
+region box block -0.03 0.03 -0.03 0.03 -0.5 0.5 units box
+create_box 1 box
+lattice sq 2.55e-3 origin 0.5 0.5 0.0
+region disc cylinder z 0 0 0.02 INF INF units box
+create_atoms 1 region disc
+set type 1 sph/rho 2700
+set type 1 sph/e 0
+set type 1 mass $(2700*2.55e-3^2)
+variable vx atom -3.0e3*y
+variable vy atom 3.0e3*x
+velocity all set v_vx v_vy 0 units box
+pair_style sph/riemann plane stress method {method}
+pair_coeff * * parshikov-medin.materials aluminium-elastic
+variable lz_atom atom mass*(x*vy-y*vx)
+compute lz all reduce sum v_lz_atom
+fix integrate all sph/riemann
+thermo_style custom step c_lz
+"""
+
+
+@pytest.mark.parametrize("method", ["muscl", "paper"])
+def test_free_rotating_disc_keeps_its_angular_momentum(lmp, method):
+    """Fig. 12 on a disc of radius 0.02 m (the paper's spacing 2.55 mm and
+    Omega = 3e3 1/s, no initial stress), 1000 steps (~0.15 ms, 0.45 rad): a free
+    body keeps L_z.  Method muscl's forces are central or of the Bonet-Lok form,
+    whose torques cancel exactly: L_z to 1e-10 (round-off of 1000 steps is
+    ~1e-13; the issue's bound).  The paper's scheme brakes the rigid rotation by
+    the tangential contact traction of its first-order velocity jumps: it loses
+    more than 1 % (measured 0.57 of L0 left on the paper's disc at 0.33 ms)."""
+    commands(lmp, FREE_DISC.format(method=method))
+    lmp.command("run 0")
+    l0 = lmp.extract_compute("lz", 0, 0)
+    lmp.command("run 1000")
+    change = abs(lmp.extract_compute("lz", 0, 0) - l0) / l0
+    if method == "muscl":
+        assert change < 1e-10
+    else:
+        assert change > 0.01
