@@ -192,7 +192,7 @@ FixSPHRiemann::~FixSPHRiemann()
 int FixSPHRiemann::setmask()
 {
   // final_integrate does nothing for euler; the scheme may be resolved only in init()
-  return INITIAL_INTEGRATE | PRE_FORCE | END_OF_STEP | FINAL_INTEGRATE;
+  return INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FORCE | END_OF_STEP | FINAL_INTEGRATE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -233,6 +233,14 @@ void FixSPHRiemann::init()
                  "Fix sph/riemann: fixes {} and {} are both sph/riemann; use one fix "
                  "sph/riemann (it integrates the particles and sets the one global time step)",
                  id, other->id);
+  // fix move cannot follow a changing time step (it errors in reset_dt): say what to do
+  if (adapt)
+    for (const auto &other : modify->get_fix_by_style("^move"))
+      error->all(FLERR,
+                 "Fix sph/riemann {} sets the time step by (B.17) every step, which fix {} ({}) "
+                 "cannot follow; use fix sph/riemann ... adapt no with a timestep command (below "
+                 "the stable step (B.17) that f_{} reports)",
+                 id, other->id, other->style, id);
   if (adapt)
     for (const auto &other : modify->get_fix_by_style("^dt/reset"))
       error->all(FLERR,
@@ -329,6 +337,7 @@ void FixSPHRiemann::setup_pre_force(int /*vflag*/)
         for (int k = 0; k < 3; k++) vest[i][k] = v[i][k];
   }
   if (scheme == KDK && have_prediction) swap_stored();    // predicted rho, E into the atoms
+  velocities_of_other_fixes();
   comm->forward_comm();
 }
 
@@ -726,6 +735,27 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
       atom->rho[i] *= (2.0 + eps_dt) / (2.0 - eps_dt);
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   particles outside the group (held, or moved by fix move, nve, rigid ...)
+   enter the pair sums with the velocity their own fix gave them this step:
+   after every fix's initial_integrate, before the ghosts are communicated
+------------------------------------------------------------------------- */
+
+void FixSPHRiemann::post_integrate()
+{
+  velocities_of_other_fixes();
+}
+
+void FixSPHRiemann::velocities_of_other_fixes()
+{
+  const int *mask = atom->mask;
+  double **v = atom->v;
+  double **vest = atom->vest;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!(mask[i] & groupbit))
+      for (int k = 0; k < 3; k++) vest[i][k] = v[i][k];
 }
 
 /* ---------------------------------------------------------------------- */

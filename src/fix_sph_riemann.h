@@ -28,6 +28,7 @@ class FixSPHRiemann : public Fix {
   void setup(int) override;
   void initial_integrate(int) override;
   void pre_force(int) override {}
+  void post_integrate() override;
   void final_integrate() override;
   void end_of_step() override;
   void reset_dt() override;
@@ -76,6 +77,7 @@ class FixSPHRiemann : public Fix {
   void stable_timestep_set();
   double stable_timestep();
   void swap_stored();
+  void velocities_of_other_fixes();
   void swap_stored(int i);
   void check_state(int i);
   void check_initial_state();

@@ -401,3 +401,15 @@ def test_gradient_correction_needs_fluids():
 def test_bad_correction_keyword():
     expect_error(BOX + "pair_style sph/riemann correction full",
                  "correction must be none or gradient, not 'full'")
+
+
+def test_fix_move_needs_a_fixed_step():
+    # fix move cannot follow the adaptive step (it would stop with "Resetting timestep size
+    # is not allowed with fix move" at the first step): the fix says what to do instead
+    expect_error(BOX + """pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+group one id 1
+group rest subtract all one
+fix integrate rest sph/riemann
+fix push one move linear 1.0 0.0 0.0 units box
+run 0""", "fix push (move) cannot follow", "adapt no")
