@@ -49,6 +49,8 @@ if(LAMMPS_SOURCE_DIR)
     src/pair_sph_riemann_gradients.cpp
     src/pair_sph_riemann_viscosity.cpp
     src/fix_sph_riemann.cpp
+    src/fix_sph_riemann_checks.cpp
+    src/fix_sph_riemann_storage.cpp
     src/compute_sph_riemann_atom.cpp)
   target_include_directories(riemannsphplugin PRIVATE ${LAMMPS_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(riemannsphplugin PRIVATE LAMMPS_${sizes})

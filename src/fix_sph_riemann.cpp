@@ -61,7 +61,6 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-static constexpr double BIG = 1.0e300;
 // largest stable beta_heat by kernel dimension: 1/2 is the limit of explicit Euler for the
 // 1D three-point heat equation that (40) and (46) become for one material with h = D
 // (doc/theory.md), measured on the paper's Fig. 5 tests: stable at 0.5, unstable at 0.6; with
@@ -158,26 +157,6 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
   // keyword the scheme follows the pair's method in init() (kdk for method muscl, the
   // paper's euler for method paper), so the storage exists from the start (restarts)
   if (scheme == KDK) allocate_kdk_storage();
-}
-
-void FixSPHRiemann::allocate_kdk_storage()
-{
-  if (kdk_storage) return;
-  kdk_storage = 1;
-  restart_peratom = 1;
-  FixSPHRiemann::grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
-}
-
-void FixSPHRiemann::free_kdk_storage()
-{
-  if (!kdk_storage) return;
-  kdk_storage = 0;
-  restart_peratom = 0;
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(stored);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -361,21 +340,7 @@ void FixSPHRiemann::setup(int /*vflag*/)
   if (adapt) stable_timestep_set();
 }
 
-/* ---------------------------------------------------------------------- */
-
-void FixSPHRiemann::swap_stored()
-{
-  for (int i = 0; i < atom->nlocal; i++) swap_stored(i);
-}
-
 // the atom's state and the stored one exchanged (a summed density is not integrated)
-void FixSPHRiemann::swap_stored(int i)
-{
-  if (!pair->density_summation()) std::swap(atom->rho[i], stored[i][0]);
-  std::swap(atom->esph[i], stored[i][1]);
-  if (pair->strength())
-    for (int k = 0; k < 6; k++) std::swap(avec->sdev[i][k], stored[i][2 + k]);
-}
 
 /* ----------------------------------------------------------------------
    one kick of length dt for the atoms of the group:
@@ -406,212 +371,6 @@ void FixSPHRiemann::kick(int i, double dt)
 
 /* ---------------------------------------------------------------------- */
 
-void FixSPHRiemann::check_state(int i)
-{
-  const double rho = atom->rho[i];
-  const double e = atom->esph[i];
-  const double *v = atom->v[i];
-  if (!(rho > 0.0) || !std::isfinite(rho) || !std::isfinite(e) || !std::isfinite(v[0]) ||
-      !std::isfinite(v[1]) || !std::isfinite(v[2]))
-    error->one(
-        FLERR,
-        "Fix sph/riemann: atom {} has density {}, energy {}, velocity ({} {} {}) at step {}: "
-        "the integration is unstable (lower beta or the time step)",
-        atom->tag[i], rho, e, v[0], v[1], v[2], update->ntimestep);
-  if (e < 0.0 && type_ideal_gas[atom->type[i]]) {
-    const auto &mat = pair->material_of_type(atom->type[i]);
-    const double p = (mat.gamma - 1.0) * rho * e;
-    // standard SPH (the baseline solver mean) overshoots at strong contacts for a step or
-    // two (the blast wave of doc/validation.md section 6 at its first step) and recovers:
-    // a warning, once per run; the contact solvers must not get there
-    if (pair->contact_solver() == PairSPHRiemann::MEAN) {
-      if (!negative_energy_warned)
-        error->warning(FLERR,
-                       "Fix sph/riemann: atom {} of ideal gas '{}' has internal energy E = {} < 0 "
-                       "at step {} (pressure {}): standard SPH (solver mean) overshoots at a "
-                       "strong contact; results near it are unreliable (reported once per run)",
-                       atom->tag[i], mat.name, e, update->ntimestep, p);
-      negative_energy_warned = 1;
-      return;
-    }
-    error->one(FLERR,
-               "Fix sph/riemann: atom {} of ideal gas '{}' has internal energy E = {} < 0 at step "
-               "{}: its pressure (gamma - 1) rho E = {} would be negative (the integration is "
-               "unstable: lower beta, now {}{})",
-               atom->tag[i], mat.name, e, update->ntimestep, p, beta,
-               pair->heat_model() == PairSPHRiemann::HEAT_NONE
-                   ? std::string()
-                   : fmt::format(", or beta_heat, now {}", beta_heat));
-  }
-}
-
-/* ----------------------------------------------------------------------
-   at every setup, before the force call: the state the pair will read is
-   one it can integrate (all particles: those outside the group still
-   enter the pair sums).  The density and mass were checked by the pair's
-   init_style.
-------------------------------------------------------------------------- */
-
-void FixSPHRiemann::check_initial_state()
-{
-  if (group->count(igroup) == 0)
-    error->all(FLERR,
-               "Fix sph/riemann {}: its group '{}' has no atoms: nothing to integrate and no "
-               "particle to set the time step (B.17) from",
-               id, group->names[igroup]);
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++) {
-    const double *v = atom->v[i];
-    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-      error->one(FLERR,
-                 "Fix sph/riemann: atom {} has velocity ({} {} {}), not a finite number (check "
-                 "the velocity or set commands or the Velocities section of the data file)",
-                 atom->tag[i], v[0], v[1], v[2]);
-    const double e = atom->esph[i];
-    if (!std::isfinite(e))
-      error->one(FLERR, "Fix sph/riemann: atom {} has internal energy {}, not a finite number",
-                 atom->tag[i], e);
-    if (type_ideal_gas[atom->type[i]] && e < 0.0)
-      error->one(FLERR,
-                 "Fix sph/riemann: atom {} of ideal gas '{}' has internal energy E = {} < 0 (from "
-                 "set sph/e or the data file): its pressure (gamma - 1) rho E would be negative; "
-                 "an ideal gas needs E >= 0",
-                 atom->tag[i], pair->material_of_type(atom->type[i]).name, e);
-  }
-}
-
-/* ----------------------------------------------------------------------
-   a kernel of lower dimension d than the simulation (pair_style kernel 1d in
-   2d or 3d, kernel 2d in 3d) models a d-dimensional problem: its particles
-   must lie on one line (1d) or in one plane (2d) along the coordinate axes,
-   within half a particle diameter.  Particles of a 2d or 3d lattice with such a
-   kernel have the diameters D = m/rho or sqrt(m/rho) of masses per unit
-   length or area that their spacing does not have (D = dx^3 for kernel 1d
-   with m = rho dx^3): none has a neighbour, and the neighbour bins of such a
-   small cutoff overflow before the setup could see it.  So this is checked
-   here, in init, from the extents of the particles.
-------------------------------------------------------------------------- */
-
-void FixSPHRiemann::check_kernel_dimension()
-{
-  const int kdim = pair->kernel_dimension();
-  const int dim = domain->dimension;
-  if (kdim >= dim || atom->natoms < 2) return;
-  double lo[3] = {BIG, BIG, BIG}, hi[3] = {-BIG, -BIG, -BIG}, dmax = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    for (int k = 0; k < 3; k++) {
-      lo[k] = std::min(lo[k], atom->x[i][k]);
-      hi[k] = std::max(hi[k], atom->x[i][k]);
-    }
-    dmax = std::max(dmax, pair->particle_diameter(i));
-  }
-  double lo_all[3], hi_all[3], dmax_all;
-  MPI_Allreduce(lo, lo_all, 3, MPI_DOUBLE, MPI_MIN, world);
-  MPI_Allreduce(hi, hi_all, 3, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(&dmax, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
-  // at most kdim of the extents may exceed half a diameter (the line or plane
-  // along coordinate axes)
-  std::string spread;
-  int nspread = 0;
-  for (int k = 0; k < dim; k++)
-    if (hi_all[k] - lo_all[k] > 0.5 * dmax_all) {
-      nspread++;
-      spread += fmt::format("{}{} = {:.6g} to {:.6g}", spread.empty() ? "" : ", ", "xyz"[k],
-                            lo_all[k], hi_all[k]);
-    }
-  if (nspread > kdim)
-    error->all(FLERR,
-               "Fix sph/riemann: with kernel {}d in a {}d simulation the particles must lie {} "
-               "(a {}d problem), but they spread over {}, more than half the largest diameter "
-               "D = {} = {:.6g}: the particle spacing does not match the diameter of a {}d kernel "
-               "(mass per unit {}); on a {}d lattice of spacing dx use kernel {}d with "
-               "m = rho dx^{}",
-               kdim, dim, kdim == 1 ? "on one line along x, y or z" : "in one coordinate plane",
-               kdim, spread, kdim == 1 ? "m/rho" : "sqrt(m/rho)", dmax_all, kdim,
-               kdim == 1 ? "cross-section" : "thickness", dim, dim, dim);
-}
-
-/* ----------------------------------------------------------------------
-   at every setup: the particle diameters D = (m/rho)^(1/d) of the kernel
-   dimension d must match the particle spacing.
-   1. a particle much smaller than the distance to its nearest neighbour
-      (D < r_min/100: its density is far too high for its mass, e.g. set
-      sph/rho 1e300) would take the time step down with it;
-   2. when no particle has a neighbour within the kernel support 2h, every
-      particle flies freely: the diameters are those of a kernel of lower
-      dimension than the lattice (kernel 1d or 2d on a 3d lattice, where
-      m = rho dx^3), or the masses do not match the spacing.
-   The occasional full list holds the pairs within the pair's cutoff
-   (2 eta growth D_max) plus the skin.
-------------------------------------------------------------------------- */
-
-void FixSPHRiemann::check_particle_spacing()
-{
-  static constexpr double SMALL_DIAMETER = 0.01;    // of the nearest-neighbour distance
-  neighbor->build_one(spacing_list);
-  const double eta = pair->smoothing_factor();
-  double **x = atom->x;
-  const tagint *tag = atom->tag;
-  const int inum = spacing_list->inum;
-  const int *ilist = spacing_list->ilist;
-  const int *numneigh = spacing_list->numneigh;
-  int **firstneigh = spacing_list->firstneigh;
-  bigint supported_local = 0;    // particles with a neighbour within the kernel support
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const double di = pair->particle_diameter(i);
-    double rmin2 = BIG;
-    bool supported = false;
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int j = firstneigh[i][jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      rmin2 = std::min(rmin2, r2);
-      const double support =
-          RiemannSPH::kernel_support * eta * 0.5 * (di + pair->particle_diameter(j));
-      if (r2 < support * support) supported = true;
-    }
-    if (supported) supported_local++;
-    if (rmin2 < BIG && di < SMALL_DIAMETER * std::sqrt(rmin2))
-      error->one(FLERR,
-                 "Fix sph/riemann: atom {} has density {} and mass {}: its diameter D = {:.6g} "
-                 "({}d kernel) is {:.3g} times smaller than the distance {:.6g} to its nearest "
-                 "neighbour; the density does not match the particle spacing (D should be about "
-                 "the spacing)",
-                 tag[i], atom->rho[i], atom->rmass[i], di, pair->kernel_dimension(),
-                 std::sqrt(rmin2) / di, std::sqrt(rmin2));
-  }
-  bigint supported_all = 0;
-  MPI_Allreduce(&supported_local, &supported_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (supported_all == 0 && atom->natoms > 1) {
-    // the first particle (lowest ID) as an example
-    tagint first = MAXTAGINT;
-    for (int i = 0; i < atom->nlocal; i++) first = std::min(first, tag[i]);
-    tagint first_all = 0;
-    MPI_Allreduce(&first, &first_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
-    double example[3] = {0.0, 0.0, 0.0}, example_all[3];
-    for (int i = 0; i < atom->nlocal; i++)
-      if (tag[i] == first_all) {
-        example[0] = atom->rmass[i];
-        example[1] = atom->rho[i];
-        example[2] = pair->particle_diameter(i);
-      }
-    MPI_Allreduce(example, example_all, 3, MPI_DOUBLE, MPI_MAX, world);
-    const int kdim = pair->kernel_dimension();
-    error->all(
-        FLERR,
-        "Fix sph/riemann: none of the {} particles has a neighbour within the kernel "
-        "support 2h = 2 eta D (atom {}: m = {}, rho = {}, D = {} = {:.6g}): the masses do not "
-        "match the particle spacing (kernel {}d needs m = rho dx^{} on a lattice of "
-        "spacing dx)",
-        atom->natoms, first_all, example_all[0], example_all[1],
-        kdim == 1 ? "m/rho" : (kdim == 2 ? "sqrt(m/rho)" : "cbrt(m/rho)"), example_all[2], kdim,
-        kdim);
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
 void FixSPHRiemann::update_temperature(int i)
 {
   if (!(atom->esph[i] >= 0.0))
@@ -620,44 +379,6 @@ void FixSPHRiemann::update_temperature(int i)
                "conduction is unstable (lower beta_heat, now {})",
                atom->tag[i], atom->esph[i], update->ntimestep, beta_heat);
   atom->temperature[i] = atom->esph[i] / pair->material_of_type(atom->type[i]).heat_capacity;
-}
-
-/* ----------------------------------------------------------------------
-   keyword stress: the initial deviatoric stress of the group's particles
-   from six atom-style variables (xx yy zz xy xz yz), at the first run
-------------------------------------------------------------------------- */
-
-void FixSPHRiemann::set_initial_stress()
-{
-  const int nlocal = atom->nlocal;
-  std::vector<double> values(nlocal > 0 ? nlocal : 1);
-  double **sdev = avec->sdev;
-  for (int k = 0; k < 6; k++) {
-    const int ivar = input->variable->find(stress_variables[k].c_str());
-    if (ivar < 0)
-      error->all(FLERR, "Fix sph/riemann: stress variable {} does not exist", stress_variables[k]);
-    if (!input->variable->atomstyle(ivar))
-      error->all(FLERR, "Fix sph/riemann: stress variable {} is not atom-style",
-                 stress_variables[k]);
-    input->variable->compute_atom(ivar, igroup, values.data(), 1, 0);
-    for (int i = 0; i < nlocal; i++)
-      if (atom->mask[i] & groupbit) sdev[i][k] = values[i];
-  }
-  for (int i = 0; i < nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    const auto &mat = pair->material_of_type(atom->type[i]);
-    const double trace = sdev[i][0] + sdev[i][1] + sdev[i][2];
-    const double scale = std::fabs(sdev[i][0]) + std::fabs(sdev[i][1]) + std::fabs(sdev[i][2]) +
-        std::fabs(sdev[i][3]) + std::fabs(sdev[i][4]) + std::fabs(sdev[i][5]);
-    if (std::fabs(trace) > 1e-12 * scale)
-      error->one(FLERR, "Fix sph/riemann: initial stress of atom {} is not deviatoric (trace {})",
-                 atom->tag[i], trace);
-    if (!mat.has_strength() && scale > 0.0)
-      error->one(FLERR,
-                 "Fix sph/riemann: atom {} of material '{}' (no shear modulus) cannot carry a "
-                 "deviatoric stress",
-                 atom->tag[i], mat.name);
-  }
 }
 
 /* ----------------------------------------------------------------------
@@ -859,78 +580,4 @@ void FixSPHRiemann::reset_dt() {}
 double FixSPHRiemann::compute_scalar()
 {
   return stable_timestep();
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixSPHRiemann::write_restart(FILE *fp)
-{
-  if (comm->me == 0) {
-    double list[2] = {static_cast<double>(scheme), static_cast<double>(have_prediction)};
-    int size = sizeof(list);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 2, fp);
-  }
-}
-
-void FixSPHRiemann::restart(char *buf)
-{
-  auto list = reinterpret_cast<double *>(buf);
-  const int saved_scheme = static_cast<int>(list[0]);
-  have_prediction = (saved_scheme == scheme) ? static_cast<int>(list[1]) : 0;
-}
-
-/* ---------------------------------------------------------------------- */
-
-double FixSPHRiemann::memory_usage()
-{
-  return kdk_storage ? double(STORED_COLUMNS) * atom->nmax * sizeof(double) : 0.0;
-}
-
-void FixSPHRiemann::grow_arrays(int nmax)
-{
-  memory->grow(stored, nmax, STORED_COLUMNS, "fix_sph_riemann:stored");
-}
-
-void FixSPHRiemann::copy_arrays(int i, int j, int /*delflag*/)
-{
-  for (int k = 0; k < STORED_COLUMNS; k++) stored[j][k] = stored[i][k];
-}
-
-int FixSPHRiemann::pack_exchange(int i, double *buf)
-{
-  for (int k = 0; k < STORED_COLUMNS; k++) buf[k] = stored[i][k];
-  return STORED_COLUMNS;
-}
-
-int FixSPHRiemann::unpack_exchange(int nlocal, double *buf)
-{
-  for (int k = 0; k < STORED_COLUMNS; k++) stored[nlocal][k] = buf[k];
-  return STORED_COLUMNS;
-}
-
-int FixSPHRiemann::pack_restart(int i, double *buf)
-{
-  buf[0] = STORED_COLUMNS + 1;    // number of values including this count
-  for (int k = 0; k < STORED_COLUMNS; k++) buf[1 + k] = stored[i][k];
-  return STORED_COLUMNS + 1;
-}
-
-void FixSPHRiemann::unpack_restart(int nlocal, int nth)
-{
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  for (int k = 0; k < STORED_COLUMNS; k++) stored[nlocal][k] = extra[nlocal][m++];
-}
-
-int FixSPHRiemann::size_restart(int /*nlocal*/)
-{
-  return STORED_COLUMNS + 1;
-}
-
-int FixSPHRiemann::maxsize_restart()
-{
-  return STORED_COLUMNS + 1;
 }

@@ -50,6 +50,7 @@ class FixSPHRiemann : public Fix {
   int maxsize_restart() override;
 
  protected:
+  static constexpr double BIG = 1.0e300;    // no time step limit / no extent yet
   enum Scheme { EULER = 0, KDK = 1 };
   int scheme;
   int scheme_given;    // scheme keyword given (else: kdk for method muscl, euler for paper)
