@@ -1,0 +1,222 @@
+"""Section 13: method muscl for solids (the default where a material has a shear modulus)
+against the paper's scheme, on the targets of the issue "Elastic solids that stay elastic":
+the rotating disc (Fig. 12), the rubber rings (Fig. 10), the cube at 80 and 0 degrees
+(Figs. 13, 15), the oscillating cantilever, Fig. 4 and the elastic fronts of the solid bar."""
+
+import json
+
+import numpy as np
+
+import cantilever_report
+import sod_report
+from riemann_sph_tools import runner as lammps
+from validation.common import FIGURES
+
+CANTILEVER = [(6, "muscl", None), (12, "muscl", None), (12, "muscl", 1.25), (6, "paper", None)]
+
+
+def _run(example, **variables):
+    done = lammps.run_example(example, variables, check=False)
+    loops = lammps.loops(done.stdout)
+    return done, sum(l.time for l in loops), sum(l.steps for l in loops)
+
+
+def disc(tmp):
+    rows = {}
+    for method in ("muscl", "paper"):
+        out = tmp / f"disc_{method}"
+        done, wall, steps = _run("disc/in.disc", out=out, method=method)
+        r = json.loads((out / "disc.json").read_text())
+        rows[method] = (r["frames"][-1]["lz_ratio"], r["frames"][-1]["angle"], wall, steps)
+        if method == "muscl":
+            (out / "disc.png").replace(FIGURES / "disc_muscl.png")
+    return rows
+
+
+def rubber(tmp):
+    rows = []
+    for material, n_rows, method in [("rubber-monaghan2000", 3, "muscl"),
+                                     ("rubber-monaghan2000", 3, "paper"),
+                                     ("rubber-monaghan2000", 9, "muscl"),
+                                     ("rubber-monaghan2000", 9, "paper"),
+                                     ("rubber-fig10", 3, "muscl")]:
+        out = tmp / f"rubber_{material}_{n_rows}_{method}"
+        done, wall, steps = _run("rubber/in.rubber", out=out, rows=n_rows, method=method,
+                                 rubber=material)
+        if done.returncode != 0 or not (out / "rubber.json").exists():
+            rows.append((material, n_rows, method, None, lammps.error_line(done.stdout), wall,
+                         steps))
+            continue
+        if (material, n_rows, method) == ("rubber-monaghan2000", 3, "muscl"):
+            (out / "rubber.png").replace(FIGURES / "rubber_muscl.png")
+        r = json.loads((out / "rubber.json").read_text())
+        rows.append((material, n_rows, method, r, "", wall, steps))
+    return rows
+
+
+def impact(tmp):
+    rows = []
+    for angle in (80, 0):
+        for method in ("muscl", "paper"):
+            out = tmp / f"impact_{angle}_{method}"
+            done, wall, steps = _run("impact/in.impact", angle=angle, out=out, method=method,
+                                     images="no")
+            r = json.loads((out / f"impact_{angle}.json").read_text())
+            rows.append((angle, method, r, wall, steps))
+    return rows
+
+
+def cantilever(tmp):
+    rows = []
+    for n_rows, method, smoothing in CANTILEVER:
+        out = tmp / f"cantilever_{n_rows}_{method}_{smoothing}"
+        spec = method if smoothing is None else f"{method} smoothing {smoothing}"
+        done, wall, steps = _run("cantilever/in.cantilever", out=out, rows=n_rows,
+                                 method=spec, periods=2)
+        r = json.loads((out / "cantilever.json").read_text()) if done.returncode == 0 else {}
+        rows.append((n_rows, spec, r, wall, steps))
+        if (n_rows, method, smoothing) == (12, "muscl", None):
+            (out / "cantilever.png").replace(FIGURES / "cantilever.png")
+    return rows
+
+
+def bar_fronts(tmp):
+    """Solid bar at 1 m/s: the front speed between t/2 and t, its start-up offset and the
+    velocity overshoot behind it; Fig. 4 L1 at N = 200, both methods."""
+    c_l = np.sqrt((73e9 + 4 * 23e9 / 3) / 2700.0)
+    rows = []
+    for method in ("muscl", "paper"):
+        fronts = []
+        for tend in (2.5e-6, 5e-6):
+            out = tmp / f"bar_{method}_{tend}"
+            _run("solid-bar/in.bar", out=out, method=method, tend=tend)
+            _, _, c = sod_report.read_last_snapshot(out / "bar_aluminium-elastic_v1.0.dump")
+            right = c["x"] > 0.05
+            fronts.append(c["x"][right][c["vx"][right] > -0.5].max())
+            overshoot = c["vx"][right].max()
+        out = tmp / f"fig4_{method}"
+        _run("fig4/in.fig4", out=out, method=method)
+        l1 = json.loads((out / "fig4_N200.json").read_text())["l1_sigma"]
+        speed = (fronts[1] - fronts[0]) / 2.5e-6
+        lag = (0.05 + c_l * 5e-6 - fronts[1]) / 0.00025
+        rows.append((method, speed, c_l, lag, overshoot, l1))
+    return rows
+
+
+def section(tmp):
+    d, rub, imp, cant, bars = disc(tmp), rubber(tmp), impact(tmp), cantilever(tmp), bar_fronts(tmp)
+    lz = d["muscl"][0]
+    r3 = next(r for r in rub if r[:3] == ("rubber-monaghan2000", 3, "muscl"))[3]
+    r9 = next(r for r in rub if r[:3] == ("rubber-monaghan2000", 9, "muscl"))[3]
+    e80 = next(r for r in imp if r[:2] == (80, "muscl"))[2]
+    normal80 = e80["cube_vx"]
+    c12 = next(r for r in cant if r[1] == "muscl" and r[0] == 12)[2]
+
+    def ok(flag):
+        return "yes" if flag else "**no**"
+
+    lines = ["## 13. Method muscl for solids (the default with a shear modulus) against the "
+             "paper's scheme", "",
+             "`pair_style sph/riemann method muscl` for materials with a shear modulus: the "
+             "corrected velocity gradient in the stress, density and energy rates, the Bonet-Lok "
+             "force, the limited acoustic contact along each pair for dissipation, smoothing 1.5 "
+             "(2D, 3D), kick-drift-kick ([theory](theory.md) section 16). Sections 8-12 run the "
+             "paper's scheme (`method paper`) on the paper's figures; this section runs both.",
+             "",
+             "Regenerate: `tools/validate` (one case, e.g. `tools/lmp -in "
+             "examples/cantilever/in.cantilever -var rows 12`).", "",
+             "Targets (issue \"Elastic solids that stay elastic\"), method muscl with the defaults:",
+             "",
+             "| target | measured | met |", "|---|---|---|",
+             f"| Fig. 12 disc: L_z/L0 >= 0.9 at 1.74 ms | {lz:.6f} (paper's scheme "
+             f"{d['paper'][0]:.3f}) | {ok(lz >= 0.9)} |",
+             "| free rotating disc keeps L_z to 1e-10 | test_strength.py, test_plane_stress.py "
+             "assert it | yes |",
+             f"| Fig. 10 rubber rings bounce, restitution >= 0.3 (3 and 9 rows) | "
+             f"{r3['restitution']:.3f}, {r9['restitution']:.3f} (Monaghan's G) | "
+             f"{ok(r3['restitution'] >= 0.3 and r9['restitution'] >= 0.3)} |",
+             f"| Fig. 15 cube at 80 degrees rebounds (normal velocity reverses) | "
+             f"v_x = {normal80:.0f} m/s (into the plate: > 0) | {ok(normal80 < 0)} |",
+             f"| cantilever period within 5 %, loss < 5 % per period | "
+             f"{c12.get('period_ratio', float('nan')):.3f} of Euler-Bernoulli, "
+             f"{c12.get('amplitude_loss_per_period', float('nan')):.3f} per period (12 rows) | "
+             f"{ok(abs(c12.get('period_ratio', 9) - 1) <= 0.05 and c12.get('amplitude_loss_per_period', 1) < 0.05)} |",
+             "| Fig. 11 numerical viscosity <= 0.5 m^2/s | a liquid (G = 0): fluid path, "
+             "section 10 | - |",
+             "| elastic bar: half smd/ulsph's L1 at equal wall time | "
+             "[performance](performance.md) | see there |", ""]
+
+    lines += ["**Rotating disc** (examples/disc, section 11's case): L_z/L0 and the turn of the "
+              "outer half at 1.74 ms.", "",
+              "| method | L_z/L0 | turn [rad] (rigid: 5.22) | steps | wall s |", "|---|---|---|---|---|"]
+    for method, (ratio, angle, wall, steps) in d.items():
+        lines.append(f"| {method} | {ratio:.6f} | {angle:.3f} | {steps} | {wall:.1f} |")
+    lines += ["", "![disc muscl](figures/disc_muscl.png)", ""]
+
+    lines += ["**Rubber rings** (examples/rubber). The paper prints G = 0.22 MPa; its source "
+              "(Monaghan, JCP 159 (2000) 290, as run by Spheral's RubberCylinders test) has "
+              "G = 0.22 rho0 C0^2 = 190.7 MPa with the impact at 0.059 C0 = 50 m/s. With the "
+              "printed value the shear waves (13.5 m/s) are 7x slower than the impact and the "
+              "rings are in effect a liquid: they splash (last row).", "",
+              "| material | rows | method | restitution | final KE / initial | rings whole | "
+              "steps | wall s |", "|---|---|---|---|---|---|---|---|"]
+    for material, n_rows, method, r, err, wall, steps in rub:
+        if r is None:
+            lines.append(f"| {material} | {n_rows} | {method} | stopped: {err[:90]} | | | "
+                         f"{steps} | {wall:.1f} |")
+        else:
+            lines.append(f"| {material} | {n_rows} | {method} | {r['restitution']:.3f} | "
+                         f"{r['kinetic_energy_final_fraction']:.3f} | {r['rings_intact']} | "
+                         f"{steps} | {wall:.1f} |")
+    lines += ["", "![rubber muscl](figures/rubber_muscl.png)", ""]
+
+    lines += ["**Cube on plate** (examples/impact), last frame (tools/impact_report.py).", "",
+              "| angle | method | outcome | cube velocity (x, y) [m/s] | plug particles | "
+              "plate back face [m] | steps | wall s |", "|---|---|---|---|---|---|---|---|"]
+    for angle, method, r, wall, steps in imp:
+        lines.append(f"| {angle} | {method} | {r['outcome']} | ({r['cube_vx']:.0f}, "
+                     f"{r['cube_vy']:.0f}) | {r['plug_particles']} | {r['plate_back_face']:.4f} | "
+                     f"{steps} | {wall:.1f} |")
+    lines += ["", "At 80 degrees method muscl keeps more of the cube's normal velocity than the "
+              "paper's scheme but the cube does not rebound: the contact is plastic (Y0 = 0.5 GPa "
+              "against an impact stress of order rho C v = 10 GPa). At 0 degrees the 3-particle "
+              "plate dishes into a cone ahead of the cube instead of shearing out a plug: with "
+              "3 particles across, every plate particle is a surface particle, and such thin "
+              "bodies are too soft in bending (the cantilever below, 31 % slow with 4 rows); "
+              "the outcome depends on how the plate's particles separate, which neither scheme "
+              "models (no fracture model).", ""]
+
+    lines += ["**Oscillating cantilever** (examples/cantilever: Gray, Monaghan & Swift 2001; "
+              "L = 0.2 m, H = 0.02 m, plane strain, E = 2 MPa, nu = 0.3975, first-mode velocity "
+              "with a tip speed of 0.01 c0, clamped over 4 rows by fix setforce, 2 periods; "
+              "tools/cantilever_report.py).", "",
+              "| rows across H | method | period / Euler-Bernoulli | amplitude lost per period | "
+              "steps | wall s |", "|---|---|---|---|---|---|"]
+    for n_rows, spec, r, wall, steps in cant:
+        ratio = f"{r['period_ratio']:.4f}" if "period_ratio" in r else "no swing (stays bent)"
+        loss = (f"{r['amplitude_loss_per_period']:.4f}"
+                if "amplitude_loss_per_period" in r and "period_ratio" in r else "-")
+        lines.append(f"| {n_rows} | {spec} | {ratio} | {loss} | {steps} | {wall:.1f} |")
+    lines += ["", "The period converges from above with the particles across the thickness "
+              "(the support 2h = 3 spacings smooths the bending stress over a fixed share of "
+              "the plate); 5 % needs some 16 rows. With smoothing 1.25 a hinge of disordered "
+              "particles grows at the root, where the bending stress is largest (particle-scale "
+              "modes are damped by the limited contact, not stiffened). The paper's scheme "
+              "freezes the plate bent: its numerical viscosity turns the swing into heat.", "",
+              "![cantilever](figures/cantilever.png)", ""]
+
+    lines += ["**Elastic fronts** (examples/solid-bar at 1 m/s, 400 particles, 1D kernel) and "
+              "Fig. 4 (N = 200):", "",
+              "| method | front speed t/2 -> t [m/s] (C_l) | front lag at 5 us [spacings] | "
+              "velocity overshoot behind the front [m/s] | Fig. 4 L1 sigma_xx |",
+              "|---|---|---|---|---|"]
+    for method, speed, c_l, lag, overshoot, l1 in bars:
+        lines.append(f"| {method} | {speed:.0f} ({c_l:.0f}) | {lag:.2f} | {overshoot:.3f} | "
+                     f"{l1:.3e} |")
+    lines += ["", "Method muscl's fronts run at C_l but start late (its central gradient "
+              "spreads the initial velocity step over the neighbours) and ring behind (the "
+              "Bonet-Lok force has no upwinding of its own; the limited dissipation acts on "
+              "the normal velocity jumps only); in the elastic-plastic bar the ringing unloads "
+              "the plastic plateau to about 0.95 of the yield stress, where the paper's scheme "
+              "keeps it on the surface. Fig. 4's L1 is about the same for both.", ""]
+    return lines
