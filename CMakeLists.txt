@@ -44,6 +44,8 @@ if(LAMMPS_SOURCE_DIR)
     src/riemann_sph_plugin.cpp
     src/atom_vec_sph_riemann.cpp
     src/pair_sph_riemann.cpp
+    src/pair_sph_riemann_comm.cpp
+    src/pair_sph_riemann_settings.cpp
     src/pair_sph_riemann_density.cpp
     src/pair_sph_riemann_eval.cpp
     src/pair_sph_riemann_gradients.cpp

@@ -1,0 +1,318 @@
+/* ----------------------------------------------------------------------
+   Riemann SPH plugin for LAMMPS.
+
+   pair_style sph/riemann: its keywords (settings), the materials file and the atom
+   types' materials (coeff), and the keywords in effect for a run: those
+   given and the defaults of the method (resolve_method).
+------------------------------------------------------------------------- */
+
+#include "pair_sph_riemann.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "utils.h"
+
+#include "core/material_file.h"
+#include "core/reconstruction.h"
+
+#include <cmath>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace RiemannSPH;
+
+// method muscl: h = eta (D_i + D_j)/2 with this eta (by kernel dimension) unless smoothing
+// is given.  A uniform lattice at rest with the summed density is stable only in windows of
+// eta: measured (test_quiescent.py, doc/pair_sph_riemann.md) round-off growing to 1e-4 of
+// the sound speed within 10^3 steps at eta = 1 in 2D and 3D and at 1.35-1.5, staying at
+// round-off at 1 (1D), 1.25 (2D), 1.3 (3D)
+static constexpr double MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.25, 1.3};
+
+// method muscl for solids: the collocated velocity gradient cannot see particle-scale modes,
+// which only the limited contact dissipation holds; with eta = 1.25 they grew into a hinge
+// at the root of the 2D cantilever (12 rows, doc/validation.md section 13), with 1.5 they do
+// not; a wider kernel smooths the bending stress over more of the thickness (period 6.4 %,
+// 8.2 %, 10 % long at 1.5, 1.75, 2 with 12 rows).  1D has no transverse modes: the paper's 1
+// (Fig. 4 as accurate as the paper's scheme)
+static constexpr double SOLID_MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.5, 1.5};
+
+/* ----------------------------------------------------------------------
+   the defaults of every keyword, stated once (doc/pair_sph_riemann.md, Default)
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::set_defaults()
+{
+  method_choice = solver_choice = continuity_choice = correction_choice = limiter_choice =
+      NOT_GIVEN;
+  smoothing_choice = 0.0;    // not given
+  method = METHOD_PAPER;
+  limiter = static_cast<int>(Limiter::NONE);
+  kernel_dim = 0;
+  growth_choice = 0.0;    // not given
+  smoothing = 1.0;
+  continuity_factor = 2.0;
+  continuity_mean = 0;
+  solver = ACOUSTIC;
+  viscosity_quadratic = 20.0;
+  viscosity_linear = 0.5;
+  heat = HEAT_NONE;
+  mechanics_on = 1;
+  interface_slip = 0;
+  interface_pairs.clear();
+  plane_stress_on = 0;
+  transport_contact = 0;
+  gradient_correction = 0;
+}
+
+/* ----------------------------------------------------------------------
+   index of a keyword's value among its choices; otherwise an error that
+   names the keyword, the value and the choices
+------------------------------------------------------------------------- */
+
+static int keyword_choice(Error *error, const std::string &key, const std::string &value,
+                          const std::vector<std::string> &choices)
+{
+  for (std::size_t k = 0; k < choices.size(); k++)
+    if (value == choices[k]) return static_cast<int>(k);
+  std::string list;
+  for (std::size_t k = 0; k < choices.size(); k++)
+    list += (k == 0 ? "" : (k + 1 == choices.size() ? " or " : ", ")) + choices[k];
+  error->all(FLERR, "Pair style sph/riemann: {} must be {}, not '{}'", key, list, value);
+  return -1;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sph/riemann [method paper|muscl] [limiter none|minmod|vanleer|mc]
+                          [kernel 1d|2d|3d] [solver acoustic|exact|mean|twoshock]
+                          [viscosity A B] [growth G] [smoothing ETA]
+                          [heat none|cleary|contact] [mechanics yes|no]
+                          [interface bonded|slip]
+                          [interface/pair MAT_A MAT_B bonded|slip] ...
+                          [plane strain|stress]
+                          [continuity contact|mean] [continuity_factor C]
+                          [correction none|gradient] [transport particle|contact]
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::settings(int narg, char **arg)
+{
+  set_defaults();
+  bool viscosity_given = false;
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/riemann " + key, error);
+    const std::string value = arg[iarg + 1];
+    if (key == "kernel") {
+      kernel_dim = 1 + keyword_choice(error, key, value, {"1d", "2d", "3d"});
+    } else if (key == "method") {
+      method_choice = keyword_choice(error, key, value, {"paper", "muscl"});    // enum Method
+    } else if (key == "limiter") {
+      // the order of enum RiemannSPH::Limiter
+      limiter_choice = keyword_choice(error, key, value, {"none", "minmod", "vanleer", "mc"});
+    } else if (key == "solver") {
+      // the order of the choices is that of enum Solver
+      solver_choice = keyword_choice(error, key, value, {"acoustic", "exact", "mean", "twoshock"});
+    } else if (key == "viscosity") {
+      if (iarg + 3 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/riemann viscosity", error);
+      viscosity_given = true;
+      viscosity_quadratic = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      viscosity_linear = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(viscosity_quadratic >= 0.0) || !(viscosity_linear >= 0.0))
+        error->all(FLERR, "Pair style sph/riemann: viscosity coefficients must be >= 0, not {} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      iarg += 1;    // three words in all
+    } else if (key == "heat") {
+      heat = keyword_choice(error, key, value, {"none", "cleary", "contact"});    // enum Heat
+    } else if (key == "interface") {
+      interface_slip = keyword_choice(error, key, value, {"bonded", "slip"});
+    } else if (key == "interface/pair") {
+      if (iarg + 4 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/riemann interface/pair", error);
+      const std::string a = arg[iarg + 1], b = arg[iarg + 2];
+      if (a == b)
+        error->all(FLERR,
+                   "Pair style sph/riemann: interface/pair {} {}: a material is always bonded to "
+                   "itself (give the second body its own material name)",
+                   a, b);
+      interface_pairs.push_back(
+          {{a, b}, keyword_choice(error, key, arg[iarg + 3], {"bonded", "slip"})});
+      iarg += 2;    // four words in all
+    } else if (key == "correction") {
+      correction_choice = keyword_choice(error, key, value, {"none", "gradient"});
+    } else if (key == "transport") {
+      transport_contact = keyword_choice(error, key, value, {"particle", "contact"});
+    } else if (key == "plane") {
+      plane_stress_on = keyword_choice(error, key, value, {"strain", "stress"});
+    } else if (key == "mechanics") {
+      mechanics_on = utils::logical(FLERR, value, false, lmp);
+    } else if (key == "growth") {
+      growth_choice = utils::numeric(FLERR, value, false, lmp);
+      if (!(growth_choice >= 1.0))
+        error->all(FLERR, "Pair style sph/riemann: growth must be >= 1, not {}", value);
+    } else if (key == "smoothing") {
+      smoothing_choice = utils::numeric(FLERR, value, false, lmp);
+      if (!(smoothing_choice >= 0.5 && smoothing_choice <= 3.0))
+        error->all(FLERR, "Pair style sph/riemann: smoothing must be in [0.5, 3], not {}", value);
+    } else if (key == "continuity") {
+      continuity_choice = keyword_choice(error, key, value, {"contact", "mean"});
+    } else if (key == "continuity_factor") {
+      continuity_factor = utils::numeric(FLERR, value, false, lmp);
+      if (!(continuity_factor > 0.0))
+        error->all(FLERR, "Pair style sph/riemann: continuity factor must be > 0, not {}", value);
+    } else {
+      error->all(FLERR, "Pair style sph/riemann: unknown keyword '{}'", key);
+    }
+    iarg += 2;
+  }
+  if (!mechanics_on && heat == HEAT_NONE)
+    error->all(FLERR,
+               "Pair style sph/riemann: mechanics no leaves nothing to compute without a "
+               "heat model (heat cleary or heat contact)");
+  const double smoothing_given = smoothing_choice > 0.0 ? smoothing_choice : 1.0;
+  if (solver_choice == MEAN && smoothing_given <= 1.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style sph/riemann: solver mean with smoothing {}: standard SPH needs "
+                   "smoothing > 1 (with h <= D its pressure gradient and viscosity cannot damp "
+                   "particle-scale noise; doc/validation.md section 6); use e.g. smoothing 1.5",
+                   smoothing_given);
+  if (viscosity_given && solver_choice != MEAN)
+    error->all(FLERR,
+               "Pair style sph/riemann: viscosity applies to solver mean only (the contact "
+               "solvers need no artificial viscosity)");
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff * * FILE material_1 ... material_ntypes
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::coeff(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  const int ntypes = atom->ntypes;
+  if (narg != 3 + ntypes)
+    error->all(FLERR,
+               "Pair coeff sph/riemann: expected '* * FILE' and {} material names (one per atom "
+               "type), got {} arguments",
+               ntypes, narg);
+  if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+    error->all(FLERR, "Pair coeff sph/riemann: the first two arguments must be '* *'");
+
+  read_materials(arg[2]);
+
+  type_material.assign(ntypes + 1, -1);
+  for (int itype = 1; itype <= ntypes; itype++) {
+    const int m = find_material(materials, arg[2 + itype]);
+    if (m < 0) {
+      std::string known;
+      for (const auto &mat : materials) known += " " + mat.name;
+      error->all(FLERR,
+                 "Pair coeff sph/riemann: material '{}' for atom type {} is not in file {} "
+                 "(it defines:{})",
+                 arg[2 + itype], itype, materials_file, known);
+    }
+    type_material[itype] = m;
+  }
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) setflag[i][j] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   read a materials file on rank 0 (searched like LAMMPS potential files,
+   with its UNITS: tag checked), broadcast and parse it on every rank
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::read_materials(const std::string &file)
+{
+  materials_file = file;
+  std::string text;
+  if (comm->me == 0) {
+    FILE *fp = utils::open_potential(file, lmp, nullptr);
+    if (!fp)
+      error->one(FLERR, "Pair coeff sph/riemann: cannot open materials file {}: {}", file,
+                 utils::getsyserror());
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
+    fclose(fp);
+  }
+  int len = text.size();
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  text.resize(len);
+  MPI_Bcast(text.data(), len, MPI_CHAR, 0, world);
+  try {
+    materials = parse_materials(text);
+  } catch (MaterialFileError &e) {
+    if (e.line_number > 0)
+      error->all(FLERR, "Pair coeff sph/riemann: materials file {} line {}: {}", file,
+                 e.line_number, e.what());
+    error->all(FLERR, "Pair coeff sph/riemann: materials file {}: {}", file, e.what());
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the keywords in effect for this run: those given, and the defaults of the
+   method for the others (method muscl for fluids, the paper's for solids
+   and for heat conduction alone)
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::resolve_method()
+{
+  auto given_or = [](int choice, int fallback) {
+    return choice != NOT_GIVEN ? choice : fallback;
+  };
+  const bool paper_keywords = solver_choice == MEAN || transport_contact;
+  // the summed density of method muscl loses part of its support at a free surface: the
+  // default for liquids (which have free surfaces) stays the paper's until the boundary
+  // work (doc/pair_sph_riemann.md, Restrictions); solids integrate their density
+  bool all_gases = true;
+  for (int itype = 1; itype <= atom->ntypes; itype++)
+    if (material_of_type(itype).eos != EosKind::IDEAL_GAS) all_gases = false;
+  method = given_or(method_choice,
+                    mechanics_on && !paper_keywords && (all_gases || strength_on) ? METHOD_MUSCL
+                                                                                  : METHOD_PAPER);
+  if (method == METHOD_MUSCL) {
+    if (!mechanics_on)
+      error->all(FLERR, "Pair style sph/riemann: method muscl needs mechanics yes");
+    if (solver_choice == MEAN)
+      error->all(FLERR,
+                 "Pair style sph/riemann: method muscl reconstructs the states of a contact "
+                 "solver: solver acoustic, exact or twoshock, not mean");
+    if (transport_contact)
+      error->all(FLERR,
+                 "Pair style sph/riemann: transport contact belongs to method paper (method "
+                 "muscl keeps the density consistent by its continuity form)");
+    if (continuity_choice == 0)
+      error->all(FLERR,
+                 "Pair style sph/riemann: method muscl uses the continuity form (6) with the "
+                 "particle velocities (continuity mean); continuity contact (14) belongs to method "
+                 "paper");
+    if (strength_on && solver_choice != NOT_GIVEN && solver_choice != ACOUSTIC)
+      error->all(FLERR,
+                 "Pair style sph/riemann: method muscl for materials with a shear modulus G "
+                 "dissipates by the acoustic breakup (23)-(24): solver acoustic, not {}",
+                 solver_choice == EXACT ? "exact" : "twoshock");
+    solver = given_or(solver_choice, strength_on ? ACOUSTIC : TWO_SHOCK);
+    continuity_mean = 1;
+    gradient_correction = given_or(correction_choice, 1);
+    limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
+    const int dim = kernel_dim ? kernel_dim : domain->dimension;
+    smoothing = smoothing_choice > 0.0
+        ? smoothing_choice
+        : (strength_on ? SOLID_MUSCL_SMOOTHING[dim] : MUSCL_SMOOTHING[dim]);
+  } else {
+    if (limiter_choice != NOT_GIVEN && limiter_choice != static_cast<int>(Limiter::NONE))
+      error->all(FLERR,
+                 "Pair style sph/riemann: limiter applies to method muscl (method paper uses "
+                 "first-order contact states)");
+    solver = given_or(solver_choice, ACOUSTIC);
+    continuity_mean = given_or(continuity_choice, 0);
+    gradient_correction = given_or(correction_choice, 0);
+    limiter = static_cast<int>(Limiter::NONE);
+    smoothing = smoothing_choice > 0.0 ? smoothing_choice : 1.0;
+  }
+}
