@@ -47,6 +47,8 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
   const int ntypes = atom->ntypes;
   const bool bodies = solid_muscl();
   const double floor = bodies ? moment_determinant_floor_solid : moment_determinant_floor;
+  // solids use the velocity gradient only (their density and pressure are not reconstructed)
+  const int first_field = bodies ? 2 : 0;
   // the array has COLUMNS columns (grow_per_atom_arrays allocates by the same rule)
   if (nall > 0) memset(&gradients[0][0], 0, sizeof(double) * COLUMNS * nall);
 
@@ -75,7 +77,7 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
         // (q_j - q_i)(r_j - r_i) is the same seen from j: both sums take it with + sign
         const double dq[5] = {rho[j] - rho[i], pressure[j] - pressure[i], vest[j][0] - vest[i][0],
                               vest[j][1] - vest[i][1], vest[j][2] - vest[i][2]};
-        for (int q = 0; q < 5; q++)
+        for (int q = first_field; q < 5; q++)
           for (int b = 0; b < 3; b++) {
             const double s = dq[q] * d[b];
             gi[6 + 3 * q + b] += wi * s;
@@ -90,7 +92,7 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
     double *g = gradients[i];
     invert_moment_matrix<DIM>(g, floor);
     if constexpr (FIELDS) {
-      for (int q = 0; q < 5; q++) {
+      for (int q = first_field; q < 5; q++) {
         const double sum[3] = {g[6 + 3 * q], g[7 + 3 * q], g[8 + 3 * q]};
         symmetric_times(g, sum, g + 6 + 3 * q);
       }
