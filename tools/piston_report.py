@@ -11,13 +11,12 @@ the shock position is where rho last crosses (rho0 + rho1) / 2.
     /usr/bin/python3 tools/piston_report.py --dump F --t T --up U --gamma G --dx DX [--json F]
 """
 
-import argparse
 import json
 import sys
 
 import numpy as np
 
-from riemann_sph_tools.dumps import read_last_snapshot
+from riemann_sph_tools.dumps import read_last_snapshot, snapshot_parser
 
 
 def exact(up, gamma, rho0=1.0, p0=1.0):
@@ -46,13 +45,9 @@ def analyse(x, u, rho, e, t, up, gamma, dx):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--dump", required=True)
-    ap.add_argument("--t", type=float, required=True)
-    ap.add_argument("--up", type=float, required=True)
-    ap.add_argument("--gamma", type=float, required=True)
-    ap.add_argument("--dx", type=float, required=True)
-    ap.add_argument("--json")
+    ap = snapshot_parser(__doc__)
+    for name in ("--up", "--gamma", "--dx"):
+        ap.add_argument(name, type=float, required=True)
     args = ap.parse_args(argv)
     _, _, c = read_last_snapshot(args.dump)
     r = analyse(c["x"], c["vx"], c["c_state[1]"], c["c_state[2]"], args.t, args.up,

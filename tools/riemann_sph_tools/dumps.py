@@ -82,3 +82,14 @@ def pick_columns(columns, names):
         raise ValueError("column(s) %s not in dump; available: %s"
                          % (", ".join(missing), " ".join(columns)))
     return {q: columns[col] for q, col in names.items()}
+
+
+def snapshot_parser(doc):
+    """An argument parser for a report on one dump at one time: --dump, --t and --json,
+    described by the first line of DOC (the report's docstring)."""
+    import argparse
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
+    ap.add_argument("--dump", required=True, help="LAMMPS text dump")
+    ap.add_argument("--t", type=float, required=True, help="time of the dump")
+    ap.add_argument("--json", help="write the results here")
+    return ap
