@@ -90,18 +90,21 @@ def test_elastic_plastic_waves_and_yield(tmp_path):
     assert np.median(u[between] + 100) == pytest.approx(u_hel, rel=0.05)
 
 
-def solid_box(n=6, speed=20.0):
-    return (gas_box_commands(n=n, speed=speed)
+def solid_box(n=6, speed=20.0, scheme="euler"):
+    return (gas_box_commands(n=n, speed=speed, scheme=scheme)
             .replace("gas-gamma1.4", "aluminium-elastic")
             .replace("set type 1 sph/rho 1.2", "set type 1 sph/rho 2700")
             .replace(f"set type 1 sph/e {1.0e5 / (0.4 * 1.2)}", "set type 1 sph/e 0")
             .replace(f"set type 1 mass {1.2 * 0.01 ** 3}", f"set type 1 mass {2700 * 0.01 ** 3}"))
 
 
-def test_closed_solid_box_conserves_momentum_and_energy():
+@pytest.mark.parametrize("scheme", ["kdk", "euler"])
+def test_closed_solid_box_conserves_momentum_and_energy(scheme):
+    """kdk (the default of method muscl) carries the deviatoric stress in its half kicks;
+    euler is the paper's scheme."""
     lmp = new_lammps()
     try:
-        commands(lmp, solid_box())
+        commands(lmp, solid_box(scheme=scheme))
         lmp.command("run 0")
         _, p0, e0, pscale = totals(lmp)
         lmp.command("run 500")
@@ -113,8 +116,9 @@ def test_closed_solid_box_conserves_momentum_and_energy():
         lmp.close()
 
 
-def test_solid_one_and_two_ranks_agree(tmp_path):
-    text = solid_box(n=8) + """
+@pytest.mark.parametrize("scheme", ["kdk", "euler"])
+def test_solid_one_and_two_ranks_agree(tmp_path, scheme):
+    text = solid_box(n=8, scheme=scheme) + """
 compute s all property/atom sxx syy szz sxy sxz syz
 run 200
 write_dump all custom {out} id x y z vx c_s[1] c_s[4] c_s[6] modify format float %.17g sort id
@@ -209,13 +213,15 @@ print "final time $(v_t:%.17g)"
     np.testing.assert_allclose(invariant, initial, rtol=1e-3)
 
 
-def test_solid_restart_continues_the_run(tmp_path):
-    """The deviatoric stress is in the restart file: a continued run repeats the
+@pytest.mark.parametrize("scheme", ["kdk", "euler"])
+def test_solid_restart_continues_the_run(tmp_path, scheme):
+    """The deviatoric stress is in the restart file (with kdk also its half-step
+    value, in the fix's per-atom restart data): a continued run repeats the
     uninterrupted one (to round-off: only the order of sums may change)."""
     from conftest import per_atom
     restart = tmp_path / "solid.restart"
     a = new_lammps()
-    commands(a, solid_box())
+    commands(a, solid_box(scheme=scheme))
     a.command("compute s all property/atom sxx sxy")
     a.command("run 50")
     a.command(f"write_restart {restart}")
@@ -228,7 +234,7 @@ def test_solid_restart_continues_the_run(tmp_path):
     b.command("pair_coeff * * parshikov-medin.materials aluminium-elastic")
     b.command("neighbor 0.003 bin")
     b.command("neigh_modify every 1 delay 0 check yes")
-    b.command("fix integrate all sph/riemann scheme euler energy conservative")
+    b.command(f"fix integrate all sph/riemann scheme {scheme} energy conservative")
     b.command("run 50")
     x_b, v_b = per_atom(b, "x"), per_atom(b, "v")
     b.close()
