@@ -186,8 +186,9 @@ def test_prestressed_body_rotates_its_stress_rigidly(tmp_path):
     Omega = 5000 1/s about z, set up with fix sph/riemann stress: at its centre
     (r < 2.5 mm), at t = 0.5 us, before the unloading waves from the free surfaces
     (7.5 mm away, 6.2 mm/us) arrive, the deviator has turned with the body:
-    S_xy = (S_xx - S_yy) theta, theta = Omega t, to 5 % (the lattice's rotation
-    rate is 1.02 Omega, (A.6) on h = D; the centrifugal stress rho Omega^2 r^2 is
+    S_xy = (S_xx - S_yy) theta, theta = Omega t, to 5 % (method muscl's corrected
+    gradient gives the rotation rate Omega exactly, the paper's (A.6) on h = D gives
+    1.02 Omega on this lattice; the centrifugal stress rho Omega^2 r^2 is
     below 1e-3 of S), and S:S is unchanged to 1e-3 (the first-order rotation
     (B.14) changes it by n theta_step^2 ~ 1e-6; the rest allows the smeared
     precursor of the unloading waves)."""
