@@ -13,6 +13,7 @@
 
 #include "atom_vec_sph_riemann.h"
 #include "core/gas_pair_terms.h"
+#include "core/gradient.h"
 #include "core/heat_exchange.h"
 #include "core/kernel.h"
 #include "core/reconstruction.h"
@@ -250,15 +251,11 @@ void PairSPHRiemann::eval()
               (corrected_stress_vector(pressure[i], si, correction[i], dr) +
                corrected_stress_vector(pressure[j], sj, correction[j], dr));
           const double uni = dot(ui, e), unj = dot(uj, e);
-          const double *gi = correction[i] + 12, *gj = correction[j] + 12;
           // e . (grad v) dr of each particle: its estimate of the normal velocity change
-          auto normal_change = [&](const double *g) {
-            return e.x * (g[0] * dx + g[1] * dy + g[2] * dz) +
-                e.y * (g[3] * dx + g[4] * dy + g[5] * dz) +
-                e.z * (g[6] * dx + g[7] * dy + g[8] * dz);
-          };
+          const double ev[3] = {e.x, e.y, e.z}, d[3] = {dx, dy, dz};
           const PairStates un =
-              reconstruct_pair(limiter_kind, uni, unj, normal_change(gi), normal_change(gj));
+              reconstruct_pair(limiter_kind, uni, unj, projected_change(correction[i] + 12, ev, d),
+                               projected_change(correction[j] + 12, ev, d));
           const double dissipation =
               normal_contact_dissipation(impedance[i], impedance[j], un.left, un.right);
           const double kd = 2.0 * vv * (-dw) / h * dissipation;    // |k| times the stress
@@ -335,11 +332,10 @@ void PairSPHRiemann::eval()
             return g[0] * dx + g[1] * dy + g[2] * dz;
           };
           // e . (grad v) dr: the change of U^R over the pair
-          auto normal_velocity_change = [&](const double *g) {
-            return ex * along(g + 12) + ey * along(g + 15) + ez * along(g + 18);
-          };
-          const PairStates u = reconstruct_pair(limiter_kind, u_l, u_r, normal_velocity_change(gi),
-                                                normal_velocity_change(gj));
+          const double ev[3] = {ex, ey, ez}, d[3] = {dx, dy, dz};
+          const PairStates u =
+              reconstruct_pair(limiter_kind, u_l, u_r, projected_change(gi + 12, ev, d),
+                               projected_change(gj + 12, ev, d));
           u_l = u.left;
           u_r = u.right;
           const PairStates p =

@@ -56,6 +56,16 @@ inline void symmetric_times(const double *s, const double *x, double *y)
   y[2] = s[4] * x[0] + s[5] * x[1] + s[2] * x[2];
 }
 
+// e . (G d) for a velocity gradient G[a][b] = d v_a / d x_b in 9 entries (row a): the change
+// of the velocity along e over the separation d, as that gradient estimates it
+inline double projected_change(const double *g, const double *e, const double *d)
+{
+  double change = 0.0;
+  for (int a = 0; a < 3; a++)
+    change += e[a] * (g[3 * a] * d[0] + g[3 * a + 1] * d[1] + g[3 * a + 2] * d[2]);
+  return change;
+}
+
 // The outer product d (x) d of a separation in 6-entry form (the pair's share of M / c)
 inline void outer_self(const double *d, double *m)
 {

@@ -40,3 +40,14 @@ TEST(Gradient, DegenerateMomentsFallBackToTheIdentity)
   for (int k = 0; k < 3; k++) EXPECT_EQ(a[k], 1.0);
   for (int k = 3; k < 6; k++) EXPECT_EQ(a[k], 0.0);
 }
+
+// e . (G d) of a rigid rotation about z is zero for e along d (the rotation moves the ends
+// of d apart tangentially only); of a uniaxial strain rate along x it is the rate d_x e_x.
+TEST(Gradient, ProjectedChangeOfAVelocityGradient)
+{
+  const double rotation[9] = {0, -2, 0, 2, 0, 0, 0, 0, 0};
+  const double e[3] = {0.5, 0.5, 0.0}, d[3] = {2.0, 2.0, 0.0};
+  EXPECT_DOUBLE_EQ(projected_change(rotation, e, d), 0.0);
+  const double stretch[9] = {3, 0, 0, 0, 0, 0, 0, 0, 0};
+  EXPECT_DOUBLE_EQ(projected_change(stretch, e, d), 3.0 * 2.0 * 0.5);
+}
