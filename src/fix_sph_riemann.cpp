@@ -328,12 +328,7 @@ void FixSPHRiemann::setup(int /*vflag*/)
     if (have_prediction)
       swap_stored();    // actual rho, E back; prediction kept
     else {
-      const int nlocal = atom->nlocal;
-      for (int i = 0; i < nlocal; i++) {
-        stored[i][0] = atom->rho[i];
-        stored[i][1] = atom->esph[i];
-        for (int k = 0; k < 6; k++) stored[i][2 + k] = avec->sdev[i][k];
-      }
+      for (int i = 0; i < atom->nlocal; i++) store_state(i);
       have_prediction = 1;
     }
   }
@@ -443,14 +438,10 @@ void FixSPHRiemann::initial_integrate(int /*vflag*/)
         x[i][k] += dt * (v[i][k] + shift[k]);
         vest[i][k] = v[i][k] + dtm * f[i][k];    // predicted U^{n+1}
       }
-      // keep the half-step values, predict E and rho at n+1 for the force call
-      stored[i][0] = atom->rho[i];
-      stored[i][1] = atom->esph[i];
+      // keep the half-step values, predict E, S and rho at n+1 for the force call
+      store_state(i);
       atom->esph[i] += dth * atom->desph[i];
-      if (strength) {
-        for (int k = 0; k < 6; k++) stored[i][2 + k] = avec->sdev[i][k];
-        update_stress(i, dth);
-      }
+      if (strength) update_stress(i, dth);
       if (pair->density_summation()) continue;    // the force call sums rho at the new positions
       const double eps_dt = atom->drho[i] / atom->rho[i] * dth;
       atom->rho[i] *= (2.0 + eps_dt) / (2.0 - eps_dt);

@@ -80,6 +80,7 @@ class FixSPHRiemann : public Fix {
   void swap_stored();
   void velocities_of_other_fixes();
   void swap_stored(int i);
+  void store_state(int i);
   void check_state(int i);
   void check_initial_state();
   void check_particle_spacing();

@@ -47,6 +47,15 @@ void FixSPHRiemann::swap_stored()
   for (int i = 0; i < atom->nlocal; i++) swap_stored(i);
 }
 
+// the atom's state (rho, E, S) into the stored one
+void FixSPHRiemann::store_state(int i)
+{
+  stored[i][0] = atom->rho[i];
+  stored[i][1] = atom->esph[i];
+  for (int k = 0; k < 6; k++) stored[i][2 + k] = avec->sdev[i][k];
+}
+
+// the atom's state and the stored one exchanged (a summed density is not integrated)
 void FixSPHRiemann::swap_stored(int i)
 {
   if (!pair->density_summation()) std::swap(atom->rho[i], stored[i][0]);
