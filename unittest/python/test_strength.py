@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 
 import sod_report
-from conftest import (commands, gas_box_commands, new_lammps, one_and_two_ranks,
+from conftest import (commands, gas_box_commands, new_lammps, one_and_two_ranks, per_atom,
                       run_example, run_lmp, totals)
 
 K, G, RHO, Y0 = 73e9, 23e9, 2700.0, 0.3e9
@@ -219,7 +219,6 @@ def test_solid_restart_continues_the_run(tmp_path, scheme):
     """The deviatoric stress is in the restart file (with kdk also its half-step
     value, in the fix's per-atom restart data): a continued run repeats the
     uninterrupted one (to round-off: only the order of sums may change)."""
-    from conftest import per_atom
     restart = tmp_path / "solid.restart"
     a = new_lammps()
     commands(a, solid_box(scheme=scheme))
@@ -314,9 +313,8 @@ def test_muscl_bodies_slip_or_stick(interface):
     try:
         commands(lmp, SLIDING.replace("{interface}", f"interface {interface}")
                  .replace("{method}", "muscl"))
-        ids = np.array(lmp.numpy.extract_atom("id")[:lmp.extract_global("nlocal")])
-        y = per_atom_sorted(lmp, "x", ids)[:, 1]
-        vx = per_atom_sorted(lmp, "v", ids)[:, 0]
+        y = per_atom(lmp, "x")[:, 1]
+        vx = per_atom(lmp, "v")[:, 0]
     finally:
         lmp.close()
     next_to_contact = np.abs(y) < 0.0015
@@ -324,11 +322,6 @@ def test_muscl_bodies_slip_or_stick(interface):
         np.testing.assert_allclose(np.abs(vx), 10.0, rtol=1e-12)
     else:
         assert np.abs(vx[next_to_contact]).max() < 9.0
-
-
-def per_atom_sorted(lmp, name, ids):
-    n = lmp.extract_global("nlocal")
-    return np.array(lmp.numpy.extract_atom(name)[:n])[np.argsort(ids)]
 
 
 @pytest.mark.parametrize("interface", ["bonded", "slip"])
