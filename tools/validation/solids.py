@@ -7,7 +7,6 @@ import json
 
 import numpy as np
 
-import cantilever_report
 import sod_report
 from riemann_sph_tools import runner as lammps
 from validation.common import FIGURES

@@ -15,8 +15,6 @@ Bounds and why:
 
 import json
 
-import pytest
-
 from conftest import run_example
 
 
