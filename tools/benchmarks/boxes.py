@@ -2,8 +2,8 @@
 (examples/heat-box/in.heatbox), measured as the gas box of section 1."""
 
 from riemann_sph_tools.markdown import md_table
-from benchmarks.common import (GAS_MAX_STEPS, GAS_MIN_STEPS, LOAD_HEADER, PROFILE, RANKS, SCENES,
-                               figure_footer, bench_box, fmt_rate, load_cells, pair_note)
+from benchmarks.common import (GAS_MAX_STEPS, GAS_MIN_STEPS, RANKS, SCENES, box_table,
+                               figure_footer, bench_box, fmt_rate, pair_note)
 
 
 def bench_scenes(runner, mode, skipped):
@@ -47,19 +47,6 @@ def plot_scenes(gas, scenes, prov, path):
     figure_footer(fig, prov)
     fig.savefig(path, dpi=120)
     plt.close(fig)
-
-
-def box_table(runs):
-    rows = []
-    for (n, p) in sorted(runs):
-        r = runs[(n, p)]
-        rows.append([n ** 3, p, r.steps, "%.4g" % r.loop_time, fmt_rate(r.particle_steps_per_s),
-                     "%.1f" % r.pairs_per_atom, "%.1f" % r.ns_per_pair,
-                     "%.0f" % r.bytes_per_particle]
-                    + ["%.1f" % r.pct(s) for s in PROFILE] + load_cells(r))
-    return md_table(["particles", "ranks", "steps", "loop time (s)", "particle-steps/s",
-                     "pairs/atom", "ns/pair", "bytes/particle"]
-                    + ["%% %s" % s for s in PROFILE] + LOAD_HEADER, rows)
 
 
 def largest_common(*runsets, nprocs=1):

@@ -10,6 +10,7 @@ from pathlib import Path
 from riemann_sph_tools import REPO, runner as lammps
 from riemann_sph_tools.provenance import (children_cpu_seconds, machine_cpu_seconds,
                                           mem_available_bytes)
+from riemann_sph_tools.markdown import md_table
 from riemann_sph_tools.runner import LammpsError, parse_output
 
 
@@ -215,3 +216,17 @@ def verdict(met):
 
 def figure_footer(fig, prov):
     fig.text(0.01, 0.005, prov.stamp(), fontsize=6.5, color="0.35", ha="left", va="bottom")
+
+
+def box_table(runs):
+    """The throughput table of a box scene: a row per (N, ranks) run."""
+    rows = []
+    for (n, p) in sorted(runs):
+        r = runs[(n, p)]
+        rows.append([n ** 3, p, r.steps, "%.4g" % r.loop_time, fmt_rate(r.particle_steps_per_s),
+                     "%.1f" % r.pairs_per_atom, "%.1f" % r.ns_per_pair,
+                     "%.0f" % r.bytes_per_particle]
+                    + ["%.1f" % r.pct(s) for s in PROFILE] + load_cells(r))
+    return md_table(["particles", "ranks", "steps", "loop time (s)", "particle-steps/s",
+                     "pairs/atom", "ns/pair", "bytes/particle"]
+                    + ["%% %s" % s for s in PROFILE] + LOAD_HEADER, rows)

@@ -4,8 +4,8 @@ the 2-rank speed-up (target (b))."""
 
 from riemann_sph_tools.markdown import md_table
 from benchmarks.common import (BACKGROUND_LIMIT, GASBOX_INPUT, GAS_MAX_STEPS, GAS_MIN_STEPS,
-                               LOAD_HEADER, PROFILE, RANKS, SPEEDUP_PARTICLES, TARGET_SPEEDUP,
-                               bench_box, figure_footer, fmt_rate, load_cells, main_sections,
+                               PROFILE, RANKS, SPEEDUP_PARTICLES, TARGET_SPEEDUP,
+                               bench_box, box_table, figure_footer, fmt_rate, main_sections,
                                pair_note)
 
 
@@ -129,16 +129,7 @@ def section(gas, skipped, figures, mode, stamp_md):
                % (GAS_MIN_STEPS, GAS_MAX_STEPS, fmt_rate(mode.gas_work), GAS_MAX_STEPS))
     out[-1] += pair_note(gas)
     out.append("")
-    rows = []
-    for (n, p) in sorted(gas):
-        r = gas[(n, p)]
-        rows.append([n ** 3, p, r.steps, "%.4g" % r.loop_time, fmt_rate(r.particle_steps_per_s),
-                     "%.1f" % r.pairs_per_atom, "%.1f" % r.ns_per_pair,
-                     "%.0f" % r.bytes_per_particle]
-                    + ["%.1f" % r.pct(s) for s in PROFILE] + load_cells(r))
-    out.append(md_table(["particles", "ranks", "steps", "loop time (s)", "particle-steps/s",
-                         "pairs/atom", "ns/pair", "bytes/particle"]
-                        + ["%% %s" % s for s in PROFILE] + LOAD_HEADER, rows))
+    out.append(box_table(gas))
     out.append("")
     out.append("pairs/atom is LAMMPS's `Ave neighs/atom` of the half neighbour list (each pair "
                "once, list cutoff %s = pair cutoff plus skin); ns/pair is the Pair time "
