@@ -40,6 +40,9 @@ AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) :
   atom->esph_flag = 1;
   atom->vest_flag = 1;
   atom->temperature_flag = 1;
+  // radius: how far the particle reaches in the size-based neighbour list of pair
+  // sph/riemann (set by the pair at every list build; not an input)
+  atom->radius_flag = 1;
 
   add_field("sdev", &sdev, 6);
   add_field("fsph", &fsph, 3);
@@ -48,16 +51,19 @@ AtomVecSPHRiemann::AtomVecSPHRiemann(LAMMPS *lmp) :
   // (density, energy, velocity estimate); reverse communication carries
   // the pair rates.  sdev is carried with the atom (exchange, restart) but
   // not yet communicated: no fluid scene needs it.
-  fields_grow = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph"};
-  fields_copy = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph"};
+  fields_grow = {"radius", "rmass",       "rho",  "drho", "esph",
+                 "desph",  "temperature", "vest", "sdev", "fsph"};
+  fields_copy = {"radius", "rmass",       "rho",  "drho", "esph",
+                 "desph",  "temperature", "vest", "sdev", "fsph"};
   fields_comm = {"rho", "esph", "vest"};
   fields_comm_vel = {"rho", "esph", "vest"};
   fields_reverse = {"drho", "desph", "fsph"};
-  fields_border = {"rmass", "rho", "esph", "vest"};
-  fields_border_vel = {"rmass", "rho", "esph", "vest"};
-  fields_exchange = {"rmass", "rho", "esph", "temperature", "vest", "sdev"};
+  fields_border = {"radius", "rmass", "rho", "esph", "vest"};
+  fields_border_vel = {"radius", "rmass", "rho", "esph", "vest"};
+  fields_exchange = {"radius", "rmass", "rho", "esph", "temperature", "vest", "sdev"};
   fields_restart = {"rmass", "rho", "esph", "temperature", "vest", "sdev"};
-  fields_create = {"rmass", "rho", "drho", "esph", "desph", "temperature", "vest", "sdev", "fsph"};
+  fields_create = {"radius", "rmass",       "rho",  "drho", "esph",
+                   "desph",  "temperature", "vest", "sdev", "fsph"};
   fields_data_atom = {"id", "type", "rho", "esph", "rmass", "x"};
   fields_data_vel = {"id", "v"};
 

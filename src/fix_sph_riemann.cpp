@@ -83,10 +83,13 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), scheme(KDK), scheme_given(0), kdk_storage(0), beta(0.0), beta_heat(0.0),
     beta_heat_given(0), from_temperature(0), energy_set_from_temperature(0), adapt(1),
     energy_paper(0), dtmax(0.0), tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr),
-    avec(nullptr), negative_energy_warned(0), spacing_list(nullptr), stress_set(0)
+    avec(nullptr), negative_energy_warned(0), stress_set(0)
 {
   avec = AtomVecSPHRiemann::instance(lmp);
   if (!avec) error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
+  // a particle about to outgrow its radius in the size-based list forces a rebuild
+  force_reneighbor = 1;
+  next_reneighbor = -1;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -171,7 +174,8 @@ FixSPHRiemann::~FixSPHRiemann()
 int FixSPHRiemann::setmask()
 {
   // final_integrate does nothing for euler; the scheme may be resolved only in init()
-  return INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FORCE | END_OF_STEP | FINAL_INTEGRATE;
+  return INITIAL_INTEGRATE | POST_INTEGRATE | PRE_EXCHANGE | PRE_FORCE | END_OF_STEP |
+      FINAL_INTEGRATE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -233,8 +237,6 @@ void FixSPHRiemann::init()
         pair->mechanics() && pair->material_of_type(itype).eos == RiemannSPH::EosKind::IDEAL_GAS;
 
   check_kernel_dimension();
-  // the particle-spacing check of the setup (check_particle_spacing)
-  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
 
   // default Courant factor: the paper's 0.8 is stable for the euler scheme
   // with the 1D kernel; with 2D/3D kernels and for kdk the measured limit is
@@ -279,11 +281,6 @@ void FixSPHRiemann::init()
                    itype, pair->material_of_type(itype).name);
 }
 
-void FixSPHRiemann::init_list(int /*id*/, NeighList *ptr)
-{
-  spacing_list = ptr;
-}
-
 /* ----------------------------------------------------------------------
    before the setup force call: make the velocity (and for kdk the density
    and energy) seen by the pair those of the uninterrupted run
@@ -324,6 +321,9 @@ void FixSPHRiemann::setup_pre_force(int /*vflag*/)
 
 void FixSPHRiemann::setup(int /*vflag*/)
 {
+  // the setup's list had room for the setup's density sums (setup_pre_exchange): from the
+  // first step on, each particle is listed by its own support and the allowance
+  next_reneighbor = update->ntimestep + 1;
   if (scheme == KDK) {
     if (have_prediction)
       swap_stored();    // actual rho, E back; prediction kept
@@ -497,6 +497,26 @@ void FixSPHRiemann::final_integrate()
 void FixSPHRiemann::end_of_step()
 {
   if (adapt) stable_timestep_set();
+  int wanted = pair->list_rebuild_wanted(update->dt) ? 1 : 0, wanted_all = 0;
+  MPI_Allreduce(&wanted, &wanted_all, 1, MPI_INT, MPI_MAX, world);
+  if (wanted_all) next_reneighbor = update->ntimestep + 1;
+}
+
+/* ----------------------------------------------------------------------
+   before each neighbour list build: the radii the size-based list of the
+   pair is built with (core/neighbour_reach.h); at setup with room for the
+   setup's density sums
+------------------------------------------------------------------------- */
+
+void FixSPHRiemann::setup_pre_exchange()
+{
+  pair = dynamic_cast<PairSPHRiemann *>(force->pair_match("^sph/riemann", 0));
+  if (pair) pair->set_list_radii(true);
+}
+
+void FixSPHRiemann::pre_exchange()
+{
+  pair->set_list_radii(false);
 }
 
 /* ----------------------------------------------------------------------

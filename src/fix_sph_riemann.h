@@ -23,9 +23,10 @@ class FixSPHRiemann : public Fix {
 
   int setmask() override;
   void init() override;
-  void init_list(int, class NeighList *) override;
   void setup_pre_force(int) override;
   void setup(int) override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
   void initial_integrate(int) override;
   void pre_force(int) override {}
   void post_integrate() override;
@@ -87,7 +88,6 @@ class FixSPHRiemann : public Fix {
   void check_kernel_dimension();
   std::vector<char> type_ideal_gas;    // per atom type: the material is an ideal gas
   int negative_energy_warned;          // solver mean: a negative gas energy was reported
-  class NeighList *spacing_list;       // occasional full list for check_particle_spacing
   void update_temperature(int i);
   void update_stress(int i, double dt);
   void set_initial_stress();

@@ -28,6 +28,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -156,6 +157,20 @@ void FixSPHRiemann::check_kernel_dimension()
                kdim, dim, kdim == 1 ? "on one line along x, y or z" : "in one coordinate plane",
                kdim, spread, kdim == 1 ? "m/rho" : "sqrt(m/rho)", dmax_all, kdim,
                kdim == 1 ? "cross-section" : "thickness", dim, dim, dim);
+  // across a periodic direction the line or plane lies in, each particle meets its own
+  // images: a box shorter there than the kernel support makes them neighbours, a lattice
+  // of the dimension the kernel does not have
+  const double support = RiemannSPH::kernel_support * pair->smoothing_factor() * dmax_all;
+  for (int k = 0; k < dim; k++)
+    if (hi_all[k] - lo_all[k] <= 0.5 * dmax_all && domain->periodicity[k] &&
+        domain->prd[k] < support)
+      error->all(FLERR,
+                 "Fix sph/riemann: with kernel {}d the particles lie {}, but the box is "
+                 "periodic along {} with length {:.6g}, less than the kernel support 2h = {:.6g}: "
+                 "every particle would have its own periodic images as neighbours; make {} "
+                 "non-periodic (boundary f) or the box longer than {:.6g} along it",
+                 kdim, kdim == 1 ? "on a line" : "in a plane", "xyz"[k], domain -> prd[k], support,
+                 "xyz"[k], support);
 }
 
 /* ----------------------------------------------------------------------
@@ -168,45 +183,44 @@ void FixSPHRiemann::check_kernel_dimension()
       particle flies freely: the diameters are those of a kernel of lower
       dimension than the lattice (kernel 1d or 2d on a 3d lattice, where
       m = rho dx^3), or the masses do not match the spacing.
-   The occasional full list holds the pairs within the pair's cutoff
-   (2 eta growth D_max) plus the skin.
+   The pair's half list of the setup holds the pairs within its whole
+   reach (2 eta growth D_max plus the skin, set_list_radii).
 ------------------------------------------------------------------------- */
 
 void FixSPHRiemann::check_particle_spacing()
 {
   static constexpr double SMALL_DIAMETER = 0.01;    // of the nearest-neighbour distance
-  neighbor->build_one(spacing_list);
+  const NeighList *pairs = pair->list;
   const double eta = pair->smoothing_factor();
   double **x = atom->x;
   const tagint *tag = atom->tag;
-  const int inum = spacing_list->inum;
-  const int *ilist = spacing_list->ilist;
-  const int *numneigh = spacing_list->numneigh;
-  int **firstneigh = spacing_list->firstneigh;
-  bigint supported_local = 0;    // particles with a neighbour within the kernel support
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
+  const int nlocal = atom->nlocal;
+  std::vector<double> rmin2(nlocal, BIG);    // squared distance to the nearest listed neighbour
+  bigint supported_local = 0;                // pairs within the kernel support
+  for (int ii = 0; ii < pairs->inum; ii++) {
+    const int i = pairs->ilist[ii];
     const double di = pair->particle_diameter(i);
-    double rmin2 = BIG;
-    bool supported = false;
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int j = firstneigh[i][jj] & NEIGHMASK;
+    for (int jj = 0; jj < pairs->numneigh[i]; jj++) {
+      const int j = pairs->firstneigh[i][jj] & NEIGHMASK;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double r2 = dx * dx + dy * dy + dz * dz;
-      rmin2 = std::min(rmin2, r2);
+      rmin2[i] = std::min(rmin2[i], r2);
+      if (j < nlocal) rmin2[j] = std::min(rmin2[j], r2);
       const double support =
           RiemannSPH::kernel_support * eta * 0.5 * (di + pair->particle_diameter(j));
-      if (r2 < support * support) supported = true;
+      if (r2 < support * support) supported_local++;
     }
-    if (supported) supported_local++;
-    if (rmin2 < BIG && di < SMALL_DIAMETER * std::sqrt(rmin2))
+  }
+  for (int i = 0; i < nlocal; i++) {
+    const double di = pair->particle_diameter(i);
+    if (rmin2[i] < BIG && di < SMALL_DIAMETER * std::sqrt(rmin2[i]))
       error->one(FLERR,
                  "Fix sph/riemann: atom {} has density {} and mass {}: its diameter D = {:.6g} "
                  "({}d kernel) is {:.3g} times smaller than the distance {:.6g} to its nearest "
                  "neighbour; the density does not match the particle spacing (D should be about "
                  "the spacing)",
                  tag[i], atom->rho[i], atom->rmass[i], di, pair->kernel_dimension(),
-                 std::sqrt(rmin2) / di, std::sqrt(rmin2));
+                 std::sqrt(rmin2[i]) / di, std::sqrt(rmin2[i]));
   }
   bigint supported_all = 0;
   MPI_Allreduce(&supported_local, &supported_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);

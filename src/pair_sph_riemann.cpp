@@ -14,6 +14,7 @@
 #include "core/heat_exchange.h"
 #include "core/kernel.h"
 #include "core/material_file.h"
+#include "core/neighbour_reach.h"
 #include "core/reconstruction.h"
 #include "core/riemann_exact.h"
 #include "core/strength.h"
@@ -109,7 +110,11 @@ void PairSPHRiemann::init_style()
     error->all(FLERR, "Pair style sph/riemann: kernel {}d in a {}d simulation", kernel_dim,
                domain->dimension);
 
-  neighbor->add_request(this);
+  // a size-based list (radius: core/neighbour_reach.h): each pair is listed by its own
+  // particles' supports, set_list_radii() before every build
+  if (!atom->radius_flag)
+    error->all(FLERR, "Pair style sph/riemann needs per-atom radii (atom_style sph/riemann)");
+  neighbor->add_request(this, NeighConst::REQ_SIZE);
 
   strength_on = 0;
   for (int itype = 1; itype <= atom->ntypes; itype++)
@@ -349,9 +354,55 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
       error->one(FLERR,
                  "Pair style sph/riemann: atom {} has diameter {} at step {}, more than the {} the "
                  "neighbour cutoff was sized for at the start of this run (growth {}): split the "
-                 "run into shorter runs or raise pair_style growth",
+                 "run into shorter runs (run N every M NULL sizes it again every M steps) or "
+                 "raise pair_style growth",
                  atom->tag[i], diameter[i], update->ntimestep, dlimit, growth);
   }
+  const double *radius = atom->radius;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (list_outgrown(half_support(smoothing, diameter[i]), radius[i]))
+      error->one(FLERR,
+                 "Pair style sph/riemann: atom {} reaches {} at step {}, more than the {} it was "
+                 "listed with at the last neighbour list build: {}",
+                 atom->tag[i], half_support(smoothing, diameter[i]), update->ntimestep, radius[i],
+                 update->setupflag
+                     ? fmt::format("the density sums of the setup grew its diameter by more "
+                                   "than {}x (the density given is far above the one its "
+                                   "spacing gives)",
+                                   setup_list_factor)
+                     : fmt::format("its diameter grew by more than {} in one step; lower the "
+                                   "Courant factor (fix sph/riemann beta)",
+                                   0.5 * list_allowance));
+}
+
+/* ----------------------------------------------------------------------
+   the radius each owned particle is listed with (core/neighbour_reach.h),
+   before a neighbour list build: its half-support and the allowance, or
+   at a run's setup twice its half-support (within the reach of the
+   cutoff), since the setup's density sums may still grow the particles
+   (at free surfaces and corners); the fix asks for a rebuild at the first
+   step
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::set_list_radii(bool setup)
+{
+  double *radius = atom->radius;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double s = half_support(smoothing, particle_diameter(i));
+    radius[i] = setup ? std::min(0.5 * cut_global, setup_list_factor * s) : list_radius(s);
+  }
+}
+
+// some owned particle may outgrow its listed radius within the next step of length dt
+bool PairSPHRiemann::list_rebuild_wanted(double dt) const
+{
+  const double *radius = atom->radius;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double growth = predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt);
+    if (list_rebuild_needed(half_support(smoothing, particle_diameter(i)), radius[i], growth))
+      return true;
+  }
+  return false;
 }
 
 /* ----------------------------------------------------------------------

@@ -52,6 +52,9 @@ class PairSPHRiemann : public Pair {
     return materials[type_material[itype]];
   }
   double particle_diameter(int i) const;
+  // the size-based neighbour list (core/neighbour_reach.h)
+  void set_list_radii(bool setup);
+  bool list_rebuild_wanted(double dt) const;
   double sound_speed(int i) const;
   double particle_pressure(int i) const;
   int plane_stress() const { return plane_stress_on; }

@@ -196,7 +196,7 @@ def test_particle_outgrowing_the_cutoff_is_reported():
     expect_error("""
 units si
 atom_style sph/riemann
-boundary s p p
+boundary s f f
 region box block 0 0.05 -0.0005 0.0005 -0.0005 0.0005 units box
 create_box 1 box
 lattice sc 0.001 origin 0.5 0.5 0.5
@@ -208,7 +208,7 @@ pair_style sph/riemann kernel 1d method paper
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
 fix integrate all sph/riemann
 run 2000
-""", "diameter", "growth")
+""", "diameter", "growth", "run N every M NULL sizes it again every M steps")
 
 
 def test_viscosity_only_with_solver_mean():

@@ -249,7 +249,7 @@ atom_modify map array
 boundary f f f
 region box block -0.0005 0.0005 -0.011 0.011 -0.0005 0.0005 units box
 create_box 2 box
-lattice sc 0.001 origin 0.5 0.5 0.5
+lattice sc 0.001 origin 0.0 0.5 0.0    # the column at x = z = 0, inside the box
 region column block INF INF -0.01 0.01 INF INF units box
 create_atoms 1 region column
 region top block INF INF 0 INF INF INF units box

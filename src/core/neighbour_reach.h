@@ -1,0 +1,73 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   Riemann SPH plugin for LAMMPS: physics core (no LAMMPS dependencies).
+
+   How far each particle reaches, for size-based neighbour lists (the
+   mechanism of LAMMPS's granular and finite-size pair styles: a pair is
+   listed when r < R_i + R_j + skin).  Particles i and j interact while
+   r < 2 h_ij with h_ij = eta (D_i + D_j) / 2, eqs. (47)-(48): the pair's
+   support is the sum of the two half-supports s = eta D (kernel support
+   2, one half each), so a list
+   built with R = s finds every interacting pair of that moment, and each
+   pair pays for its own particles' sizes, not for the largest particle of
+   the scene.
+
+   Between list builds the particles change size (a rarefaction grows
+   them, eq. (B.1): D = (m / rho)^(1/d)).  The list is built with an
+   allowance, R = (1 + a) s, and a rebuild is asked for one step before a
+   particle could outgrow it: when its half-support, grown by the larger of
+   half the allowance and twice the growth its strain rate predicts for
+   the next step, would pass R.
+------------------------------------------------------------------------- */
+
+#ifndef RIEMANN_SPH_CORE_NEIGHBOUR_REACH_H
+#define RIEMANN_SPH_CORE_NEIGHBOUR_REACH_H
+
+#include "kernel.h"
+
+#include <algorithm>
+
+namespace RiemannSPH {
+
+// relative room for growth between list builds: R = (1 + a) s
+constexpr double list_allowance = 0.1;
+// at a run's setup, R = 2 s: the density sums of the setup may still lower the density of
+// particles at free surfaces and corners (to 1/2, 1/4, 1/8 in 1D, 2D, 3D before they outgrow
+// it); the list is rebuilt with R = (1 + a) s at the first step
+constexpr double setup_list_factor = 2.0;
+
+// half of the pair support 2 h_ij of (47)-(48): s_i + s_j = kernel_support eta (D_i + D_j)/2
+inline double half_support(double smoothing, double diameter)
+{
+  return 0.5 * kernel_support * smoothing * diameter;
+}
+
+// the radius a particle is listed with: its half-support and the allowance
+inline double list_radius(double half_support_now)
+{
+  return (1.0 + list_allowance) * half_support_now;
+}
+
+// relative growth of the diameter in one step dt of a particle whose density changes at
+// d rho/dt (B.1): D ~ rho^(-1/d), so dD/D = -(1/d) d rho / rho; 0 while it is compressed
+inline double predicted_growth(int dimension, double rho, double drho, double dt)
+{
+  return std::max(0.0, -drho / rho * dt / dimension);
+}
+
+// the list should be rebuilt before the next step: the half-support, grown by the larger of
+// half the allowance and twice the predicted growth of one step, would pass the listed radius
+inline bool list_rebuild_needed(double half_support_now, double listed_radius, double growth)
+{
+  const double margin = std::max(0.5 * list_allowance, 2.0 * growth);
+  return half_support_now * (1.0 + margin) > listed_radius;
+}
+
+// the list misses pairs of this particle: it outgrew the radius it was listed with
+inline bool list_outgrown(double half_support_now, double listed_radius)
+{
+  return half_support_now > listed_radius;
+}
+
+}    // namespace RiemannSPH
+
+#endif

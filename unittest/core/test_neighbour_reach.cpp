@@ -1,0 +1,60 @@
+// Size-based neighbour reach: half-supports sum to the pair support of (47)-(48);
+// the rebuild rule keeps a growing particle inside its listed radius.
+#include "core/neighbour_reach.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace RiemannSPH;
+
+TEST(NeighbourReach, HalfSupportsSumToThePairSupport)
+{
+  // r < kernel_support h_ij with h_ij = eta (D_i + D_j)/2, for unequal particles
+  for (double eta : {1.0, 1.3, 1.5})
+    for (double di : {0.5, 1.0, 3.0})
+      for (double dj : {0.25, 1.0, 7.0}) {
+        const double pair_support = kernel_support * eta * pair_smoothing_length(di, dj);
+        EXPECT_NEAR(half_support(eta, di) + half_support(eta, dj), pair_support,
+                    1e-15 * pair_support);
+      }
+}
+
+TEST(NeighbourReach, ListedRadiusHoldsTheAllowance)
+{
+  EXPECT_DOUBLE_EQ(list_radius(2.0), 2.0 * (1.0 + list_allowance));
+  EXPECT_FALSE(list_outgrown(2.0, list_radius(2.0)));
+  EXPECT_TRUE(list_outgrown(list_radius(2.0) * (1.0 + 1e-12), list_radius(2.0)));
+}
+
+TEST(NeighbourReach, PredictedGrowthFollowsTheDiameterOfB1)
+{
+  // D ~ rho^(-1/d): a density falling at rate r grows D by r dt / d to first order
+  for (int dim = 1; dim <= 3; dim++) {
+    const double rho = 2.0, drho = -0.1, dt = 0.01;
+    const double d0 = particle_diameter(dim, 1.0, rho);
+    const double d1 = particle_diameter(dim, 1.0, rho + drho * dt);
+    EXPECT_NEAR(predicted_growth(dim, rho, drho, dt), d1 / d0 - 1.0, 1e-6);
+  }
+  EXPECT_EQ(predicted_growth(3, 1.0, +5.0, 0.1), 0.0);    // compression: no growth
+}
+
+TEST(NeighbourReach, RebuildIsAskedOneStepBeforeTheParticleOutgrowsItsRadius)
+{
+  const double listed = list_radius(1.0);
+  // at rest a rebuild comes at half the allowance
+  EXPECT_FALSE(list_rebuild_needed(1.0, listed, 0.0));
+  EXPECT_FALSE(list_rebuild_needed(1.04, listed, 0.0));
+  EXPECT_TRUE(list_rebuild_needed(1.05, listed, 0.0));
+  // growing at g per step: every step that passes is followed by one that stays inside
+  for (double g : {0.001, 0.01, 0.03, 0.1, 0.3}) {
+    double s = 1.0;
+    int steps = 0;
+    while (!list_rebuild_needed(s, listed, g) && steps < 100000) {
+      s *= 1.0 + g;
+      steps++;
+      ASSERT_FALSE(list_outgrown(s, listed)) << "g " << g << " step " << steps;
+    }
+    EXPECT_LT(steps, 100000);
+  }
+}

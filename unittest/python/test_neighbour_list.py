@@ -1,0 +1,131 @@
+"""The size-based neighbour list of pair sph/riemann (src/core/neighbour_reach.h).
+
+Each particle is listed with the radius R = 1.1 eta D (its half-support and a 10 % allowance),
+and a pair while r <= R_i + R_j + skin.  On a periodic lattice at rest every particle then has
+exactly the lattice vectors within 2.2 eta dx + skin as neighbours, half of them in a half list,
+whatever the reach of ghosts and bins (`growth`); the list that a fixed cutoff of that reach
+would give holds several times more.  Where the particles grow (a rarefaction), the list is
+rebuilt before any of them outgrows its radius: the run gives the state of a run whose skin
+lists every pair within the whole reach, to round-off.
+"""
+
+import itertools
+import re
+
+import numpy as np
+import pytest
+
+from conftest import run_lmp
+from riemann_sph_tools import dumps
+
+DX = 0.01
+SKIN = 0.3    # of DX: the pair style's default skin
+ALLOWANCE = 0.1
+
+
+def lattice_input(dim, n, smoothing, growth):
+    """A periodic square (2D) or cubic (3D) lattice of n^dim air particles at rest."""
+    z = f"0 {n * DX}" if dim == 3 else f"{-0.5 * DX} {0.5 * DX}"
+    lattice = "sq" if dim == 2 else "sc"
+    mass = 1.2 * DX ** dim
+    return f"""
+units si
+atom_style sph/riemann
+dimension {dim}
+boundary p p p
+region box block 0 {n * DX} 0 {n * DX} {z} units box
+create_box 1 box
+lattice {lattice} {DX} origin 0.5 0.5 {0.5 if dim == 3 else 0.0}
+create_atoms 1 box
+set type 1 sph/rho 1.2
+set type 1 sph/e 2e5
+set type 1 mass {mass}
+pair_style sph/riemann kernel {dim}d smoothing {smoothing} growth {growth}
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann
+run 5
+"""
+
+
+def lattice_neighbours(dim, reach, margin=0.01):
+    """Lattice vectors (in spacings) of length at most REACH, the origin excluded; no shell
+    may lie within MARGIN of the reach (the summed density moves D by less than 1 %)."""
+    m = int(np.ceil(reach))
+    count = 0
+    for v in itertools.product(range(-m, m + 1), repeat=dim):
+        r = np.sqrt(sum(c * c for c in v))
+        assert abs(r - reach) > margin * reach, f"a shell at {r} spacings"
+        if 0 < r <= reach:
+            count += 1
+    return count
+
+
+def ave_neighs(output):
+    return float(re.findall(r"Ave neighs/atom = (\S+)", output)[-1])
+
+
+@pytest.mark.parametrize("dim,smoothing", [(2, 1.25), (3, 1.4)])
+def test_pairs_per_particle_follow_its_support_not_the_reach(dim, smoothing, tmp_path):
+    listed = 2.0 * (1.0 + ALLOWANCE) * smoothing + SKIN    # in spacings
+    expected = lattice_neighbours(dim, listed) / 2         # a half list
+    n = 10 if dim == 2 else 8
+    for growth in (1.25, 2.0):
+        out = run_lmp(lattice_input(dim, n, smoothing, growth), tmp_path, name=f"in.{growth}")
+        assert "attributes: half, newton on, size" in out
+        assert ave_neighs(out) == expected, f"growth {growth}"
+    # a fixed cutoff of the reach 2 eta growth D + skin would list this many
+    fixed = lattice_neighbours(dim, 2.0 * smoothing * 2.0 + SKIN, margin=0.0) / 2
+    assert fixed > 2.5 * expected
+
+
+def sod_input(n, skin_line, out):
+    """Sod (1978) on a periodic line of n particles in [0, 1] (two diaphragms, as examples/sod):
+    the rarefaction grows the particles by 2.35x, the contact's summed density by 1.4x."""
+    dx = 1.0 / n
+    return f"""
+units si
+atom_style sph/riemann
+boundary p f f
+atom_modify map array
+region box block -0.5 1.5 {-0.5 * dx} {0.5 * dx} {-0.5 * dx} {0.5 * dx} units box
+create_box 1 box
+lattice sc {dx} origin 0.5 0.5 0.5
+create_atoms 1 box
+region high block -0.5 0.5 INF INF INF INF units box
+region low block 0.5 1.5 INF INF INF INF units box
+set region high sph/rho 1.0
+set region high sph/e 2.5
+set region high mass {dx}
+set region low sph/rho 0.125
+set region low sph/e 2.0
+set region low mass {0.125 * dx}
+pair_style sph/riemann kernel 1d growth 4
+pair_coeff * * gas-dynamics.materials diatomic-gas
+{skin_line}
+neigh_modify every 1 delay 0 check yes
+fix integrate all sph/riemann tstop 0.2
+fix line all setforce NULL 0.0 0.0
+variable t equal time
+fix stop all halt 1 v_t >= {0.2 * (1.0 - 1.0e-12)} error continue
+compute s all property/atom rho esph
+run 100000
+write_dump all custom {out} id xu vx c_s[1] c_s[2] modify sort id format float %.17g
+"""
+
+
+def test_growing_particles_lose_no_pair(tmp_path):
+    """The rebuilds the growth forces keep every interacting pair listed: against a run whose
+    skin (20 spacings) lists every pair within the reach, the state agrees to round-off."""
+    n = 200
+    states = []
+    for name, skin_line in (("own", ""), ("all", f"neighbor {20.0 / n} bin")):
+        out = tmp_path / f"{name}.dump"
+        text = run_lmp(sod_input(n, skin_line, out), tmp_path, name=f"in.{name}")
+        assert "ERROR" not in text
+        _, _, cols = dumps.read_last_snapshot(out)
+        states.append(np.stack([np.asarray(cols[k]) for k in ("xu", "vx", "c_s[1]", "c_s[2]")]))
+    own, everything = states
+    assert own.shape == everything.shape
+    scale = np.abs(everything).max(axis=1, keepdims=True)
+    assert np.abs(own - everything).max(axis=1).max() <= 1e-9 * scale.max()
+    assert (np.abs(own - everything) <= 1e-9 * scale).all()
