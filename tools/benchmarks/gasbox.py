@@ -132,7 +132,8 @@ def section(gas, skipped, figures, mode, stamp_md):
     out.append(box_table(gas))
     out.append("")
     out.append("pairs/atom is LAMMPS's `Ave neighs/atom` of the half neighbour list (each pair "
-               "once, list cutoff %s = pair cutoff plus skin); ns/pair is the Pair time "
+               "once; size-based for sph/riemann: a pair within its particles' supports plus allowance "
+               "and skin, inside the list cutoff %s = pair cutoff plus skin); ns/pair is the Pair time "
                "summed over ranks divided by steps x atoms x pairs/atom; bytes/particle is "
                "the average per-rank memory over the atoms per rank, so it includes fixed "
                "per-rank overhead and ghost atoms, which dominate at the small sizes."

@@ -340,8 +340,9 @@ def pareto_section(points, figure, stamp_md, lammps_source, mode):
         "time step set by the styles. Variants: %s. Each must reach t = %g: the free ends "
         "expand into vacuum and their particles outgrow the neighbour cutoff sooner the finer "
         "the lattice, so G is 1.5 (the input's) at s >= 1 and 0.5 more per halving below, "
-        "raised by %gx after a run stopped at the growth limit. G enlarges every particle's "
-        "neighbour list (cutoff 2 G s + skin), a cost paid for the two end particles."
+        "raised by %gx after a run stopped at the growth limit. G enlarges the reach of "
+        "LAMMPS's ghosts and neighbour bins (cutoff 2 eta G s + skin), not the pairs: the "
+        "list is size-based, each pair listed by its own particles' supports."
         % ("; ".join("%s (%s)" % (m.label, " ".join("`-var %s %s`" % v for v in m.variables)
                                    or "the defaults") for m in METHODS if m.riemann),
            st.TEND, PARETO_GROWTH_STEP))

@@ -62,7 +62,7 @@ def run_sod(tmp_path, n, continuity="contact", scheme="euler", transport="partic
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     printed = dict(re.findall(r"^L1 (\w+) (\S+)$", done.stdout, re.M))
     tag = method if method != "paper" else continuity + ("-transport" if transport == "contact" else "")
-    name = "sod1978" if case == "sod" else "sod"
+    name = {"sod": "sod1978", "toro123": "toro123"}.get(case, "sod")
     stem = tmp_path / f"{name}_N{n}_{scheme}_{tag}"
     errors = json.loads(stem.with_suffix(".json").read_text())
     assert set(printed) == {"rho", "u", "p", "e"}
@@ -165,3 +165,24 @@ def test_muscl_converges_at_second_order_rates(tmp_path, case):
     assert observed_order(l1, ns) >= 0.6, l1
     if case == "paper":
         assert_rankine_hugoniot_plateau(*runs[800], 800)
+
+
+def test_double_rarefaction_to_near_vacuum(tmp_path):
+    """Toro's 123 problem (examples/sod -var case toro123, with the growth 100 it needs: the
+    gas between the fans thins to rho* = 0.0219, its particles grow 46x): method muscl stays
+    stable and positive near vacuum, converges (L1 rho at N = 400 below 0.01, about 1.5x
+    the 6.4e-3 measured, and falling from N = 200), and keeps the problem's mirror symmetry
+    about x = 0.5 (u(x) = -u(1 - x)) to the dump's digits."""
+    l1 = {}
+    for n in (200, 400):
+        errors, columns = run_sod(tmp_path, n, method="muscl", case="toro123")
+        l1[n] = errors["rho"]
+        x, u, rho = columns["x"], columns["vx"], columns["c_state[1]"]
+        assert (rho > 0).all() and np.isfinite(rho).all()
+        order = np.argsort(x)
+        inside = (x[order] > -0.4) & (x[order] < 1.4)    # away from the periodic seam
+        xs, us = x[order][inside], u[order][inside]
+        # to the 6 significant digits of the example's dump
+        np.testing.assert_allclose(1.0 - xs[::-1], xs, rtol=0, atol=2e-6)
+        np.testing.assert_allclose(-us[::-1], us, rtol=0, atol=2e-5)
+    assert l1[400] < 0.01 and l1[400] < l1[200], l1

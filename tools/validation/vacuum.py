@@ -1,0 +1,148 @@
+"""Section 15: near vacuum and the size-based neighbour list: Toro's double rarefaction (the
+"123 problem", examples/sod -var case toro123) against the exact solution, with the default
+growth and with the growth it needs, and LAMMPS's shock2d, whose free ends outgrow the rest,
+at s = 1 and 0.25: pairs per particle and particle-steps/s."""
+
+import json
+import re
+import time
+
+import numpy as np
+
+import exact_riemann
+from riemann_sph_tools import dumps, runner as lammps
+
+TORO_NS = (400, 1600)
+TORO_LEFT = (1.0, -2.0, 0.4, 1.4)
+TORO_RIGHT = (1.0, 2.0, 0.4, 1.4)
+DEFAULT_GROWTH = 1.5     # pair sph/riemann's default here: method muscl, non-periodic y, z
+SHOCK2D = ((1.0, 2.0), (0.25, 6.5))    # spacing, the growth its free ends need to t = 20
+SHOCK2D_ETA = 1.25    # method muscl's smoothing with the 2D kernel
+SHOCK2D_SKIN = 0.3    # of the spacing (the input's neighbor command)
+ALLOWANCE = 0.1       # core/neighbour_reach.h
+
+
+def toro(tmp):
+    rows = []
+    rho_star = exact_riemann.wave_pattern(TORO_LEFT, TORO_RIGHT)["rho_star_l"]
+    for n in TORO_NS:
+        for growth in (DEFAULT_GROWTH, None):
+            out = tmp / ("toro_%d_%s" % (n, growth))
+            variables = [("case", "toro123"), ("N", n), ("out", out)]
+            if growth is not None:
+                variables.append(("growth", growth))
+            start = time.time()
+            done = lammps.run_example("sod/in.sod", variables, check=False)
+            wall = time.time() - start
+            loops = lammps.loops(done.stdout)
+            row = {"n": n, "growth": growth or 100, "wall": wall,
+                   "steps": sum(l.steps for l in loops)}
+            stem = out / ("toro123_N%d_default_muscl" % n)
+            if done.returncode != 0 or not stem.with_suffix(".json").exists():
+                row["error"] = lammps.error_line(done.stdout)
+            else:
+                row.update(json.loads(stem.with_suffix(".json").read_text()))
+                _, _, c = dumps.read_last_snapshot(str(stem) + ".dump")
+                x, rho = np.asarray(c["x"]), np.asarray(c["c_state[1]"])
+                inside = (x >= 0.0) & (x <= 1.0)
+                row["rho_centre"] = float(rho[inside].min())
+                row["loop"] = loops[-1].time
+                row["pairs"] = float(re.findall(r"Ave neighs/atom = (\S+)", done.stdout)[-1])
+            rows.append(row)
+    return rows, rho_star
+
+
+def shock2d(tmp):
+    rows = []
+    for spacing, growth in SHOCK2D:
+        out = tmp / ("shock2d_%g" % spacing)
+        args = ["-var", "spacing", str(spacing), "-var", "yhalf", str(4 * spacing),
+                "-var", "growth", str(growth), "-var", "out", str(out)]
+        cmd = lammps.command(["-in", "examples/lammps-shock-tube/in.shock2d", "-log", "none",
+                              "-nocite", *args])
+        start = time.time()
+        done = lammps.run(cmd, timeout=1200)
+        wall = time.time() - start
+        row = {"spacing": spacing, "growth": growth}
+        if done.returncode != 0:
+            row["error"] = lammps.error_line(done.stdout)
+        else:
+            r = lammps.parse_output(done.stdout, cmd, lammps.REPO, wall)
+            row.update(atoms=r.atoms, steps=r.steps, loop=r.loop_time, pairs=r.pairs_per_atom,
+                       rate=r.particle_steps_per_s, builds=r.neigh_builds,
+                       neigh=r.pct("Neigh"), cutoff=r.cutoff)
+        rows.append(row)
+    return rows
+
+
+def fmt(v, spec="%.4g"):
+    return "-" if v is None else spec % v
+
+
+def section(tmp):
+    toro_rows, rho_star = toro(tmp)
+    s2d = shock2d(tmp)
+    lines = ["## 15. Near vacuum and the size-based neighbour list", ""]
+    ok = {r["spacing"]: r for r in s2d if "pairs" in r}
+    ratio = ok[0.25]["pairs"] / ok[1.0]["pairs"] if 0.25 in ok and 1.0 in ok else None
+    default_runs = [r for r in toro_rows if r["growth"] == DEFAULT_GROWTH]
+    lines += ["Targets (issue \"Vacuum, walls and moving boundaries\", section 1):", "",
+              "| target | measured | met |", "|---|---|---|",
+              "| shock2d pairs per atom at s = 0.25 within 20 %% of s = 1 | %s | %s |" % (
+                  "%.3f x" % ratio if ratio else "-",
+                  "yes" if ratio and abs(ratio - 1.0) <= 0.2 else "no"),
+              "| Toro's double rarefaction at 400 and 1600 particles with the defaults | %s | %s |"
+              % ("; ".join("N = %d: %s" % (r["n"], "stopped at the reach" if "error" in r
+                                           else "ran") for r in default_runs),
+                 "yes" if all("error" not in r for r in default_runs) else "no"), ""]
+    lines += ["Why: the list now follows each particle (pairs per atom are those of its own "
+              "support), but LAMMPS sizes the ghost shell and the neighbour bins once per run, "
+              "from the cutoff: `growth` bounds how far the largest particle may grow within a "
+              "run. The particles between the two fans grow 46x (the exact rho* = %.4f); with "
+              "`growth 100` they run. A larger growth costs bins and ghosts, not pairs (the "
+              "`Neigh` share below), so the default stays; `run N every M NULL` sizes the reach "
+              "anew every M steps instead." % rho_star, ""]
+    lines += ["### Toro's double rarefaction (`examples/sod -var case toro123`)", "",
+              "rho 1, P 0.4, U -2 | +2, gamma 1.4, t = 0.15 (Toro 2009, test 2), method muscl; "
+              "L1 over [0, 1] normalised by each field's range (`tools/sod_report.py`); lowest "
+              "rho: the lowest density in [0, 1] (between the fans) against the exact rho* = "
+              "%.4f." % rho_star,
+              "", "| N | growth | L1 rho | L1 u | L1 p | L1 e | lowest rho | pairs/atom | steps | "
+              "loop s |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in toro_rows:
+        if "error" in r:
+            lines.append("| %d | %g | stopped: %s | | | | | | %d | |" % (
+                r["n"], r["growth"], r["error"][:150], r["steps"]))
+        else:
+            lines.append("| %d | %g | %.4g | %.4g | %.4g | %.4g | %s | %.2f | %d | %.3g |" % (
+                r["n"], r["growth"], r["rho"], r["u"], r["p"], r["e"],
+                fmt(r["rho_centre"]), r["pairs"], r["steps"], r["loop"]))
+    lines += ["", "The energy error is the wall-heating of the centre (the few particles "
+              "left between the fans carry the error of the first steps, where the velocity "
+              "jump has no width).", ""]
+    lines += ["### LAMMPS's shock2d, method muscl: pairs per atom with the end particles grown",
+              "", "`examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s -var "
+              "growth G` (8 rows), G the growth the free ends need to reach t = 20. 'fixed "
+              "cutoff': the pairs per atom a list of one cutoff for all, the grown reach 2 eta "
+              "G D + skin, would hold on this lattice, ((2 eta G + 0.3) / (2.2 eta + 0.3))^2 "
+              "times the size-based list's (eta = %g), as every particle paid before this "
+              "list." % SHOCK2D_ETA, "",
+              "| s | growth | particles | steps | pairs/atom | fixed cutoff | list builds | "
+              "Neigh % | loop s | particle-steps/s |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in s2d:
+        if "error" in r:
+            lines.append("| %g | %g | stopped: %s | | | | | | | |" % (
+                r["spacing"], r["growth"], r["error"][:150]))
+        else:
+            fixed = r["pairs"] * ((2.0 * SHOCK2D_ETA * r["growth"] + SHOCK2D_SKIN) /
+                                  (2.0 * (1.0 + ALLOWANCE) * SHOCK2D_ETA + SHOCK2D_SKIN)) ** 2
+            lines.append("| %g | %g | %d | %d | %.2f | %.0f | %d | %.1f | %.3g | %.3g |" % (
+                r["spacing"], r["growth"], r["atoms"], r["steps"], r["pairs"], fixed,
+                r["builds"], r["neigh"], r["loop"], r["rate"]))
+    lines += ["", "The list is rebuilt nearly every step here (the particles move more than "
+              "half the skin, 0.3 s, per step), so at s = 0.25 the bins of the grown reach take "
+              "the `Neigh` share shown.", "",
+              "Regenerate: `tools/validate` (one case: `tools/lmp -in examples/sod/in.sod -var "
+              "case toro123 -var N 400`).", ""]
+    return lines
+
