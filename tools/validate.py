@@ -21,7 +21,8 @@ plots them and writes its part of the document):
 12. impact: a steel cube on a steel plate (Figs. 13-15);
 13. solids: method muscl for solids against the paper's scheme (disc, rubber, cube,
     cantilever, elastic fronts);
-14. piston: a piston moved by another fix driving a shock into gas at rest;
+14. piston: a piston moved by another fix driving a shock into gas at rest, and a water
+    column at rest between walls of boundary particles;
 15. vacuum: near vacuum (Toro's double rarefaction) and the size-based neighbour list.
 
 Run through tools/validate (which builds the plugin and sets the environment of

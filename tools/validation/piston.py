@@ -1,6 +1,8 @@
-"""Section 14: a piston driving a shock into gas at rest (examples/piston), the piston
-moved by another fix (fix setforce on particles of the fix group, or fix move outside
-it), against the exact piston solution (tools/piston_report.py)."""
+"""Section 14: boundaries. A piston driving a shock into gas at rest (examples/piston), the
+piston moved by another fix (fix setforce on particles of the fix group, or fix move outside
+it), against the exact piston solution (tools/piston_report.py); a water column at rest under
+gravity between walls of boundary particles (examples/hydrostatic) against the exact
+hydrostatic state (tools/hydrostatic_report.py)."""
 
 import json
 
@@ -8,7 +10,7 @@ from riemann_sph_tools import runner as lammps
 
 
 def section(tmp):
-    lines = ["## 14. A piston driven by another fix (boundaries that move)", "",
+    lines = ["## 14. Boundaries: a piston driven by another fix, walls of boundary particles", "",
              "Ideal gas gamma = 1.4, rho0 = 1, P0 = 1 at rest on [0, 1] (400 particles, 1D "
              "kernel), a piston of 8 particles at up = 1 from t = 0, a wall of 8 particles held "
              "at rest at the far end, t = 0.5 (examples/piston/in.piston). `setforce`: the piston "
@@ -46,4 +48,53 @@ def section(tmp):
               "wall grow past the neighbour cutoff (the instability of that factor, issue "
               "\"Vacuum, walls\" section 3); with a lower factor its continuity equation (14) "
               "leaves the post-shock density low (section 1's deficit).", ""]
+    lines += hydrostatic(tmp)
+    return lines
+
+
+def hydrostatic(tmp):
+    lines = ["### Walls of boundary particles: a water column at rest (`examples/hydrostatic`)", "",
+             "2D, 10 x 20 particles of 1 cm, water-c20 (rho0 = 1000 kg/m^3, C0 = 20 m/s), "
+             "g = 9.81 m/s^2, 10^4 steps; walls: three layers of particles below and beside "
+             "the column outside fix sph/riemann's group (at rest), with the hydrostatic "
+             "density and mass extrapolated into them. Errors against rho = rho0 (1 + g (H - y)"
+             " / C0^2): speed / sqrt(2 g H); density L1 and largest over the bulk (all but the "
+             "two top rows) / the hydrostatic range rho0 g H / C0^2 (4.9 kg/m^3); the top row's "
+             "mean error / that range; the slope d rho/dy through the bulk / (-rho0 g / C0^2); "
+             "the drift of the centre of mass in spacings (fix wall/reflect: -4, a 20 % "
+             "compaction). test_hydrostatic.py asserts speed < 1 %, |drift| < 0.25, slope "
+             "within 5 %.", "",
+             "method default is the paper's scheme (the default for a liquid).", "",
+             "| method | speed max | rho L1 | rho max | top row | slope | centre drift | steps "
+             "| wall s |", "|---|---|---|---|---|---|---|---|---|"]
+    res = {}
+    for method in ("default", "muscl"):
+        out = tmp / f"hydrostatic_{method}"
+        done = lammps.run_example("hydrostatic/in.hydrostatic", {"method": method, "out": out},
+                                  check=False)
+        loops = lammps.loops(done.stdout)
+        path = out / f"hydrostatic_{method}.json"
+        if done.returncode != 0 or not path.exists():
+            lines.append(f"| {method} | stopped: {lammps.error_line(done.stdout)[:110]} | | | | | "
+                         "| | |")
+            continue
+        e = res[method] = json.loads(path.read_text())
+        lines.append(f"| {method} | {e['speed_max']:.2g} | {e['rho_l1']:.3f} | "
+                     f"{e['rho_max']:.3f} | {e['rho_top']:+.3f} | {e['slope']:.4f} | "
+                     f"{e['centre_drift']:+.3f} | {sum(l.steps for l in loops)} | "
+                     f"{sum(l.time for l in loops):.2f} |")
+    if "muscl" in res and "default" in res:
+        m, p = res["muscl"], res["default"]
+        lines += ["", "Method muscl's summed density leaves a zig-zag between neighbouring rows "
+                  "and columns (the bulk's L1 %.3f and largest %.3f of the hydrostatic range; "
+                  "the mode that also grows behind the Noh shock, section 0) and the free "
+                  "surface's deficit: the top row lacks the neighbours above it and sits %.2f "
+                  "hydrostatic ranges off, in tension. The default for a liquid, the paper's "
+                  "scheme, whose continuity equation keeps the bulk to L1 %.3f of the range, "
+                  "is the better choice here; its column's centre moves by %+.3f "
+                  "spacings. A dam break against published front positions is not done yet."
+                  % (m["rho_l1"], m["rho_max"], m["rho_top"], p["rho_l1"], p["centre_drift"]),
+                  ""]
+    lines += ["Regenerate: `tools/validate` (one case: `tools/lmp -in examples/hydrostatic/"
+              "in.hydrostatic -var method muscl`).", ""]
     return lines

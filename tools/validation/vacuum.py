@@ -98,10 +98,10 @@ def section(tmp):
     lines += ["Why: the list now follows each particle (pairs per atom are those of its own "
               "support), but LAMMPS sizes the ghost shell and the neighbour bins once per run, "
               "from the cutoff: `growth` bounds how far the largest particle may grow within a "
-              "run. The particles between the two fans grow 46x (the exact rho* = %.4f); with "
+              "run. The particles between the two fans grow %.0fx (the exact rho* = %.4f); with "
               "`growth 100` they run. A larger growth costs bins and ghosts, not pairs (the "
               "`Neigh` share below), so the default stays; `run N every M NULL` sizes the reach "
-              "anew every M steps instead." % rho_star, ""]
+              "anew every M steps instead." % (1.0 / rho_star, rho_star), ""]
     lines += ["### Toro's double rarefaction (`examples/sod -var case toro123`)", "",
               "rho 1, P 0.4, U -2 | +2, gamma 1.4, t = 0.15 (Toro 2009, test 2), method muscl; "
               "L1 over [0, 1] normalised by each field's range (`tools/sod_report.py`); lowest "
