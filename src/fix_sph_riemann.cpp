@@ -50,6 +50,7 @@
 #include "update.h"
 #include "variable.h"
 
+#include "core/courant_limit.h"
 #include "core/heat_exchange.h"
 #include "core/kernel.h"
 #include "core/strength.h"
@@ -72,6 +73,10 @@ static constexpr double BETA_HEAT_LIMIT[4] = {0.0, 0.5, 0.35, 0.3};
 // limit where the paper's 0.35 is not
 static constexpr double BETA_HEAT_CONTACT_DEFAULT[4] = {0.0, 0.35, 0.3, 0.25};
 static constexpr double BETA_HEAT_CLEARY_DEFAULT = 0.15;
+// euler with the 1D kernel: the paper's 0.8, or this fraction of the von Neumann limit
+// (core/courant_limit.h: gamma / 2 for an ideal gas) where that is lower
+static constexpr double BETA_EULER_1D = 0.8;
+static constexpr double BETA_LIMIT_MARGIN = 0.85;
 
 /* ----------------------------------------------------------------------
    fix ID group sph/riemann [scheme euler|kdk] [beta B] [beta_heat B] [adapt yes|no]
@@ -238,15 +243,26 @@ void FixSPHRiemann::init()
 
   check_kernel_dimension();
 
-  // default Courant factor: the paper's 0.8 is stable for the euler scheme
-  // with the 1D kernel; with 2D/3D kernels and for kdk the measured limit is
-  // lower (doc/fix_sph_riemann.md, doc/validation.md)
+  // default Courant factor: for the euler scheme with the 1D kernel the paper's 0.8, or
+  // below the von Neumann limit gamma / 2 of an ideal gas at rest where that is lower
+  // (core/courant_limit.h: 0.8 is unstable for gamma < 1.6); with 2D/3D kernels and for kdk
+  // the measured limit is lower (doc/fix_sph_riemann.md, doc/validation.md section 5)
   if (!beta_given) {
     const int kdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
-    if (scheme == KDK)
+    if (scheme == KDK) {
       beta = 0.3;
-    else
-      beta = (kdim == 1) ? 0.8 : 0.3;
+    } else if (kdim == 1) {
+      beta = BETA_EULER_1D;
+      for (int itype = 1; itype <= atom->ntypes; itype++)
+        if (type_ideal_gas[itype]) {
+          // the limit rho C^2 / (2 P) = gamma / 2 whatever the state
+          const double gamma = pair->material_of_type(itype).gamma;
+          const double limit = RiemannSPH::paper_euler_courant_limit_1d(1.0, 1.0, std::sqrt(gamma));
+          beta = std::min(beta, BETA_LIMIT_MARGIN * limit);
+        }
+    } else {
+      beta = 0.3;
+    }
   }
   if (!force->newton_pair && comm->me == 0)
     error->warning(FLERR,

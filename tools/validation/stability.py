@@ -1,6 +1,107 @@
-"""Section 5: the measured stability limit of the Courant factor beta (B.17)."""
+"""Section 5: the stability limit of the Courant factor beta (B.17): measured on the 3D box,
+and in 1D derived by the von Neumann analysis of tools/stability_analysis.py and measured on a
+lattice at rest."""
 
+import pathlib
+import tempfile
+
+import numpy as np
+
+import stability_analysis
+from riemann_sph_tools import dumps, runner as lammps
 from validation.conservation import box_run
+
+LINE_N = 200
+LINE_STEPS = 10000
+SEED_STEPS = 500
+
+
+def line_at_rest(tmp, gamma, beta, contact, steps=LINE_STEPS, seed=0.0):
+    """A periodic 1D line of LINE_N ideal-gas particles at rest (P = 1; the right half at
+    density 1 against 1.4 when CONTACT, the masses carrying the step), STEPS euler steps
+    of method paper at BETA (None: the default), from rest or from a zig-zag velocity of
+    SEED C; returns the largest |U| / C and |rho - rho0| / rho0, or None where the run
+    stopped."""
+    dx = 1.0 / LINE_N
+    right = 1.0 if contact else 1.4
+    out = tmp / ("line_%g_%s_%s.dump" % (gamma, beta, contact))
+    text = f"""
+units si
+atom_style sph/riemann
+boundary p f f
+atom_modify map array
+region box block 0 1 -0.25 0.25 -0.25 0.25 units box
+create_box 1 box
+region line block 0 1 {-0.5 * dx} {0.5 * dx} {-0.5 * dx} {0.5 * dx} units box
+lattice sc {dx} origin 0.5 0.0 0.0
+create_atoms 1 region line
+region right block 0.5 INF INF INF INF INF units box
+set group all sph/rho 1.4
+set group all mass {1.4 * dx}
+set region right sph/rho {right}
+set region right mass {right * dx}
+set group all sph/e {1.0 / ((gamma - 1.0) * 1.4)}
+set region right sph/e {1.0 / ((gamma - 1.0) * right)}
+pair_style sph/riemann kernel 1d method paper
+pair_coeff * * {tmp / 'gas.materials'} gas
+fix integrate all sph/riemann {"" if beta is None else "beta %g" % beta}
+fix line all setforce NULL 0 0
+compute state all property/atom rho
+run 0
+write_dump all custom {tmp / 'start.dump'} id c_state modify sort id format float %.17g
+variable zz atom {seed * np.sqrt(gamma / 1.4)}*cos(PI*(x/{dx}-0.5))
+velocity all set v_zz NULL NULL
+run {steps}
+write_dump all custom {out} id vx c_state modify sort id format float %.17g
+"""
+    (tmp / "gas.materials").write_text("gas ideal_gas gamma %r\n" % gamma)
+    (tmp / "in.line").write_text(text)
+    done = lammps.run(lammps.command(["-in", tmp / "in.line", "-log", "none", "-nocite"]),
+                      timeout=600)
+    if done.returncode != 0:
+        return None
+    _, _, start = dumps.read_last_snapshot(tmp / "start.dump")
+    _, _, end = dumps.read_last_snapshot(out)
+    rho0 = np.asarray(start["c_state"])
+    c = np.sqrt(gamma * 1.0 / rho0.max())
+    return (float(np.abs(end["vx"]).max() / c),
+            float(np.abs(np.asarray(end["c_state"]) - rho0).max() / rho0.max()))
+
+
+def line_section():
+    lines = ["### 1D: the von Neumann limit of the paper's scheme", "",
+             "Analysis (doc/theory.md section 17, `tools/stability_analysis.py`, the unit test "
+             "`CourantLimit`): the euler update linearised about a lattice at rest is stable up "
+             "to beta = min(1, rho C^2 / (2 P)) = min(1, gamma / 2) for an ideal gas. Measured: "
+             "a periodic line of %d particles at rest (P = 1; uniform at density 1.4, or a "
+             "stationary contact 1.4 | 1), %d euler steps of method paper, the largest |U| / C "
+             "and |rho - rho0| / rho0 at the end (round-off stays near 1e-13; a growing mode "
+             "reaches the nonlinear range or stops the run). default: fix sph/riemann's default "
+             "beta, 0.8 or 0.85 of the limit where that is lower." % (LINE_N, LINE_STEPS), "",
+             "| gamma | limit (analysis) | closed form | beta | at rest, uniform: U/C, rho | "
+             "at rest, contact: U/C, rho | zig-zag of 1e-10 C after %d steps: U/C |" % SEED_STEPS,
+             "|---|---|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as d:
+        tmp = pathlib.Path(d)
+        for gamma in (1.4, 5.0 / 3.0):
+            found = stability_analysis.limit(1.0 / gamma)
+            for beta in (None, 0.8, round(0.95 * found, 3), round(1.05 * found, 3)):
+                cells = []
+                for contact in (False, True):
+                    r = line_at_rest(tmp, gamma, beta, contact)
+                    cells.append("stopped" if r is None else "%.1e, %.1e" % r)
+                r = line_at_rest(tmp, gamma, beta, False, steps=SEED_STEPS, seed=1e-10)
+                cells.append("stopped" if r is None else "%.1e" % r[0])
+                lines.append("| %.4g | %.4f | %.4f | %s | %s |" % (
+                    gamma, found, min(1.0, 0.5 * gamma),
+                    "default (%.3g)" % min(0.8, 0.85 * found) if beta is None else "%g" % beta,
+                    " | ".join(cells)))
+    lines += ["", "Below the limit the lattice keeps round-off and the zig-zag does not grow; "
+              "above it the zig-zag grows as the analysis predicts (the paper's 0.8 lies above "
+              "the limit for gamma < 1.6); from round-off alone it takes longer to appear, and "
+              "once grown it saturates and heats the gas.", ""]
+    lines += plane_section()
+    return lines
 
 
 def section():
@@ -11,8 +112,8 @@ def section():
              "random field to below 1 m/s. The last column is the total particle volume sum m/rho "
              "over the box volume, minus 1, at the end of the long run: the continuity equation (14) "
              "does not conserve it exactly; a stable run settles at a fixed offset, a slowly unstable "
-             "one drifts away and eventually stops with a particle outgrowing the cutoff. In 1D (examples/sod) the euler scheme runs at 0.8; kdk fails the Sod case "
-             "at 0.6.", "",
+             "one drifts away and eventually stops with a particle outgrowing the cutoff. In 1D kdk fails the Sod case "
+             "at 0.6; the 1D euler limit is derived below.", "",
              "Regenerate: `tools/validate`.", "",
              "| scheme | beta | lattice at rest: max U [m/s] | random field: max U [m/s] | volume offset |",
              "|---|---|---|---|---|"]
@@ -23,9 +124,78 @@ def section():
             fmt = lambda r: f"{r['vmax']:.2g}" if r["ok"] else "run stopped (instability)"
             drift = f"{moving['volume_drift']:.4f}" if moving["ok"] else ""
             lines.append(f"| {scheme} | {beta} | {fmt(rest)} | {fmt(moving)} | {drift} |")
-    lines += ["", "Defaults chosen from this table: euler 0.8 with the 1D kernel (the paper's value), "
-              "0.3 with the 2D/3D kernels; kdk 0.3. With 2D/3D kernels a particle has ~10-50 neighbours "
+    lines += ["", "Defaults chosen from this table: 0.3 with the 2D/3D kernels for euler and kdk "
+              "(with the 1D kernel, euler: the analysis below). With 2D/3D kernels a particle has ~10-50 neighbours "
               "instead of 2, so the contact solver's damping of the fastest modes is stronger and the "
               "explicit step must be shorter; beyond the limit a lattice-scale mode grows from round-off.",
               ""]
+    lines += line_section()
     return lines
+
+
+def plane_section():
+    """2D and 3D: the growth of random velocities of 1e-9 on a lattice at rest (16 particles
+    along x, 4 across, periodic) under the paper's scheme, per unit time D / C."""
+    lines = ["### 2D and 3D: the lattice at rest under the paper's scheme", "",
+             "Random velocities of about 1e-9 C on a periodic lattice at rest (air, 16 x 4 or "
+             "16 x 4 x 4 particles), method paper, euler; the e-folding rate of the largest "
+             "|U| between steps 300 and 900, per unit time D / C (a rate that does not change "
+             "with beta is an instability of the spatial scheme, not of the step).", "",
+             "| kernel | smoothing | beta | e-folding rate per D / C | largest U/C at steps 300, 900 |",
+             "|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as d:
+        tmp = pathlib.Path(d)
+        for dim, smoothing in ((2, 1.0), (2, 1.25), (3, 1.0)):
+            for beta in (0.05, 0.1, 0.3):
+                r = lattice_growth(tmp, dim, smoothing, beta)
+                lines.append("| %dd | %g | %g | %s | %s |" % (
+                    dim, smoothing, beta, "stopped" if r is None else "%.3f" % r[0],
+                    "" if r is None else "%.1e, %.1e" % r[1]))
+    lines += ["", "At the paper's h = D the 2D and 3D lattices are unstable at every beta: no "
+              "Courant factor makes a gas at rest under the paper's scheme stay at rest there "
+              "(the grown mode saturates and the lattice rearranges). At smoothing "
+              "1.25 (method muscl's 2D window) the 2D lattice keeps round-off.", ""]
+    return lines
+
+
+def lattice_growth(tmp, dim, smoothing, beta):
+    dx = 0.01
+    mass = 1.4 * dx ** dim
+    z = "-0.02 0.02" if dim == 3 else f"{-0.5 * dx} {0.5 * dx}"
+    text = f"""
+units si
+atom_style sph/riemann
+dimension {dim}
+boundary p p p
+region box block 0 0.16 -0.02 0.02 {z} units box
+create_box 1 box
+lattice {"sq" if dim == 2 else "sc"} {dx} origin 0.5 0.5 {0.0 if dim == 2 else 0.5}
+create_atoms 1 box
+set group all sph/rho 1.4
+set group all mass {mass}
+set group all sph/e {1.0 / (0.4 * 1.4)}
+pair_style sph/riemann kernel {dim}d method paper smoothing {smoothing}
+pair_coeff * * gas-dynamics.materials diatomic-gas
+neighbor {0.3 * dx} bin
+fix integrate all sph/riemann beta {beta}
+velocity all create 1e-9 4928459 dist gaussian
+variable speed atom sqrt(vx*vx+vy*vy+vz*vz)
+compute vmax all reduce max v_speed
+variable u equal c_vmax
+thermo_style custom step v_u
+thermo 300
+run 900
+"""
+    (tmp / "in.lattice").write_text(text)
+    done = lammps.run(lammps.command(["-in", tmp / "in.lattice", "-log", "none", "-nocite"]),
+                      timeout=600)
+    if done.returncode != 0:
+        return None
+    u = {}
+    for line in done.stdout.splitlines():
+        w = line.split()
+        if len(w) == 2 and w[0] in ("300", "900"):
+            u[int(w[0])] = float(w[1])
+    c = np.sqrt(1.4 * 1.0 / 1.4)
+    rate = np.log(u[900] / u[300]) / (600 * beta)    # per step: dt = beta D / C
+    return rate, (u[300] / c, u[900] / c)

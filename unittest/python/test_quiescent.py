@@ -77,3 +77,62 @@ def test_quiescent_state_stays_at_rest(dim, contact):
             assert rho0.max() / rho0.min() == pytest.approx(1.4, rel=1e-12)
     finally:
         lmp.close()
+
+
+
+def paper_box(dim, n, contact, beta=None, smoothing=None):
+    text = box(dim, n, contact).replace(
+        "pair_style sph/riemann kernel",
+        "pair_style sph/riemann method paper%s kernel" % (
+            "" if smoothing is None else f" smoothing {smoothing}"))
+    if beta is not None:
+        text = text.replace("fix integrate all sph/riemann", f"fix integrate all sph/riemann beta {beta}")
+    return text
+
+
+def rest_errors(text, steps, seed=0.0):
+    """Largest |U| / C and |rho - rho0| / rho0 after STEPS; SEED: the amplitude (of C) of a
+    zig-zag velocity u_i = SEED C (-1)^i along x given at the start."""
+    lmp = new_lammps()
+    try:
+        lmp.commands_string(text)
+        lmp.command("run 0")
+        rho0 = per_atom(lmp, "rho").copy()
+        c = np.sqrt(1.4 * 1.0 / rho0.max())
+        if seed:
+            lmp.command(f"variable zz atom {seed * c}*cos(PI*(x/0.01-0.5))")
+            lmp.command("velocity all set v_zz NULL NULL")
+        lmp.command(f"run {steps}")
+        v, rho = per_atom(lmp, "v"), per_atom(lmp, "rho")
+        return np.abs(v).max() / c, np.abs(rho - rho0).max() / rho0.max()
+    finally:
+        lmp.close()
+
+
+@pytest.mark.parametrize("dim,smoothing", [(1, None), (2, 1.25)])
+@pytest.mark.parametrize("contact", [False, True], ids=["uniform", "contact"])
+def test_paper_scheme_at_its_default_beta_stays_at_rest(dim, smoothing, contact):
+    """The paper's scheme (euler) at fix sph/riemann's default Courant factor: with the 1D
+    kernel 0.85 of the von Neumann limit gamma / 2 = 0.7 (doc/theory.md section 17; the
+    paper's 0.8 lets a zig-zag grow from round-off), 0.3 with the 2D/3D kernels.  In 2D and
+    3D the paper's h = D is unstable at any beta (a lattice mode grows at about 0.2 C/D per
+    unit time, doc/validation.md section 5); in 2D at method muscl's smoothing window 1.25 the
+    lattice keeps round-off (in 3D at 1.3 it does not quite: 2e-8 of C in 10^4 steps)."""
+    u, drho = rest_errors(paper_box(dim, 40 if dim == 1 else 16, contact, smoothing=smoothing),
+                          STEPS)
+    assert u < 1e-9 and drho < 1e-12
+
+
+@pytest.mark.parametrize("contact", [False, True], ids=["uniform", "contact"])
+def test_paper_scheme_1d_limit_is_the_von_neumann_one(contact):
+    """A zig-zag of 1e-10 C given to a 1D lattice at rest: at 0.95 of the limit gamma / 2
+    (air: 0.7) it does not grow in 500 steps; at 1.05 of it, where the analysis gives
+    |G| = 1.036 per step, it grows by more than 1e6 (or the run stops; later the grown mode
+    saturates and heats the gas)."""
+    u, _ = rest_errors(paper_box(1, 40, contact, beta=0.665), 500, seed=1e-10)
+    assert u < 2e-10
+    try:
+        u, _ = rest_errors(paper_box(1, 40, contact, beta=0.735), 500, seed=1e-10)
+    except Exception:    # the growing mode stopped the run (a particle outgrew the cutoff)
+        u = np.inf
+    assert u > 1e-4
