@@ -75,6 +75,28 @@ def shock2d(tmp):
     return rows
 
 
+def sphere(tmp):
+    rows = []
+    for limiter in ("vanleer", "minmod"):
+        out = tmp / ("sphere_%s" % limiter)
+        start = time.time()
+        done = lammps.run_example("vacuum-sphere/in.vacuum-sphere",
+                                  [("limiter", limiter), ("out", out)], check=False)
+        wall = time.time() - start
+        loops = lammps.loops(done.stdout)
+        row = {"limiter": limiter, "wall": wall, "steps": sum(l.steps for l in loops),
+               "runs": len(loops)}
+        path = out / ("vacuum_sphere_dx0.1_%s.json" % limiter)
+        if done.returncode != 0 or not path.exists():
+            row["error"] = lammps.error_line(done.stdout)
+            times = re.findall(r"^\s*\d+\s+(\S+)\s+\S+\s+\S+\s*$", done.stdout, re.M)
+            row["t_reached"] = float(times[-1]) if times else None
+        else:
+            row.update(json.loads(path.read_text()))
+        rows.append(row)
+    return rows
+
+
 def fmt(v, spec="%.4g"):
     return "-" if v is None else spec % v
 
@@ -82,6 +104,7 @@ def fmt(v, spec="%.4g"):
 def section(tmp):
     toro_rows, rho_star = toro(tmp)
     s2d = shock2d(tmp)
+    spheres = sphere(tmp)
     lines = ["## 15. Near vacuum and the size-based neighbour list", ""]
     ok = {r["spacing"]: r for r in s2d if "pairs" in r}
     ratio = ok[0.25]["pairs"] / ok[1.0]["pairs"] if 0.25 in ok and 1.0 in ok else None
@@ -94,7 +117,20 @@ def section(tmp):
               "| Toro's double rarefaction at 400 and 1600 particles with the defaults | %s | %s |"
               % ("; ".join("N = %d: %s" % (r["n"], "stopped at the reach" if "error" in r
                                            else "ran") for r in default_runs),
-                 "yes" if all("error" not in r for r in default_runs) else "no"), ""]
+                 "yes" if all("error" not in r for r in default_runs) else "no"),
+              "| a 3D gas sphere expands freely to 10x its radius (defaults, limiter vanleer) "
+              "| %s | %s |" % (
+                  "stopped after t = %s (R = %s R0): a negative internal energy" % (
+                      fmt(spheres[0]["t_reached"]),
+                      fmt(np.sqrt(1.0 + 5.0 * spheres[0]["t_reached"] ** 2), "%.2f")
+                      if spheres[0]["t_reached"] is not None else "-")
+                  if "error" in spheres[0] else "rms radius / exact %.4f" % spheres[0]["rms_radius"],
+                  "no" if "error" in spheres[0] else "yes"),
+              "| the same with limiter minmod | %s | %s |" % (
+                  "stopped" if "error" in spheres[1] else
+                  "rms radius / exact %.4f, velocity L1 %.4f" % (spheres[1]["rms_radius"],
+                                                              spheres[1]["velocity_l1"]),
+                  "no" if "error" in spheres[1] else "yes"), ""]
     lines += ["Why: the list now follows each particle (pairs per atom are those of its own "
               "support), but LAMMPS sizes the ghost shell and the neighbour bins once per run, "
               "from the cutoff: `growth` bounds how far the largest particle may grow within a "
@@ -120,6 +156,30 @@ def section(tmp):
     lines += ["", "The energy error is the wall-heating of the centre (the few particles "
               "left between the fans carry the error of the first steps, where the velocity "
               "jump has no width).", ""]
+    lines += ["### A gas sphere expanding into vacuum (`examples/vacuum-sphere`)", "",
+              "gamma 5/3, at rest with rho = (1 - r^2)^(3/2), P = rho^(5/3), R0 = 1, 3544 particles "
+              "(dx = 0.1), method muscl, to t = sqrt(99/5) where the exact homologous solution "
+              "has R = 10 R0 (R^2 = R0^2 + 5 t^2, `tools/vacuum_sphere_report.py`). Every "
+              "particle grows 10x: the input runs 10 steps at a time, each run sizing ghosts and "
+              "bins anew. Errors: the mass-weighted rms radius over sqrt(3/8) R; the radial "
+              "velocity L1 over dR/dt; the density L1 inside 0.8 R; the innermost particle's "
+              "density over the exact central one.", "",
+              "| limiter | runs | steps | R / R0 | rms radius | velocity L1 | density L1 (r < 0.8 R) "
+              "| centre density | wall s |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in spheres:
+        if "error" in r:
+            lines.append("| %s | %d | %d | stopped: %s | | | | | %.3g |" % (
+                r["limiter"], r["runs"], r["steps"], r["error"][:160], r["wall"]))
+        else:
+            lines.append("| %s | %d | %d | %.3f | %.4f | %.4f | %.4f | %.3f | %.3g |" % (
+                r["limiter"], r["runs"], r["steps"], r["R_over_R0"], r["rms_radius"],
+                r["velocity_l1"], r["density_l1_inner"], r["centre_density"], r["wall"]))
+    lines += ["", "With the default limiter (van Leer) the outermost particles, whose summed "
+              "density lacks the neighbours outside, lose internal energy faster than their "
+              "expansion does: the energy update of the limited contact states is not "
+              "positivity-preserving there, and one goes negative (the fix stops the run and "
+              "says so). The more dissipative minmod limiter keeps it positive. A positivity "
+              "fall-back in the energy update is not built yet.", ""]
     lines += ["### LAMMPS's shock2d, method muscl: pairs per atom with the end particles grown",
               "", "`examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s -var "
               "growth G` (8 rows), G the growth the free ends need to reach t = 20. 'fixed "
