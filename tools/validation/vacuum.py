@@ -179,7 +179,10 @@ def section(tmp):
               "expansion does: the energy update of the limited contact states is not "
               "positivity-preserving there, and one goes negative (the fix stops the run and "
               "says so). The more dissipative minmod limiter keeps it positive. A positivity "
-              "fall-back in the energy update is not built yet.", ""]
+              "fall-back in the energy update is not built yet; a time-step limit on the "
+              "energy's fall (at most beta/4 of E per step, as (B.17) limits the density) was "
+              "tried and does not do: the drain rate does not fall with the energy, so the "
+              "step collapses (to 1e-323 by t = 0.92) instead.", ""]
     lines += ["### LAMMPS's shock2d, method muscl: pairs per atom with the end particles grown",
               "", "`examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s -var "
               "growth G` (8 rows), G the growth the free ends need to reach t = 20. 'fixed "
