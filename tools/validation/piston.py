@@ -43,11 +43,11 @@ def section(tmp):
                          f"{r['P_plateau'] / r['P1']:.5f} | {r['u_plateau']:.5f} | "
                          f"{r['shock_offset_spacings']:+.2f} | {steps} | {wall:.2f} |")
     lines += ["", "Method muscl holds the exact plateau to 0.2 % with either piston "
-              "(test_piston.py asserts 1 %). The paper's scheme does not get there: at its default "
-              "Courant factor 0.8 (euler, 1D kernel) its particles next to the piston or the "
-              "wall grow past the neighbour cutoff (the instability of that factor, issue "
-              "\"Vacuum, walls\" section 3); with a lower factor its continuity equation (14) "
-              "leaves the post-shock density low (section 1's deficit).", ""]
+              "(test_piston.py asserts 1 %). The paper's scheme does not get there: where it "
+              "runs (at its default Courant factor, 0.85 of the 1D limit gamma/2: section 5), "
+              "its continuity equation (14) leaves the post-shock density "
+              "low and the shock ahead (section 1's deficit); where it stops, the particles "
+              "next to the piston or the wall have outgrown the neighbour cutoff.", ""]
     lines += hydrostatic(tmp)
     return lines
 
