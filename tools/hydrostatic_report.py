@@ -8,12 +8,11 @@ slope d rho / dy of a least-squares line through the bulk against -rho0 g / C0^2
 drift of the column's centre of mass in spacings."""
 
 import argparse
-import json
 import sys
 
 import numpy as np
 
-from riemann_sph_tools import dumps
+from riemann_sph_tools import dumps, reports
 
 
 def errors(x, y, vx, vy, rho, rho0, c0, g, height, dx):
@@ -42,11 +41,7 @@ def main(argv=None):
     _, _, c = dumps.read_last_snapshot(a.dump)
     e = errors(*(np.asarray(c[k]) for k in ("x", "y", "vx", "vy", "c_state")),
                a.rho0, a.c0, a.g, a.H, a.dx)
-    for k, v in e.items():
-        print("%s %.4g" % (k, v))
-    if a.json:
-        with open(a.json, "w") as f:
-            json.dump(e, f, indent=2)
+    reports.emit(e, a.json)
     return 0
 
 

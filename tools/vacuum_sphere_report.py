@@ -8,12 +8,11 @@ particles inside r < 0.8 R (mean |rho / rho_exact - 1|) and at the centre (the i
 particle's rho over the exact central density)."""
 
 import argparse
-import json
 import sys
 
 import numpy as np
 
-from riemann_sph_tools import dumps
+from riemann_sph_tools import dumps, reports
 
 A = 5.0    # 2 gamma K rho_c^(gamma - 1) / (gamma - 1) for gamma = 5/3, K = rho_c = 1
 R0 = 1.0
@@ -52,11 +51,7 @@ def main(argv=None):
     x = np.stack([np.asarray(c[k]) for k in ("x", "y", "z")], axis=1)
     v = np.stack([np.asarray(c[k]) for k in ("vx", "vy", "vz")], axis=1)
     e = errors(a.t, x, v, np.asarray(c["c_state"]), np.asarray(c["mass"]))
-    for k, val in e.items():
-        print("%s %.6g" % (k, val))
-    if a.json:
-        with open(a.json, "w") as f:
-            json.dump(e, f, indent=2)
+    reports.emit(e, a.json)
     return 0
 
 

@@ -83,11 +83,12 @@ def test_1d_kernel_on_a_2d_lattice():
                  "spread over x = 0.005 to 0.095, y = 0.005 to 0.095", "use kernel 2d with m = rho dx^2")
 
 
-def test_kernel_1d_on_a_line_along_y_runs():
-    assert expect_success(f"""
+def line_along_y(boundary):
+    """20 air particles on a line along y (kernel 1d) in a box one spacing wide across it."""
+    return f"""
 units si
 atom_style sph/riemann
-boundary f p f
+boundary {boundary}
 region box block -0.005 0.005 0 0.2 -0.005 0.005 units box
 create_box 1 box
 lattice sc 0.01 origin 0.5 0.5 0.5
@@ -98,27 +99,20 @@ set type 1 mass 0.012
 pair_style sph/riemann kernel 1d
 {AIR}
 fix integrate all sph/riemann
-run 2""") == []
+run 2"""
+
+
+def test_kernel_1d_on_a_line_along_y_runs():
+    assert expect_success(line_along_y("f p f")) == []
 
 
 def test_kernel_1d_line_with_periodic_images_across_it():
     """The same line in a box periodic along x and z with the width of one spacing: each
     particle would meet its own images there (a 3D lattice seen by a 1D kernel)."""
-    expect_error(f"""
-units si
-atom_style sph/riemann
-region box block -0.005 0.005 0 0.2 -0.005 0.005 units box
-create_box 1 box
-lattice sc 0.01 origin 0.5 0.5 0.5
-create_atoms 1 box
-set type 1 sph/rho 1.2
-set type 1 sph/e 2e5
-set type 1 mass 0.012
-pair_style sph/riemann kernel 1d
-{AIR}
-fix integrate all sph/riemann
-run 2""", "with kernel 1d the particles lie on a line, but the box is periodic along x with length 0.01",
-                 "less than the kernel support 2h = 0.02", "make x non-periodic (boundary f)")
+    expect_error(line_along_y("p p p"),
+                 "with kernel 1d the particles lie on a line, but the box is periodic along x "
+                 "with length 0.01", "less than the kernel support 2h = 0.02",
+                 "make x non-periodic (boundary f)")
 
 
 def test_masses_that_do_not_match_the_spacing():
