@@ -50,7 +50,7 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), comm_payload(CommPayload::VISCOUS_PRESSURE), gradient_columns(6), cut_global(0.0),
     nmax(0), pressure(nullptr), impedance(nullptr), diameter(nullptr), strain_rate(nullptr),
     temperature_local(nullptr), impedance_t(nullptr), stress_rates(nullptr),
-    transport_sums(nullptr), gradients(nullptr), density_sums(nullptr)
+    transport_sums(nullptr), gradients(nullptr), density_sums(nullptr), list_state(nullptr)
 {
   set_defaults();
   strength_on = 0;
@@ -78,6 +78,7 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(transport_sums);
   memory->destroy(gradients);
   memory->destroy(density_sums);
+  memory->destroy(list_state);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -359,12 +360,19 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
                  atom->tag[i], diameter[i], update->ntimestep, dlimit, growth);
   }
   const double *radius = atom->radius;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (list_outgrown(half_support(smoothing, diameter[i]), radius[i]))
+  const double *const *x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double *at_build = list_state[i];
+    const double dx = x[i][0] - at_build[0], dy = x[i][1] - at_build[1], dz = x[i][2] - at_build[2];
+    const double moved = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double reach = half_support(smoothing, diameter[i]);
+    if (list_outgrown(reach, radius[i], list_slack(neighbor->skin, moved)))
       error->one(FLERR,
                  "Pair style sph/riemann: atom {} reaches {} at step {}, more than the {} it was "
-                 "listed with at the last neighbour list build: {}",
-                 atom->tag[i], half_support(smoothing, diameter[i]), update->ntimestep, radius[i],
+                 "listed with at the last neighbour list build and the slack {} the skin leaves "
+                 "it: {}",
+                 atom->tag[i], reach, update->ntimestep, radius[i],
+                 std::max(0.0, list_slack(neighbor->skin, moved)),
                  update->setupflag
                      ? fmt::format("the density sums of the setup grew its diameter by more "
                                    "than {}x (the density given is far above the one its "
@@ -373,6 +381,32 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
                      : fmt::format("its diameter grew by more than {} in one step; lower the "
                                    "Courant factor (fix sph/riemann beta)",
                                    0.5 * list_allowance));
+  }
+}
+
+/* ----------------------------------------------------------------------
+   what the list checks need of each owned particle (LIST_STATE_COLUMNS):
+   its position at the last list build, its half-support at the force call
+   before this one and at this one (atoms keep their indices between builds)
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::start_list_state()
+{
+  const double *const *x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *state = list_state[i];
+    if (neighbor->ago == 0 || update->setupflag) {    // built for this force call
+      for (int k = 0; k < 3; k++) state[k] = x[i][k];
+      state[3] = state[4] = half_support(smoothing, particle_diameter(i));
+    } else {
+      state[3] = state[4];
+    }
+  }
+}
+
+void PairSPHRiemann::finish_list_state()
+{
+  for (int i = 0; i < atom->nlocal; i++) list_state[i][4] = half_support(smoothing, diameter[i]);
 }
 
 /* ----------------------------------------------------------------------
@@ -393,12 +427,16 @@ void PairSPHRiemann::set_list_radii(bool setup)
   }
 }
 
-// some owned particle may outgrow its listed radius within the next step of length dt
+// some owned particle may outgrow its listed radius within the next step of length dt: by
+// the growth its density rate predicts, or that of the last step (a summed density)
 bool PairSPHRiemann::list_rebuild_wanted(double dt) const
 {
   const double *radius = atom->radius;
   for (int i = 0; i < atom->nlocal; i++) {
-    const double growth = predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt);
+    const double *state = list_state[i];
+    const double observed = state[3] > 0.0 ? state[4] / state[3] - 1.0 : 0.0;
+    const double growth =
+        std::max(predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt), observed);
     if (list_rebuild_needed(half_support(smoothing, particle_diameter(i)), radius[i], growth))
       return true;
   }
@@ -446,13 +484,14 @@ void PairSPHRiemann::grow_per_atom_arrays()
   }
   gradient_columns = columns;
   vector(density_sums, density_summation(), "pair:density_sums");
+  if (grow || !list_state) memory->grow(list_state, nmax, LIST_STATE_COLUMNS, "pair:list_state");
 }
 
 double PairSPHRiemann::memory_usage()
 {
   double columns = 3.0 + (strain_rate ? 1 : 0) + (temperature_local ? 1 : 0) +
       (impedance_t ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) + (transport_sums ? 4 : 0) +
-      (gradients ? gradient_columns : 0) + (density_sums ? 1 : 0);
+      (gradients ? gradient_columns : 0) + (density_sums ? 1 : 0) + LIST_STATE_COLUMNS;
   return Pair::memory_usage() + columns * nmax * sizeof(double);
 }
 
@@ -463,6 +502,7 @@ void PairSPHRiemann::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
 
   grow_per_atom_arrays();
+  start_list_state();
   const int nall = atom->nlocal + atom->nghost;
   if (strength_on) memset(&stress_rates[0][0], 0, sizeof(double) * STRESS_RATE_COLUMNS * nall);
   if (transport_contact) memset(&transport_sums[0][0], 0, sizeof(double) * 4 * nall);
@@ -493,6 +533,7 @@ void PairSPHRiemann::compute(int eflag, int vflag)
     comm->reverse_comm(this, 4);
   }
   if (plane_stress_on) apply_plane_stress();
+  finish_list_state();
   if (vflag_fdotr) virial_fdotr_compute();
 }
 

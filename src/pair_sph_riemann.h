@@ -166,6 +166,12 @@ class PairSPHRiemann : public Pair {
   template <int DIM, bool FIELDS> void compute_gradients();
   template <int DIM> double sum_density();
   double *density_sums;    // density summation: sum_j W_ij of each particle
+  // the list checks (core/neighbour_reach.h): x at the last build (3), the half-support at
+  // the force call before the last and at the last (2), of each owned particle
+  static constexpr int LIST_STATE_COLUMNS = 5;
+  double **list_state;
+  void start_list_state();
+  void finish_list_state();
   template <int DIM> void compute_diameters(int nall);
   template <int DIM> void compute_passes(int nall, bool viscous);
   template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT, bool RECONSTRUCT>

@@ -58,7 +58,8 @@ inline Amplification paper_euler_amplification_1d(double beta, double theta, dou
   for (int r = 0; r < 2; r++)
     for (int c = 0; c < 3; c++) m[r][c] = (r == c ? 1.0 : 0.0) + beta * rate[r][c];
   // (B.16): x += dt (U^n + U^{n+1}) / 2
-  for (int c = 0; c < 3; c++) m[2][c] = (c == 2 ? 1.0 : 0.0) + 0.5 * beta * ((c == 1 ? 1.0 : 0.0) + m[1][c]);
+  for (int c = 0; c < 3; c++)
+    m[2][c] = (c == 2 ? 1.0 : 0.0) + 0.5 * beta * ((c == 1 ? 1.0 : 0.0) + m[1][c]);
   return m;
 }
 

@@ -16,7 +16,9 @@
    allowance, R = (1 + a) s, and a rebuild is asked for one step before a
    particle could outgrow it: when its half-support, grown by the larger of
    half the allowance and twice the growth its strain rate predicts for
-   the next step, would pass R.
+   the next step, would pass R (where the density is summed rather than
+   integrated, the growth of the last step predicts it as well).  A
+   particle that outgrows R by more than the skin's slack stops the run.
 ------------------------------------------------------------------------- */
 
 #ifndef RIEMANN_SPH_CORE_NEIGHBOUR_REACH_H
@@ -62,10 +64,19 @@ inline bool list_rebuild_needed(double half_support_now, double listed_radius, d
   return half_support_now * (1.0 + margin) > listed_radius;
 }
 
-// the list misses pairs of this particle: it outgrew the radius it was listed with
-inline bool list_outgrown(double half_support_now, double listed_radius)
+// the list may miss pairs of this particle: it outgrew the radius it was listed with by more
+// than the slack the skin leaves it, skin/2 less how far it has moved since the build.  (A pair
+// left out had r > R_i + R_j + skin at the build and is now at r > R_i + R_j + skin - d_i - d_j;
+// it interacts only if s_i + s_j > r, which s <= R + skin/2 - d for both rules out.)
+inline bool list_outgrown(double half_support_now, double listed_radius, double slack = 0.0)
 {
-  return half_support_now > listed_radius;
+  return half_support_now > listed_radius + std::max(0.0, slack);
+}
+
+// the slack of a particle that moved DISPLACEMENT since the build of a list with this skin
+inline double list_slack(double skin, double displacement)
+{
+  return 0.5 * skin - displacement;
 }
 
 }    // namespace RiemannSPH

@@ -17,12 +17,14 @@ using C = std::complex<double>;
 double spectral_radius(const Amplification &m)
 {
   const C tr = m[0][0] + m[1][1] + m[2][2];
-  const C minors = m[0][0] * m[1][1] - m[0][1] * m[1][0] + m[0][0] * m[2][2] -
-      m[0][2] * m[2][0] + m[1][1] * m[2][2] - m[1][2] * m[2][1];
+  const C minors = m[0][0] * m[1][1] - m[0][1] * m[1][0] + m[0][0] * m[2][2] - m[0][2] * m[2][0] +
+      m[1][1] * m[2][2] - m[1][2] * m[2][1];
   const C det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  auto p = [&](C z) { return ((z - tr) * z + minors) * z - det; };
+  auto p = [&](C z) {
+    return ((z - tr) * z + minors) * z - det;
+  };
   C z[3] = {C(0.4, 0.9), C(0.4, 0.9) * C(0.4, 0.9), C(0.4, 0.9) * C(0.4, 0.9) * C(0.4, 0.9)};
   for (int it = 0; it < 500; it++)
     for (int k = 0; k < 3; k++) {
@@ -39,8 +41,8 @@ double largest_growth(double beta, double p_over_rho_c2)
   double g = 0.0;
   const double pi = 3.14159265358979323846;
   for (int k = 1; k <= 400; k++)
-    g = std::max(g, spectral_radius(paper_euler_amplification_1d(beta, pi * k / 400.0,
-                                                                 p_over_rho_c2)));
+    g = std::max(
+        g, spectral_radius(paper_euler_amplification_1d(beta, pi * k / 400.0, p_over_rho_c2)));
   return g;
 }
 }    // namespace

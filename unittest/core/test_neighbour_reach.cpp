@@ -58,3 +58,19 @@ TEST(NeighbourReach, RebuildIsAskedOneStepBeforeTheParticleOutgrowsItsRadius)
     EXPECT_LT(steps, 100000);
   }
 }
+
+TEST(NeighbourReach, SkinSlackCoversWhatTheParticlesHaveNotMoved)
+{
+  // a particle at rest may outgrow R by half the skin; one that moved the half skin by nothing
+  const double listed = list_radius(1.0), skin = 0.3;
+  EXPECT_FALSE(list_outgrown(listed + 0.14, listed, list_slack(skin, 0.0)));
+  EXPECT_TRUE(list_outgrown(listed + 0.16, listed, list_slack(skin, 0.0)));
+  EXPECT_TRUE(list_outgrown(listed + 0.01, listed, list_slack(skin, 0.15)));
+  EXPECT_FALSE(list_outgrown(listed, listed, list_slack(skin, 0.2)));    // negative slack: 0
+  // the rule: two particles within it, a pair left out (r > R_i + R_j + skin at the build)
+  // that came closer by their displacements does not interact
+  const double ri = 1.1, rj = 2.2, di = 0.05, dj = 0.1;
+  const double r_now = (ri + rj + skin) - di - dj + 1e-12;
+  const double si = ri + list_slack(skin, di), sj = rj + list_slack(skin, dj);
+  EXPECT_LE(si + sj, r_now);
+}

@@ -136,14 +136,17 @@ write_dump all custom {tmp_path}/rare.dump id x vx c_state[1] c_state[2]
         assert abs((np.abs(x) < half_width).sum() * m - exact) <= 2 * m, half_width
 
 
-def test_muscl_compresses_the_blast_shell_to_the_hugoniot(tmp_path):
+@pytest.mark.parametrize("solver", ["twoshock", "exact"])
+def test_muscl_compresses_the_blast_shell_to_the_hugoniot(tmp_path, solver):
     """Method muscl (the default) at 400 particles: the shocked shell between the exact
     contact and shock has the strong-shock Hugoniot compression rho*/rho = 6 within 10 %
-    (median over the shell; the issue's target), where the paper's scheme reaches ~4."""
-    done = run_blast(tmp_path, "N", 400, "solver", "twoshock", method="muscl")
+    (median over the shell; the issue's target), where the paper's scheme reaches ~4.  With
+    solver exact the rarefaction grows particles by more than the list's allowance within a
+    step: the skin's slack covers it (core/neighbour_reach.h)."""
+    done = run_blast(tmp_path, "N", 400, "solver", solver, method="muscl")
     assert done.returncode == 0, done.stdout[-3000:]
-    _, _, cols = sod_report.read_last_snapshot(tmp_path / "blast_N400_twoshock_f2.0.dump")
-    errors = json.loads((tmp_path / "blast_N400_twoshock_f2.0.json").read_text())
+    _, _, cols = sod_report.read_last_snapshot(tmp_path / f"blast_N400_{solver}_f2.0.dump")
+    errors = json.loads((tmp_path / f"blast_N400_{solver}_f2.0.json").read_text())
     wave = exact_riemann.wave_pattern(LEFT, RIGHT)
     t = errors["t"]
     x, rho = cols["x"], cols["c_state[1]"]
