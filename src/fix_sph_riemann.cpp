@@ -254,12 +254,11 @@ void FixSPHRiemann::init()
     } else if (kdim == 1) {
       beta = BETA_EULER_1D;
       for (int itype = 1; itype <= atom->ntypes; itype++)
-        if (type_ideal_gas[itype]) {
-          // the limit rho C^2 / (2 P) = gamma / 2 whatever the state
-          const double gamma = pair->material_of_type(itype).gamma;
-          const double limit = RiemannSPH::paper_euler_courant_limit_1d(1.0, 1.0, std::sqrt(gamma));
-          beta = std::min(beta, BETA_LIMIT_MARGIN * limit);
-        }
+        if (type_ideal_gas[itype])
+          beta = std::min(
+              beta,
+              BETA_LIMIT_MARGIN *
+                  RiemannSPH::paper_euler_courant_limit_1d(pair->material_of_type(itype).gamma));
     } else {
       beta = 0.3;
     }
@@ -526,8 +525,7 @@ void FixSPHRiemann::end_of_step()
 
 void FixSPHRiemann::setup_pre_exchange()
 {
-  pair = dynamic_cast<PairSPHRiemann *>(force->pair_match("^sph/riemann", 0));
-  if (pair) pair->set_list_radii(true);
+  pair->set_list_radii(true);    // init() found the pair
 }
 
 void FixSPHRiemann::pre_exchange()

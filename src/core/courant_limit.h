@@ -34,6 +34,12 @@ inline double paper_euler_courant_limit_1d(double pressure, double rho, double s
   return std::min(1.0, rho * sound_speed * sound_speed / (2.0 * pressure));
 }
 
+// the same for an ideal gas, whatever its state: rho C^2 / P = gamma, so min(1, gamma / 2)
+inline double paper_euler_courant_limit_1d(double gamma)
+{
+  return paper_euler_courant_limit_1d(1.0, 1.0, std::sqrt(gamma));
+}
+
 // the amplification matrix of one euler step (B.11)-(B.16) of the linearised 1D scheme, kernel
 // (47) with h = D, for the Fourier mode of phase theta per spacing, in units D = C = rho = 1,
 // P = p_over_rho_c2, dt = beta; the state is (density, velocity, position) of the mode

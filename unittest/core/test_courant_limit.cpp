@@ -52,6 +52,7 @@ TEST(CourantLimit, ClosedFormOfTheIdealGas)
   for (double gamma : {1.1, 1.4, 5.0 / 3.0, 3.0}) {
     const double rho = 1.3, p = 2.0, c = std::sqrt(gamma * p / rho);
     EXPECT_NEAR(paper_euler_courant_limit_1d(p, rho, c), std::min(1.0, 0.5 * gamma), 1e-14);
+    EXPECT_NEAR(paper_euler_courant_limit_1d(gamma), std::min(1.0, 0.5 * gamma), 1e-14);
   }
   EXPECT_EQ(paper_euler_courant_limit_1d(0.0, 1000.0, 1500.0), 1.0);    // a liquid at rest
 }
