@@ -5,7 +5,7 @@ Used by tools/bench (section 'Flops per pair'). Three parts:
 
 1. HAND_COUNTS: the operations of one pair interaction of pair sph/riemann's
    eval<> (3D, newton on, continuity contact, no heat), counted by hand from the
-   source (src/pair_sph_riemann.cpp and the inline functions of src/core/) with
+   source (src/pair_sph_riemann_eval.cpp and the inline functions of src/core/) with
    the rule: an add, subtract, multiply, divide or square root is 1 flop; a
    negation, comparison, abs, min/max, copy or conversion is 0; constants the
    compiler folds (2.0 / 3.0) count 0. 'listed' rows are done for every pair of

@@ -21,7 +21,7 @@ from riemann_sph_tools.runner import LammpsError, Run, parse_output
 from benchmarks.common import GASBOX_INPUT, SOLIDBOX_INPUT
 
 
-# flops per pair (section 7): callgrind on these small runs (no neighbour-list rebuild)
+# flops per pair (section 7): callgrind on these small runs (two lengths, differenced)
 EVAL_PATTERN = "PairSPHRiemann::eval<"   # the pair loop, a function template
 # (kind of flops.HAND_COUNTS, label, input, scene whose throughput table times the pairs)
 FLOP_CASES = (
@@ -29,7 +29,7 @@ FLOP_CASES = (
     ("elastic", "solid ELASTIC", SOLIDBOX_INPUT, "solid"),
 )
 FLOP_N = 8
-FLOP_STEPS = 3
+FLOP_STEPS = 2
 
 
 @dataclasses.dataclass
@@ -61,50 +61,65 @@ class FlopCount:
         return self.inside_fraction * in_f + (1.0 - self.inside_fraction) * out_f
 
 
-def count_flops(runner):
-    """The pair loop of each FLOP_CASES scene under callgrind on a small box (FLOP_N^3,
-    FLOP_STEPS steps, one rank, no mpirun): the eval<> instantiation that ran the most
-    instructions of its own (flops.hottest_instance), its executed instructions, named by
-    objdump. Returns (list of FlopCount, None) or ([], why not)."""
+def _callgrind(runner, kind, path, steps):
+    """One run of a FLOP_CASES scene under callgrind: LAMMPS's output and the callgrind
+    file's text."""
     valgrind = shutil.which("valgrind")
-    if valgrind is None or shutil.which("objdump") is None or shutil.which("nm") is None:
+    outfile = runner.workdir / ("callgrind_%s_%d.out" % (kind, steps))
+    log = runner.workdir / "logs" / ("callgrind_%s_%d.log" % (kind, steps))
+    log.parent.mkdir(parents=True, exist_ok=True)
+    cmd = [valgrind, "--tool=callgrind", "--dump-instr=yes", "--collect-atstart=no",
+           "--toggle-collect=*%s*" % EVAL_PATTERN, "--callgrind-out-file=%s" % outfile,
+           runner.lmp, "-in", str(path), "-var", "n", str(FLOP_N), "-var", "steps",
+           str(steps), "-var", "method", "paper", "-log", str(log)]
+    t0 = time.monotonic()
+    proc = lammps.run(cmd, cwd=REPO, env=runner.environment())
+    wall = time.monotonic() - t0
+    if proc.returncode != 0 or not outfile.is_file():
+        raise LammpsError("callgrind run failed (exit status %d):\n  %s\n%s"
+                          % (proc.returncode, shlex.join(cmd), proc.stderr[-3000:]))
+    run = parse_output(proc.stdout, cmd, REPO, wall, log.read_text(errors="replace"))
+    return run, outfile.read_text(errors="replace"), cmd, wall
+
+
+def count_flops(runner):
+    """The pair loop of each FLOP_CASES scene under callgrind on a small box (FLOP_N^3, one
+    rank, no mpirun): the eval<> instantiation that ran the most instructions of its own
+    (flops.hottest_instance), its executed instructions, named by objdump. Two runs, of
+    FLOP_STEPS and 2 FLOP_STEPS steps, are differenced: the size-based neighbour list is
+    built at the setup (a reach of twice the spacing) and again at the first step, and the
+    difference holds only calls of the list LAMMPS reports at the end (`Ave neighs/atom`), so
+    the pairs per call are known. Returns (list of FlopCount, None) or ([], why not)."""
+    if shutil.which("valgrind") is None or shutil.which("objdump") is None \
+            or shutil.which("nm") is None:
         return [], "valgrind, objdump or nm is not installed"
     library = runner.plugin_dir / "riemannsphplugin.so"
     results = []
     for kind, label, path, scene in FLOP_CASES:
-        outfile = runner.workdir / ("callgrind_%s.out" % kind)
-        log = runner.workdir / "logs" / ("callgrind_%s.log" % kind)
-        log.parent.mkdir(parents=True, exist_ok=True)
-        cmd = [valgrind, "--tool=callgrind", "--dump-instr=yes", "--collect-atstart=no",
-               "--toggle-collect=*%s*" % EVAL_PATTERN, "--callgrind-out-file=%s" % outfile,
-               runner.lmp, "-in", str(path), "-var", "n", str(FLOP_N), "-var", "steps",
-               str(FLOP_STEPS), "-var", "method", "paper", "-log", str(log)]
-        t0 = time.monotonic()
-        proc = lammps.run(cmd, cwd=REPO, env=runner.environment())
-        wall = time.monotonic() - t0
-        if proc.returncode != 0 or not outfile.is_file():
-            raise LammpsError("callgrind run failed (exit status %d):\n  %s\n%s"
-                              % (proc.returncode, shlex.join(cmd), proc.stderr[-3000:]))
-        run = parse_output(proc.stdout, cmd, REPO, wall, log.read_text(errors="replace"))
-        text = outfile.read_text(errors="replace")
+        short, short_text, _, short_wall = _callgrind(runner, kind, path, FLOP_STEPS)
+        run, text, cmd, wall = _callgrind(runner, kind, path, 2 * FLOP_STEPS)
         name = flops.hottest_instance(text, EVAL_PATTERN)
         if name is None:
             raise LammpsError("callgrind of %s: no %s...> function ran:\n  %s"
                               % (label, EVAL_PATTERN, shlex.join(cmd)))
+        if run.neigh_builds != short.neigh_builds or run.ave_neighs != short.ave_neighs:
+            raise LammpsError("callgrind of %s: the neighbour list was rebuilt in the last %d "
+                              "steps (%d builds against %d), so the pairs per call are not "
+                              "known" % (name, FLOP_STEPS, run.neigh_builds, short.neigh_builds))
         start, size, demangled = flops.function_symbol(library, re.escape(name) + r"\(")
         instructions = flops.disassemble(library, start, size)
-        counts, calls = flops.parse_callgrind(text, name)
+        long_counts, long_calls = flops.parse_callgrind(text, name)
+        short_counts, short_calls = flops.parse_callgrind(short_text, name)
+        counts = {a: n - short_counts.get(a, 0) for a, n in long_counts.items()}
+        calls = long_calls - short_calls
         machine, executed, sqrts, unknown = flops.machine_count(counts, instructions)
-        if unknown or not calls or not sqrts:
+        if unknown or calls != FLOP_STEPS or not sqrts or min(counts.values()) < 0:
             raise LammpsError("callgrind of %s: %d calls, %d square roots, %d executions "
                               "outside the disassembled function" % (name, calls, sqrts, unknown))
-        if run.neigh_builds != 0:
-            raise LammpsError("callgrind of %s: the neighbour list was rebuilt during the run "
-                              "(%d builds), so the pairs per call are not known"
-                              % (name, run.neigh_builds))
         listed = int(round(calls * run.atoms * run.ave_neighs))
         results.append(FlopCount(kind, label, scene, demangled, run, calls, listed, sqrts,
-                                 machine, executed, flops.static_mix(instructions), cmd, wall))
+                                 machine, executed, flops.static_mix(instructions), cmd,
+                                 wall + short_wall))
         if runner.verbose:
             print("  callgrind %-18s %d calls, %d listed pairs, %d inside, %.1f flops/listed "
                   "pair (hand %.1f), wall %.1f s"
@@ -132,12 +147,14 @@ def flops_section(extra, gas, scenes, stamp_md):
         "**Counting rule**: an add, subtract, multiply, divide or square root of doubles is 1 "
         "flop; negations, comparisons, abs, min/max, copies and conversions are 0, constants "
         "the compiler folds (2/3) are 0. Counted two ways: by hand from the source of "
-        "`PairSPHRiemann::eval<>` (src/pair_sph_riemann.cpp) and the inline functions of "
+        "`PairSPHRiemann::eval<>` (src/pair_sph_riemann_eval.cpp) and the inline functions of "
         "src/core/ it calls (tools/flops.py HAND_COUNTS: source operations, as written), and "
         "by the machine: callgrind (valgrind) counts how often each instruction of the "
         "compiled instantiation ran (`--dump-instr=yes`, collection toggled on that "
-        "function only) on a %d^3 box for %d steps (no neighbour-list rebuild, so the "
-        "pairs per call are LAMMPS's `Ave neighs/atom` x atoms), objdump names the "
+        "function only) on a %d^3 box, the last %d steps of a run twice as long less a run "
+        "of those steps (so the setup and the first step, where the size-based neighbour "
+        "list is built, drop out and the pairs per call are LAMMPS's `Ave neighs/atom` x "
+        "atoms), objdump names the "
         "instructions, and the rule reads: %s. Square roots run once per pair inside the "
         "kernel support (r = sqrt(rsq)), so their count is the number of interacting pairs. "
         "The machine count is what the compiler made of the source (%s): common "
