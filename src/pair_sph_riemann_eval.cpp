@@ -338,20 +338,20 @@ void PairSPHRiemann::eval()
                                projected_change(gj + 12, ev, d));
           u_l = u.left;
           u_r = u.right;
+          // pressure and density within the positivity bound (core/reconstruction.h): each
+          // particle's linear profile stays above the EOS's floor at the contact point and
+          // at its mirror image, so a free surface's one-sided gradient cannot lift the
+          // contact pressure far above the particle's own
           const PairStates p =
-              reconstruct_pair(limiter_kind, p_l, p_r, along(gi + 9), along(gj + 9));
-          // back to first order where the reconstruction would leave the EOS's range
-          if (p.left > type_pressure_floor[itype] && p.right > type_pressure_floor[type[j]]) {
-            p_l = p.left;
-            p_r = p.right;
-          }
+              positive_pair_states(limiter_kind, p_l, p_r, along(gi + 9), along(gj + 9),
+                                   type_pressure_floor[itype], type_pressure_floor[type[j]]);
+          p_l = p.left;
+          p_r = p.right;
           if constexpr (SOLVER == EXACT) {
-            const PairStates d =
-                reconstruct_pair(limiter_kind, rho_l, rho_r, along(gi + 6), along(gj + 6));
-            if (d.left > 0.0 && d.right > 0.0) {
-              rho_l = d.left;
-              rho_r = d.right;
-            }
+            const PairStates d = positive_pair_states(limiter_kind, rho_l, rho_r, along(gi + 6),
+                                                      along(gj + 6), 0.0, 0.0);
+            rho_l = d.left;
+            rho_r = d.right;
           }
         }
         ContactState star;

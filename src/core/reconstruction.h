@@ -24,6 +24,24 @@
    midpoint value), psi(r <= 0) = 0 (at a step, a_i = 0, and at an extremum
    the state stays first order), 0 <= psi <= 2 (each state stays between
    q_i and q_j).
+
+   A field that must stay above a floor (density > 0, pressure above the
+   equation of state's floor) is reconstructed with a positivity bound on
+   top (positive_pair_states): the linear profile of each particle must stay
+   above the floor at the contact point and at its mirror image through the
+   particle, |q_i^R - q_i| <= q_i - floor.  This is the cell-minimum bound of
+   positivity-preserving limiters (Zhang & Shu, J. Comput. Phys. 229 (2010)
+   8918; Barth & Jespersen, AIAA 89-0366 (1989) bound the profile by the
+   neighbours' values) applied to the pair: a finite volume sees both faces
+   of a cell, whose face values average to the cell value, so a positive
+   cell average and a TVD limiter keep both positive; a particle at a free
+   surface has no neighbour beyond it, its gradient is one-sided, its
+   backward difference a_i equals Delta and the TVD limiter returns the full
+   slope towards the neighbour (at the edge of a gas in vacuum that state is
+   the pair mean, ten or more times the particle's own pressure, and its
+   contact work drains the particle's energy below zero).  In smooth flow
+   and at shocks, where the TVD limiter already takes the slope to zero, the
+   bound is inactive.
 ------------------------------------------------------------------------- */
 
 #ifndef RIEMANN_SPH_CORE_RECONSTRUCTION_H
@@ -81,6 +99,27 @@ inline PairStates reconstruct_pair(Limiter limiter, double qi, double qj, double
   const double difference = qj - qi;
   return {qi + limited_half_slope(limiter, delta_i, difference),
           qj - limited_half_slope(limiter, delta_j, difference)};
+}
+
+// The half-step change s of a particle clamped to |s| <= q - floor (0 where q is at or
+// below the floor): the linear profile stays above the floor at the contact point and at
+// its mirror image through the particle (see the header)
+inline double positivity_bounded(double half_step, double q, double floor)
+{
+  const double room = q - floor;
+  if (!(room > 0.0)) return 0.0;
+  return std::max(-room, std::min(room, half_step));
+}
+
+// q_i^R and q_j^L of a pair for a field bounded below by floor_i and floor_j (density:
+// 0; pressure: the equation of state's floor), the TVD states of reconstruct_pair within
+// the positivity bound of the header
+inline PairStates positive_pair_states(Limiter limiter, double qi, double qj, double delta_i,
+                                       double delta_j, double floor_i, double floor_j)
+{
+  const double difference = qj - qi;
+  return {qi + positivity_bounded(limited_half_slope(limiter, delta_i, difference), qi, floor_i),
+          qj - positivity_bounded(limited_half_slope(limiter, delta_j, difference), qj, floor_j)};
 }
 
 }    // namespace RiemannSPH

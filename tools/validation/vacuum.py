@@ -120,11 +120,13 @@ def section(tmp):
                  "yes" if all("error" not in r for r in default_runs) else "no"),
               "| a 3D gas sphere expands freely to 10x its radius (defaults, limiter vanleer) "
               "| %s | %s |" % (
-                  "stopped after t = %s (R = %s R0): a negative internal energy" % (
+                  "stopped after t = %s (R = %s R0)" % (
                       fmt(spheres[0]["t_reached"]),
                       fmt(np.sqrt(1.0 + 5.0 * spheres[0]["t_reached"] ** 2), "%.2f")
                       if spheres[0]["t_reached"] is not None else "-")
-                  if "error" in spheres[0] else "rms radius / exact %.4f" % spheres[0]["rms_radius"],
+                  if "error" in spheres[0] else
+                  "rms radius / exact %.4f, velocity L1 %.4f" % (spheres[0]["rms_radius"],
+                                                              spheres[0]["velocity_l1"]),
                   "no" if "error" in spheres[0] else "yes"),
               "| the same with limiter minmod | %s | %s |" % (
                   "stopped" if "error" in spheres[1] else
@@ -174,15 +176,19 @@ def section(tmp):
             lines.append("| %s | %d | %d | %.3f | %.4f | %.4f | %.4f | %.3f | %.3g |" % (
                 r["limiter"], r["runs"], r["steps"], r["R_over_R0"], r["rms_radius"],
                 r["velocity_l1"], r["density_l1_inner"], r["centre_density"], r["wall"]))
-    lines += ["", "With the default limiter (van Leer) the outermost particles, whose summed "
-              "density lacks the neighbours outside, lose internal energy faster than their "
-              "expansion does: the energy update of the limited contact states is not "
-              "positivity-preserving there, and one goes negative (the fix stops the run and "
-              "says so). The more dissipative minmod limiter keeps it positive. A positivity "
-              "fall-back in the energy update is not built yet; a time-step limit on the "
-              "energy's fall (at most beta/4 of E per step, as (B.17) limits the density) was "
-              "tried and does not do: the drain rate does not fall with the energy, so the "
-              "step collapses (to 1e-323 by t = 0.92) instead.", ""]
+    lines += ["", "The outermost particles have no neighbour beyond them: their corrected "
+              "gradient is one-sided, the TVD limiter sees a smooth field and extrapolates the "
+              "pressure to the pair mean, many times the particle's own, and the contact work at "
+              "that pressure drained the edge particles' internal energy below zero (without "
+              "the bound the default van Leer limiter stopped at step 45, R = 2.1 R0). The "
+              "positivity bound of the reconstruction (`core/reconstruction.h`: each particle's "
+              "linear profile stays above the floor at the contact point and at its mirror "
+              "image, so a state stays within [0, 2 P_i]) keeps them positive with every "
+              "limiter; in the interior, where the TVD limiter already bounds the slopes, it is "
+              "rarely active. The edge particles still "
+              "heat: their energy ends above the adiabatic value (the first-order contact "
+              "dissipation at the edge), which the density and velocity errors above do not "
+              "see.", ""]
     lines += ["### LAMMPS's shock2d, method muscl: pairs per atom with the end particles grown",
               "", "`examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s -var "
               "growth G` (8 rows), G the growth the free ends need to reach t = 20. 'fixed "

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
+#include <tuple>
 
 using namespace RiemannSPH;
 
@@ -107,4 +109,49 @@ TEST(Reconstruction, UniformPairIsUnchanged)
     EXPECT_EQ(s.left, 4.0);
     EXPECT_EQ(s.right, 4.0);
   }
+}
+
+// The positivity bound: a particle at a free surface (q_i = 1 beside q_j = 35, its
+// one-sided gradient giving delta_i = Delta) gets the pair mean 18 from the TVD limiter and
+// 2 q_i = 2 with the bound, the largest state whose mirror image 2 q_i - q_i^R stays >= 0.
+TEST(Reconstruction, PositivityBoundCapsAFreeSurfaceState)
+{
+  for (Limiter lim : limited) {
+    const PairStates tvd = reconstruct_pair(lim, 1.0, 35.0, 34.0, 34.0);
+    EXPECT_DOUBLE_EQ(tvd.left, 18.0);
+    const PairStates s = positive_pair_states(lim, 1.0, 35.0, 34.0, 34.0, 0.0, 0.0);
+    EXPECT_DOUBLE_EQ(s.left, 2.0);
+    EXPECT_DOUBLE_EQ(s.right, 18.0);    // 35 - 17: within the bound of q_j = 35
+  }
+}
+
+// Within the bound the TVD states come back unchanged, and every state with its mirror
+// image stays above the floor for random pairs above it (floors 0 and -1).
+TEST(Reconstruction, PositivityBoundKeepsTheProfileAboveTheFloor)
+{
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(0.0, 10.0), g(-30.0, 30.0);
+  for (double floor : {0.0, -1.0}) {
+    for (Limiter lim : {Limiter::MINMOD, Limiter::VAN_LEER, Limiter::MC, Limiter::UNLIMITED}) {
+      for (int n = 0; n < 2000; n++) {
+        const double qi = floor + u(gen), qj = floor + u(gen), di = g(gen), dj = g(gen);
+        const PairStates tvd = reconstruct_pair(lim, qi, qj, di, dj);
+        const PairStates s = positive_pair_states(lim, qi, qj, di, dj, floor, floor);
+        for (auto [q, state, plain] :
+             {std::tuple{qi, s.left, tvd.left}, std::tuple{qj, s.right, tvd.right}}) {
+          EXPECT_GE(state, floor - 1e-12);
+          EXPECT_GE(2.0 * q - state, floor - 1e-12);
+          if (std::fabs(plain - q) <= q - floor) EXPECT_EQ(state, plain);
+        }
+      }
+    }
+  }
+}
+
+// A particle at (or below) its floor keeps its own value.
+TEST(Reconstruction, PositivityBoundAtTheFloorIsFirstOrder)
+{
+  const PairStates s = positive_pair_states(Limiter::VAN_LEER, 0.0, 2.0, 2.0, 2.0, 0.0, 0.0);
+  EXPECT_EQ(s.left, 0.0);
+  EXPECT_DOUBLE_EQ(s.right, 1.0);
 }
