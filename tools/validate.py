@@ -23,7 +23,8 @@ plots them and writes its part of the document):
     cantilever, elastic fronts);
 14. piston: a piston moved by another fix driving a shock into gas at rest, and a water
     column at rest between walls of boundary particles;
-15. vacuum: near vacuum (Toro's double rarefaction) and the size-based neighbour list.
+15. vacuum: near vacuum (Toro's double rarefaction) and the size-based neighbour list;
+16. sedov: Sedov-Taylor blasts in 2D and 3D against the similarity solution.
 
 Run through tools/validate (which builds the plugin and sets the environment of
 tools/env.sh).
@@ -40,7 +41,7 @@ import tempfile
 
 from riemann_sph_tools import REPO, runner as lammps
 from validation import (blast, conservation, contact, fig4, heat, impact, lammps_shock_tube,
-                        muscl, piston, plate, rubber, sliding, sod, solids,
+                        muscl, piston, plate, rubber, sedov, sliding, sod, solids,
                         stability, vacuum)
 from validation.common import FIGURES
 
@@ -58,7 +59,8 @@ def header():
             "Summary: the targets of the open issues are tabled, measured and marked met or "
             "missed at the top of their sections: shocks (method muscl for gases) in section 0, "
             "elastic solids (method muscl for solids) in section 13, a piston moved by another "
-            "fix in section 14, near vacuum and the size-based neighbour list in section 15. Sections 1-12 reproduce the paper's figures with its scheme "
+            "fix in section 14, near vacuum and the size-based neighbour list in section 15, Sedov-Taylor blasts in "
+            "section 16. Sections 1-12 reproduce the paper's figures with its scheme "
             "(`method paper`) and say where and by how much they differ.", ""]
 
 
@@ -84,6 +86,7 @@ def main(argv=None):
         solid_lines += solids.section(tmp)
         solid_lines += piston.section(tmp)
         solid_lines += vacuum.section(tmp)
+        solid_lines += sedov.section(tmp)
     lines += contact.section()
     lines += conservation.section()
     lines += stability.section()

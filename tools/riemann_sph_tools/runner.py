@@ -103,6 +103,27 @@ def loops(text):
     return [Loop(float(t), int(p), int(s), int(n)) for t, p, s, n in LOOP.findall(text)]
 
 
+def thermo_column(text, name):
+    """The values of thermo column NAME (as its header names it, e.g. 'v_etotal') in every
+    thermo block of a LAMMPS output (the lines between a header that starts with 'Step' and
+    the block's 'Loop time' line), in order."""
+    values = []
+    column = None
+    for line in text.splitlines():
+        fields = line.split()
+        if fields and fields[0] == "Step":
+            column = fields.index(name) if name in fields else None
+            width = len(fields)
+        elif line.startswith("Loop time"):
+            column = None
+        elif column is not None and len(fields) == width:
+            try:
+                values.append(float(fields[column]))
+            except ValueError:
+                column = None
+    return values
+
+
 @dataclasses.dataclass
 class Run:
     """What one LAMMPS run printed at its end (the last run of the input)."""

@@ -12,7 +12,9 @@ against closed forms:
   of the insulated rod at the tests' time, for aluminium | brass against the
   infinite-medium erf solution (42)-(43) while the diffusion lengths stay far
   from the ends, both at second order in the cell size, and its energy
-  conservation to round-off.
+  conservation to round-off;
+- tools/sedov.py (the Sedov-Taylor similarity solution): xi0 against the published
+  constants, the energy integral recovering E, and the profile's shock and centre limits.
 """
 
 import math
@@ -22,6 +24,7 @@ import pytest
 
 import elastic_plastic_riemann as ep
 import heat_report
+import sedov
 from conftest import REPO
 
 # ---------------------------------------------------------------------------
@@ -198,3 +201,36 @@ def test_rod_reference_conserves_energy():
     initial = np.where(x < X0, left.T, right.T)
     assert (capacity * reference).sum() == pytest.approx((capacity * initial).sum(), rel=1e-11)
     assert np.abs(reference - initial).max() > 100.0    # heat did flow
+
+
+# ---------------------------------------------------------------------------
+# Sedov-Taylor blast (tools/sedov.py)
+
+# xi0 = alpha^(-1/(nu + 2)) from Kamm & Timmes, LA-UR-07-2849 (2007), Table 4 (gamma 1.4:
+# alpha 0.984 cylindrical, 0.851 spherical) and, for gamma 5/3 spherical, the 1.15167 of
+# Sedov's tables; three significant digits of alpha give xi0 to 1.5e-3 (cylindrical 1.3e-3)
+@pytest.mark.parametrize("gamma, nu, xi0, tol", [
+    (1.4, 2, 0.984 ** -0.25, 2e-4), (1.4, 3, 0.851 ** -0.2, 2e-4), (5.0 / 3.0, 3, 1.15167, 1e-4)])
+def test_sedov_constant_matches_published_values(gamma, nu, xi0, tol):
+    assert sedov.similarity_profile(gamma, nu)[4] == pytest.approx(xi0, rel=tol)
+
+
+@pytest.mark.parametrize("nu", [2, 3])
+def test_sedov_profile_holds_the_blast_energy(nu):
+    """Kinetic plus internal energy of the exact fields at some t is the E released (to the
+    accuracy of the quadrature on the profile's grid), and the shocked gas holds the mass the
+    shock swept (mass conservation of the similarity solution)."""
+    gamma, energy, rho0, t = 5.0 / 3.0, 2.5, 1.3, 0.07
+    lam, v, g, p, xi0 = sedov.similarity_profile(gamma, nu)
+    radius = sedov.shock_radius(gamma, nu, energy, rho0, t)
+    rdot = 2.0 / (nu + 2.0) * radius / t
+    r = lam * radius
+    shell = sedov.SIGMA[nu] * r ** (nu - 1)
+    e = -np.trapz((0.5 * rho0 * g * (rdot * v) ** 2 + rho0 * rdot ** 2 * p / (gamma - 1.0))
+                  * shell, r)
+    mass = -np.trapz(rho0 * g * shell, r)
+    assert e == pytest.approx(energy, rel=1e-6)
+    assert mass == pytest.approx(rho0 * sedov.SIGMA[nu] * radius ** nu / nu, rel=1e-4)
+    assert g[0] == pytest.approx((gamma + 1.0) / (gamma - 1.0))
+    assert sedov.density(gamma, nu, energy, rho0, t, [0.0, 1.1 * radius])[1] == rho0
+    assert sedov.density(gamma, nu, energy, rho0, t, [1e-3 * radius])[0] < 1e-6
