@@ -47,6 +47,7 @@
 #include "output.h"
 #include "pair.h"
 #include "pair_sph_riemann.h"
+#include "sph_riemann_keywords.h"
 #include "update.h"
 #include "variable.h"
 
@@ -78,6 +79,11 @@ static constexpr double BETA_HEAT_CLEARY_DEFAULT = 0.15;
 static constexpr double BETA_EULER_1D = 0.8;
 static constexpr double BETA_LIMIT_MARGIN = 0.85;
 
+static const char *const FIX = "Fix sph/riemann";
+// beta and beta_heat: Courant factors in (0, 1]
+static const RiemannSPHKeywords::Bounds COURANT_FACTOR =
+    RiemannSPHKeywords::between(0.0, false, 1.0, true);
+
 /* ----------------------------------------------------------------------
    fix ID group sph/riemann [scheme euler|kdk] [beta B] [beta_heat B] [adapt yes|no]
                             [from_temperature yes|no] [stress v_xx v_yy v_zz v_xy v_xz v_yz]
@@ -103,20 +109,11 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     const std::string value = arg[iarg + 1];
     if (key == "scheme") {
       scheme_given = 1;
-      if (value == "euler")
-        scheme = EULER;
-      else if (value == "kdk")
-        scheme = KDK;
-      else
-        error->all(FLERR, "Fix sph/riemann: scheme must be euler or kdk, not '{}'", value);
+      scheme = RiemannSPHKeywords::choice(lmp, FIX, key, value, {"euler", "kdk"});    // enum Scheme
     } else if (key == "beta") {
-      beta = utils::numeric(FLERR, value, false, lmp);
-      if (!(beta > 0.0 && beta <= 1.0))
-        error->all(FLERR, "Fix sph/riemann: beta must be in (0, 1], not {}", value);
+      beta = RiemannSPHKeywords::number(lmp, FIX, key, arg[iarg + 1], COURANT_FACTOR);
     } else if (key == "beta_heat") {
-      beta_heat = utils::numeric(FLERR, value, false, lmp);
-      if (!(beta_heat > 0.0 && beta_heat <= 1.0))
-        error->all(FLERR, "Fix sph/riemann: beta_heat must be in (0, 1], not {}", value);
+      beta_heat = RiemannSPHKeywords::number(lmp, FIX, key, arg[iarg + 1], COURANT_FACTOR);
     } else if (key == "stress") {
       if (iarg + 7 > narg) utils::missing_cmd_args(FLERR, "fix sph/riemann stress", error);
       stress_variables.clear();
@@ -134,18 +131,13 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "adapt") {
       adapt = utils::logical(FLERR, value, false, lmp);
     } else if (key == "energy") {
-      if (value == "conservative")
-        energy_paper = 0;
-      else if (value == "paper")
-        energy_paper = 1;
-      else
-        error->all(FLERR, "Fix sph/riemann: energy must be conservative or paper, not '{}'", value);
+      energy_paper = RiemannSPHKeywords::choice(lmp, FIX, key, value, {"conservative", "paper"});
     } else if (key == "tstop") {
-      tstop = utils::numeric(FLERR, value, false, lmp);
-      if (!(tstop > 0.0)) error->all(FLERR, "Fix sph/riemann: tstop must be > 0, not {}", value);
+      tstop =
+          RiemannSPHKeywords::number(lmp, FIX, key, arg[iarg + 1], RiemannSPHKeywords::positive());
     } else if (key == "dtmax") {
-      dtmax = utils::numeric(FLERR, value, false, lmp);
-      if (!(dtmax > 0.0)) error->all(FLERR, "Fix sph/riemann: dtmax must be > 0, not {}", value);
+      dtmax =
+          RiemannSPHKeywords::number(lmp, FIX, key, arg[iarg + 1], RiemannSPHKeywords::positive());
     } else {
       error->all(FLERR, "Fix sph/riemann: unknown keyword '{}'", key);
     }

@@ -18,6 +18,7 @@
 
 #include "core/material_file.h"
 #include "core/reconstruction.h"
+#include "sph_riemann_keywords.h"
 
 #include <cmath>
 #include <string>
@@ -68,21 +69,12 @@ void PairSPHRiemann::set_defaults()
   gradient_correction = 0;
 }
 
-/* ----------------------------------------------------------------------
-   index of a keyword's value among its choices; otherwise an error that
-   names the keyword, the value and the choices
-------------------------------------------------------------------------- */
+static const char *const PAIR = "Pair style sph/riemann";
 
-static int keyword_choice(Error *error, const std::string &key, const std::string &value,
+static int keyword_choice(LAMMPS *lmp, const std::string &key, const std::string &value,
                           const std::vector<std::string> &choices)
 {
-  for (std::size_t k = 0; k < choices.size(); k++)
-    if (value == choices[k]) return static_cast<int>(k);
-  std::string list;
-  for (std::size_t k = 0; k < choices.size(); k++)
-    list += (k == 0 ? "" : (k + 1 == choices.size() ? " or " : ", ")) + choices[k];
-  error->all(FLERR, "Pair style sph/riemann: {} must be {}, not '{}'", key, list, value);
-  return -1;
+  return RiemannSPHKeywords::choice(lmp, PAIR, key, value, choices);
 }
 
 /* ----------------------------------------------------------------------
@@ -107,15 +99,15 @@ void PairSPHRiemann::settings(int narg, char **arg)
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/riemann " + key, error);
     const std::string value = arg[iarg + 1];
     if (key == "kernel") {
-      kernel_dim = 1 + keyword_choice(error, key, value, {"1d", "2d", "3d"});
+      kernel_dim = 1 + keyword_choice(lmp, key, value, {"1d", "2d", "3d"});
     } else if (key == "method") {
-      method_choice = keyword_choice(error, key, value, {"paper", "muscl"});    // enum Method
+      method_choice = keyword_choice(lmp, key, value, {"paper", "muscl"});    // enum Method
     } else if (key == "limiter") {
       // the order of enum RiemannSPH::Limiter
-      limiter_choice = keyword_choice(error, key, value, {"none", "minmod", "vanleer", "mc"});
+      limiter_choice = keyword_choice(lmp, key, value, {"none", "minmod", "vanleer", "mc"});
     } else if (key == "solver") {
       // the order of the choices is that of enum Solver
-      solver_choice = keyword_choice(error, key, value, {"acoustic", "exact", "mean", "twoshock"});
+      solver_choice = keyword_choice(lmp, key, value, {"acoustic", "exact", "mean", "twoshock"});
     } else if (key == "viscosity") {
       if (iarg + 3 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/riemann viscosity", error);
@@ -127,9 +119,9 @@ void PairSPHRiemann::settings(int narg, char **arg)
                    arg[iarg + 1], arg[iarg + 2]);
       iarg += 1;    // three words in all
     } else if (key == "heat") {
-      heat = keyword_choice(error, key, value, {"none", "cleary", "contact"});    // enum Heat
+      heat = keyword_choice(lmp, key, value, {"none", "cleary", "contact"});    // enum Heat
     } else if (key == "interface") {
-      interface_slip = keyword_choice(error, key, value, {"bonded", "slip"});
+      interface_slip = keyword_choice(lmp, key, value, {"bonded", "slip"});
     } else if (key == "interface/pair") {
       if (iarg + 4 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/riemann interface/pair", error);
@@ -140,30 +132,27 @@ void PairSPHRiemann::settings(int narg, char **arg)
                    "itself (give the second body its own material name)",
                    a, b);
       interface_pairs.push_back(
-          {{a, b}, keyword_choice(error, key, arg[iarg + 3], {"bonded", "slip"})});
+          {{a, b}, keyword_choice(lmp, key, arg[iarg + 3], {"bonded", "slip"})});
       iarg += 2;    // four words in all
     } else if (key == "correction") {
-      correction_choice = keyword_choice(error, key, value, {"none", "gradient"});
+      correction_choice = keyword_choice(lmp, key, value, {"none", "gradient"});
     } else if (key == "transport") {
-      transport_contact = keyword_choice(error, key, value, {"particle", "contact"});
+      transport_contact = keyword_choice(lmp, key, value, {"particle", "contact"});
     } else if (key == "plane") {
-      plane_stress_on = keyword_choice(error, key, value, {"strain", "stress"});
+      plane_stress_on = keyword_choice(lmp, key, value, {"strain", "stress"});
     } else if (key == "mechanics") {
       mechanics_on = utils::logical(FLERR, value, false, lmp);
     } else if (key == "growth") {
-      growth_choice = utils::numeric(FLERR, value, false, lmp);
-      if (!(growth_choice >= 1.0))
-        error->all(FLERR, "Pair style sph/riemann: growth must be >= 1, not {}", value);
+      growth_choice = RiemannSPHKeywords::number(lmp, PAIR, key, arg[iarg + 1],
+                                                 RiemannSPHKeywords::at_least(1.0));
     } else if (key == "smoothing") {
-      smoothing_choice = utils::numeric(FLERR, value, false, lmp);
-      if (!(smoothing_choice >= 0.5 && smoothing_choice <= 3.0))
-        error->all(FLERR, "Pair style sph/riemann: smoothing must be in [0.5, 3], not {}", value);
+      smoothing_choice = RiemannSPHKeywords::number(
+          lmp, PAIR, key, arg[iarg + 1], RiemannSPHKeywords::between(0.5, true, 3.0, true));
     } else if (key == "continuity") {
-      continuity_choice = keyword_choice(error, key, value, {"contact", "mean"});
+      continuity_choice = keyword_choice(lmp, key, value, {"contact", "mean"});
     } else if (key == "continuity_factor") {
-      continuity_factor = utils::numeric(FLERR, value, false, lmp);
-      if (!(continuity_factor > 0.0))
-        error->all(FLERR, "Pair style sph/riemann: continuity factor must be > 0, not {}", value);
+      continuity_factor = RiemannSPHKeywords::number(lmp, PAIR, "continuity factor", arg[iarg + 1],
+                                                     RiemannSPHKeywords::positive());
     } else {
       error->all(FLERR, "Pair style sph/riemann: unknown keyword '{}'", key);
     }
