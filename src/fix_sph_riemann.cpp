@@ -263,8 +263,8 @@ void FixSPHRiemann::init()
 
   // thermal Courant factor of (41): the stability limits measured in
   // doc/validation.md (section 7) for the Fig. 5 tests
-  if (pair->heat_model() != PairSPHRiemann::HEAT_NONE) {
-    const bool cleary = pair->heat_model() == PairSPHRiemann::HEAT_CLEARY;
+  if (pair->heat_model() != RiemannSPH::HeatModel::NONE) {
+    const bool cleary = pair->heat_model() == RiemannSPH::HeatModel::CLEARY;
     const int hdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
     const double limit = BETA_HEAT_LIMIT[hdim];
     if (!beta_heat_given)
@@ -308,7 +308,7 @@ void FixSPHRiemann::setup_pre_force(int /*vflag*/)
   check_initial_state();
   check_particle_spacing();
   negative_energy_warned = 0;
-  if (pair->heat_model() != PairSPHRiemann::HEAT_NONE)
+  if (pair->heat_model() != RiemannSPH::HeatModel::NONE)
     for (int i = 0; i < atom->nlocal; i++) update_temperature(i);
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
@@ -405,7 +405,7 @@ void FixSPHRiemann::update_stress(int i, double dt)
 void FixSPHRiemann::initial_integrate(int /*vflag*/)
 {
   const bool strength = pair->strength();
-  const bool heat_on = pair->heat_model() != PairSPHRiemann::HEAT_NONE;
+  const bool heat_on = pair->heat_model() != RiemannSPH::HeatModel::NONE;
   const bool transport = pair->transport();
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
@@ -482,7 +482,7 @@ void FixSPHRiemann::velocities_of_other_fixes()
 void FixSPHRiemann::final_integrate()
 {
   if (scheme != KDK) return;
-  const bool heat_on = pair->heat_model() != PairSPHRiemann::HEAT_NONE;
+  const bool heat_on = pair->heat_model() != RiemannSPH::HeatModel::NONE;
   const bool strength = pair->strength();
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
@@ -535,7 +535,7 @@ double FixSPHRiemann::stable_timestep()
   const int *mask = atom->mask;
   double dtmin = BIG;
   const bool mechanics = pair->mechanics();
-  const bool heat_on = pair->heat_model() != PairSPHRiemann::HEAT_NONE;
+  const bool heat_on = pair->heat_model() != RiemannSPH::HeatModel::NONE;
   const double eta = pair->smoothing_factor();
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;

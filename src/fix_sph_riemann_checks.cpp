@@ -67,7 +67,7 @@ void FixSPHRiemann::check_state(int i)
                "{}: its pressure (gamma - 1) rho E = {} would be negative (the integration is "
                "unstable: lower beta, now {}{})",
                atom->tag[i], mat.name, e, update->ntimestep, p, beta,
-               pair->heat_model() == PairSPHRiemann::HEAT_NONE
+               pair->heat_model() == RiemannSPH::HeatModel::NONE
                    ? std::string()
                    : fmt::format(", or beta_heat, now {}", beta_heat));
   }

@@ -139,11 +139,11 @@ void PairSPHRiemann::init_style()
     } else if (mat.eos == EosKind::MIE_GRUNEISEN) {
       type_shock_a[itype] = mat.hugoniot_s;
     }
-    if (heat != HEAT_NONE && !mat.has_thermal())
+    if (heat != HeatModel::NONE && !mat.has_thermal())
       error->all(FLERR,
                  "Pair style sph/riemann: heat {} needs cv and lambda of every material; atom type "
                  "{} is material '{}' without them (add 'cv VALUE lambda VALUE' in {})",
-                 heat == HEAT_CLEARY ? "cleary" : "contact", itype, mat.name, materials_file);
+                 heat == HeatModel::CLEARY ? "cleary" : "contact", itype, mat.name, materials_file);
     if (mechanics_on && mat.eos == EosKind::NONE)
       error->all(FLERR,
                  "Pair style sph/riemann: material '{}' (atom type {}) has no equation of state; "
@@ -164,7 +164,7 @@ void PairSPHRiemann::init_style()
     error->all(FLERR,
                "Pair style sph/riemann: materials with strength (G) need solver acoustic "
                "and mechanics yes");
-  if (!STRENGTH_AND_HEAT_COMPILED && (strength_on || heat != HEAT_NONE || !mechanics_on))
+  if (!STRENGTH_AND_HEAT_COMPILED && (strength_on || heat != HeatModel::NONE || !mechanics_on))
     error->all(FLERR,
                "Pair style sph/riemann: this build has the strength/heat paths compiled out "
                "(RIEMANN_SPH_PHYSICS=gas); {} needs a build with RIEMANN_SPH_PHYSICS=full",
@@ -340,7 +340,7 @@ void PairSPHRiemann::compute_particle_states(int nall)
     } else {
       impedance[i] = rho[i] * s.sound_speed;
     }
-    if (heat != HEAT_NONE) temperature_local[i] = esph[i] / type_cv[type[i]];
+    if (heat != HeatModel::NONE) temperature_local[i] = esph[i] / type_cv[type[i]];
   }
 }
 
@@ -464,7 +464,7 @@ void PairSPHRiemann::grow_per_atom_arrays()
   vector(impedance, true, "pair:impedance");
   vector(diameter, true, "pair:diameter");
   vector(strain_rate, mechanics_on && solver == MEAN, "pair:strain_rate");
-  vector(temperature_local, heat != HEAT_NONE, "pair:temperature");
+  vector(temperature_local, heat != HeatModel::NONE, "pair:temperature");
   vector(impedance_t, strength_on, "pair:impedance_t");
   if (!strength_on)
     memory->destroy(stress_rates);

@@ -18,6 +18,8 @@
 #include "pair.h"
 
 #include "core/eos.h"
+#include "core/gas_pair_terms.h"
+#include "core/heat_exchange.h"
 #include "core/reconstruction.h"
 
 #include <string>
@@ -73,7 +75,7 @@ class PairSPHRiemann : public Pair {
   // method muscl for materials with a shear modulus (core/solid_gradient_terms.h)
   bool solid_muscl() const { return method == METHOD_MUSCL && strength_on; }
   void transport_correction(int i, double *correction) const;
-  int heat_model() const { return heat; }
+  RiemannSPH::HeatModel heat_model() const { return heat; }
   int mechanics() const { return mechanics_on; }
   double smoothing_factor() const { return smoothing; }
   int contact_solver() const { return solver; }
@@ -85,7 +87,6 @@ class PairSPHRiemann : public Pair {
 
   enum Solver { ACOUSTIC = 0, EXACT = 1, MEAN = 2, TWO_SHOCK = 3, NO_MECHANICS = 4, ELASTIC = 5 };
   int strength() const { return strength_on; }
-  enum Heat { HEAT_NONE = 0, HEAT_CLEARY = 1, HEAT_CONTACT = 2 };
 
  protected:
   // the keywords as given (NOT_GIVEN: the default of the method, resolved in init_style)
@@ -103,7 +104,7 @@ class PairSPHRiemann : public Pair {
   int solver;                    // contact solution: acoustic (10)-(11), exact, or pair means
   double viscosity_quadratic;    // artificial viscosity (53) of solver mean: 20 in the paper
   double viscosity_linear;       //   and 0.5
-  int heat;                      // heat conduction: none, (40) or (46)
+  RiemannSPH::HeatModel heat;    // heat conduction: none, (40) or (46)
   int mechanics_on;              // 0: heat conduction alone, no forces or density rates
   int strength_on;               // some material has a shear modulus: elastic-plastic contacts
   int interface_slip;            // default for contacts of different materials: no shear (55)
@@ -174,13 +175,14 @@ class PairSPHRiemann : public Pair {
   void finish_list_state();
   template <int DIM> void compute_diameters(int nall);
   template <int DIM> void compute_passes(int nall, bool viscous);
-  template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT, bool RECONSTRUCT>
+  template <int DIM, int NEWTON_PAIR, RiemannSPH::ContinuityForm CONTINUITY, int SOLVER,
+            RiemannSPH::HeatModel HEAT, bool RECONSTRUCT>
   void eval();
-  template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, bool RECONSTRUCT>
+  template <int DIM, int NEWTON_PAIR, RiemannSPH::ContinuityForm CONTINUITY, int SOLVER,
+            bool RECONSTRUCT>
   void eval_heat_dispatch();
   template <int DIM> void eval_dispatch();
   template <int DIM, int SOLVER> void eval_continuity_dispatch(int newton);
-  enum Continuity { CONTINUITY_CONTACT = 0, CONTINUITY_MEAN = 1, CONTINUITY_TRANSPORT = 2 };
   template <int DIM, int NEWTON_PAIR> void strain_rate_pass();
   template <int DIM> void add_artificial_viscosity();
 };

@@ -40,28 +40,29 @@ template <int DIM> void PairSPHRiemann::eval_dispatch()
 {
   const int newton = force->newton_pair;
   const int solver = mechanics_on ? (strength_on ? ELASTIC : this->solver) : NO_MECHANICS;
-  // solver mean is standard SPH: the continuity form makes no difference there
+  // solver mean is standard SPH and mechanics no has no density rate: the continuity form
+  // makes no difference there (CONTACT names their one instantiation)
   if (solver == ELASTIC) {
     // method muscl: the gradient form with the dissipation of the reconstructed contact
     // (RECONSTRUCT true; limiter none gives it first-order normal velocities)
     if constexpr (STRENGTH_AND_HEAT_COMPILED) {
       if (solid_muscl())
-        newton ? eval_heat_dispatch<DIM, 1, CONTINUITY_MEAN, ELASTIC, true>()
-               : eval_heat_dispatch<DIM, 0, CONTINUITY_MEAN, ELASTIC, true>();
+        newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, ELASTIC, true>()
+               : eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, ELASTIC, true>();
       else if (newton)
-        continuity_mean ? eval_heat_dispatch<DIM, 1, CONTINUITY_MEAN, ELASTIC, false>()
-                        : eval_heat_dispatch<DIM, 1, CONTINUITY_CONTACT, ELASTIC, false>();
+        continuity_mean ? eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, ELASTIC, false>()
+                        : eval_heat_dispatch<DIM, 1, ContinuityForm::CONTACT, ELASTIC, false>();
       else
-        continuity_mean ? eval_heat_dispatch<DIM, 0, CONTINUITY_MEAN, ELASTIC, false>()
-                        : eval_heat_dispatch<DIM, 0, CONTINUITY_CONTACT, ELASTIC, false>();
+        continuity_mean ? eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, ELASTIC, false>()
+                        : eval_heat_dispatch<DIM, 0, ContinuityForm::CONTACT, ELASTIC, false>();
     }
   } else if (solver == NO_MECHANICS) {
     if constexpr (STRENGTH_AND_HEAT_COMPILED)
-      newton ? eval_heat_dispatch<DIM, 1, 0, NO_MECHANICS, false>()
-             : eval_heat_dispatch<DIM, 0, 0, NO_MECHANICS, false>();
+      newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::CONTACT, NO_MECHANICS, false>()
+             : eval_heat_dispatch<DIM, 0, ContinuityForm::CONTACT, NO_MECHANICS, false>();
   } else if (solver == MEAN) {
-    newton ? eval_heat_dispatch<DIM, 1, 0, MEAN, false>()
-           : eval_heat_dispatch<DIM, 0, 0, MEAN, false>();
+    newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::CONTACT, MEAN, false>()
+           : eval_heat_dispatch<DIM, 0, ContinuityForm::CONTACT, MEAN, false>();
   } else if (solver == EXACT) {
     eval_continuity_dispatch<DIM, EXACT>(newton);
   } else if (solver == TWO_SHOCK) {
@@ -71,56 +72,58 @@ template <int DIM> void PairSPHRiemann::eval_dispatch()
   }
 }
 
-// the contact solvers: continuity (14) with U* (CONTINUITY_CONTACT), with the pair mean
-// (CONTINUITY_MEAN), or (14) with the particles moved by their contact velocities
-// (CONTINUITY_TRANSPORT, pair_style ... transport contact); method muscl: the reconstructed
+// the contact solvers: continuity (14) with U* (ContinuityForm::CONTACT), with the pair mean
+// (ContinuityForm::MEAN), or (14) with the particles moved by their contact velocities
+// (ContinuityForm::CONTACT_TRANSPORT, pair_style ... transport contact); method muscl: the reconstructed
 // contact states with the mean form (resolve_method allows no other)
 template <int DIM, int SOLVER> void PairSPHRiemann::eval_continuity_dispatch(int newton)
 {
   if (reconstruct()) {
-    newton ? eval_heat_dispatch<DIM, 1, CONTINUITY_MEAN, SOLVER, true>()
-           : eval_heat_dispatch<DIM, 0, CONTINUITY_MEAN, SOLVER, true>();
+    newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, SOLVER, true>()
+           : eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, SOLVER, true>();
     return;
   }
-  const int mode = transport_contact ? CONTINUITY_TRANSPORT
-                                     : (continuity_mean ? CONTINUITY_MEAN : CONTINUITY_CONTACT);
+  const ContinuityForm mode = transport_contact
+      ? ContinuityForm::CONTACT_TRANSPORT
+      : (continuity_mean ? ContinuityForm::MEAN : ContinuityForm::CONTACT);
   if (newton) {
-    if (mode == CONTINUITY_TRANSPORT)
-      eval_heat_dispatch<DIM, 1, CONTINUITY_TRANSPORT, SOLVER, false>();
-    else if (mode == CONTINUITY_MEAN)
-      eval_heat_dispatch<DIM, 1, CONTINUITY_MEAN, SOLVER, false>();
+    if (mode == ContinuityForm::CONTACT_TRANSPORT)
+      eval_heat_dispatch<DIM, 1, ContinuityForm::CONTACT_TRANSPORT, SOLVER, false>();
+    else if (mode == ContinuityForm::MEAN)
+      eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, SOLVER, false>();
     else
-      eval_heat_dispatch<DIM, 1, CONTINUITY_CONTACT, SOLVER, false>();
+      eval_heat_dispatch<DIM, 1, ContinuityForm::CONTACT, SOLVER, false>();
   } else {
-    if (mode == CONTINUITY_TRANSPORT)
-      eval_heat_dispatch<DIM, 0, CONTINUITY_TRANSPORT, SOLVER, false>();
-    else if (mode == CONTINUITY_MEAN)
-      eval_heat_dispatch<DIM, 0, CONTINUITY_MEAN, SOLVER, false>();
+    if (mode == ContinuityForm::CONTACT_TRANSPORT)
+      eval_heat_dispatch<DIM, 0, ContinuityForm::CONTACT_TRANSPORT, SOLVER, false>();
+    else if (mode == ContinuityForm::MEAN)
+      eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, SOLVER, false>();
     else
-      eval_heat_dispatch<DIM, 0, CONTINUITY_CONTACT, SOLVER, false>();
+      eval_heat_dispatch<DIM, 0, ContinuityForm::CONTACT, SOLVER, false>();
   }
 }
 
-template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, bool RECONSTRUCT>
+template <int DIM, int NEWTON_PAIR, ContinuityForm CONTINUITY, int SOLVER, bool RECONSTRUCT>
 void PairSPHRiemann::eval_heat_dispatch()
 {
   if constexpr (!STRENGTH_AND_HEAT_COMPILED) {
     // init_style refuses heat models in this build
-    eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_NONE, RECONSTRUCT>();
+    eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::NONE, RECONSTRUCT>();
   } else if constexpr (SOLVER == NO_MECHANICS) {
     // init_style refuses mechanics no without a heat model
-    heat == HEAT_CLEARY ? eval<DIM, NEWTON_PAIR, 0, SOLVER, HEAT_CLEARY, false>()
-                        : eval<DIM, NEWTON_PAIR, 0, SOLVER, HEAT_CONTACT, false>();
+    heat == HeatModel::CLEARY
+        ? eval<DIM, NEWTON_PAIR, ContinuityForm::CONTACT, SOLVER, HeatModel::CLEARY, false>()
+        : eval<DIM, NEWTON_PAIR, ContinuityForm::CONTACT, SOLVER, HeatModel::CONTACT, false>();
   } else {
     switch (heat) {
-      case HEAT_CLEARY:
-        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_CLEARY, RECONSTRUCT>();
+      case HeatModel::CLEARY:
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::CLEARY, RECONSTRUCT>();
         break;
-      case HEAT_CONTACT:
-        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_CONTACT, RECONSTRUCT>();
+      case HeatModel::CONTACT:
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::CONTACT, RECONSTRUCT>();
         break;
       default:
-        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HEAT_NONE, RECONSTRUCT>();
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::NONE, RECONSTRUCT>();
     }
   }
 }
@@ -155,14 +158,12 @@ static inline void add_pair_force(double *f, double *fsph, double fx, double fy,
   fsph[2] += fz;
 }
 
-template <int DIM, int NEWTON_PAIR, int CONTINUITY, int SOLVER, int HEAT, bool RECONSTRUCT>
+template <int DIM, int NEWTON_PAIR, ContinuityForm CONTINUITY, int SOLVER, HeatModel HEAT,
+          bool RECONSTRUCT>
 void PairSPHRiemann::eval()
 {
   constexpr bool MECHANICS = SOLVER != NO_MECHANICS;
-  constexpr ContinuityForm form = CONTINUITY == CONTINUITY_MEAN ? ContinuityForm::MEAN
-                                                                : ContinuityForm::CONTACT;
-  constexpr bool TRANSPORT = CONTINUITY == CONTINUITY_TRANSPORT;
-  constexpr HeatModel heat_model = static_cast<HeatModel>(HEAT);
+  constexpr bool TRANSPORT = CONTINUITY == ContinuityForm::CONTACT_TRANSPORT;
   auto avec = AtomVecSPHRiemann::instance(lmp);
   const double *const *const x = atom->x;
   const double *const *const vest = atom->vest;
@@ -196,7 +197,7 @@ void PairSPHRiemann::eval()
     GasParticle pi{rmass[i], rho[i], pressure[i], impedance[i], 0.0};
     [[maybe_unused]] const double gammai = type_gamma[itype];
     [[maybe_unused]] ThermalParticle ti{};
-    if constexpr (HEAT != HEAT_NONE)
+    if constexpr (HEAT != HeatModel::NONE)
       ti = {rmass[i], rho[i], temperature_local[i], type_lambda[itype], type_cv[itype]};
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
     if constexpr (SOLVER == ELASTIC && RECONSTRUCT) {
@@ -302,8 +303,9 @@ void PairSPHRiemann::eval()
           // method muscl takes the density and stress rates from each body's velocity
           // gradient, without its contacts with other bodies
           if constexpr (!RECONSTRUCT) {
-            const double ustar = CONTINUITY == CONTINUITY_MEAN ? 0.5 * (dot(ui, e) + dot(uj, e))
-                                                               : dot(c.velocity, e);
+            const double ustar = CONTINUITY == ContinuityForm::MEAN
+                ? 0.5 * (dot(ui, e) + dot(uj, e))
+                : dot(c.velocity, e);
             drhoi -=
                 continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw * (dot(ui, e) - ustar);
             const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
@@ -391,7 +393,8 @@ void PairSPHRiemann::eval()
           pj_g.velocity_r = vest[j][0] * gx + vest[j][1] * gy + vest[j][2] * gz;
           star_g.velocity = ux * gx + uy * gy + uz * gz;
         }
-        const GasPairTerms t = gas_pair_terms<form>(pi_g, pj_g, star_g, h, dw, continuity_factor);
+        const GasPairTerms t =
+            gas_pair_terms<CONTINUITY>(pi_g, pj_g, star_g, h, dw, continuity_factor);
         if constexpr (TRANSPORT) {
           // each particle moves with the mean of its pairs' jump e
           const double w = kernel_value<DIM>(r, h);
@@ -426,11 +429,11 @@ void PairSPHRiemann::eval()
         }
       }
 
-      if constexpr (HEAT != HEAT_NONE) {
+      if constexpr (HEAT != HeatModel::NONE) {
         const int jtype = type[j];
         const ThermalParticle tj{rmass[j], rho[j], temperature_local[j], type_lambda[jtype],
                                  type_cv[jtype]};
-        const HeatPairTerms q = heat_pair_terms<heat_model>(ti, tj, h, dw, r);
+        const HeatPairTerms q = heat_pair_terms<HEAT>(ti, tj, h, dw, r);
         desphi += q.de_i;
         if (j_owned_here) desph[j] += q.de_j;
       }

@@ -60,7 +60,7 @@ void PairSPHRiemann::set_defaults()
   solver = ACOUSTIC;
   viscosity_quadratic = 20.0;
   viscosity_linear = 0.5;
-  heat = HEAT_NONE;
+  heat = HeatModel::NONE;
   mechanics_on = 1;
   interface_slip = 0;
   interface_pairs.clear();
@@ -119,7 +119,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
                    arg[iarg + 1], arg[iarg + 2]);
       iarg += 1;    // three words in all
     } else if (key == "heat") {
-      heat = keyword_choice(lmp, key, value, {"none", "cleary", "contact"});    // enum Heat
+      heat = static_cast<HeatModel>(
+          keyword_choice(lmp, key, value, {"none", "cleary", "contact"}));    // enum HeatModel
     } else if (key == "interface") {
       interface_slip = keyword_choice(lmp, key, value, {"bonded", "slip"});
     } else if (key == "interface/pair") {
@@ -158,7 +159,7 @@ void PairSPHRiemann::settings(int narg, char **arg)
     }
     iarg += 2;
   }
-  if (!mechanics_on && heat == HEAT_NONE)
+  if (!mechanics_on && heat == HeatModel::NONE)
     error->all(FLERR,
                "Pair style sph/riemann: mechanics no leaves nothing to compute without a "
                "heat model (heat cleary or heat contact)");

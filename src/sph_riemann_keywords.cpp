@@ -37,9 +37,8 @@ std::string RiemannSPHKeywords::Bounds::describe() const
   return "a number";
 }
 
-double RiemannSPHKeywords::number(LAMMPS *lmp, const std::string &command,
-                                  const std::string &what, const char *value,
-                                  const Bounds &bounds)
+double RiemannSPHKeywords::number(LAMMPS *lmp, const std::string &command, const std::string &what,
+                                  const char *value, const Bounds &bounds)
 {
   const double x = utils::numeric(FLERR, value, false, lmp);
   const bool above = bounds.lo_closed ? x >= bounds.lo : x > bounds.lo;

@@ -26,7 +26,10 @@
 
 namespace RiemannSPH {
 
-enum class ContinuityForm { CONTACT, MEAN };
+// CONTACT: (14) with U*; MEAN: (6) with the pair means; CONTACT_TRANSPORT: (14) for
+// particles that move with the mean of their contact velocities (pair_style ... transport
+// contact: the pair terms are CONTACT's, the motion is the integrator's)
+enum class ContinuityForm { CONTACT, MEAN, CONTACT_TRANSPORT };
 
 struct GasParticle {
   double mass;
@@ -63,14 +66,14 @@ inline GasPairTerms gas_pair_terms(const GasParticle &pi, const GasParticle &pj,
   GasPairTerms t;
   t.contact = star;
   t.force_r = 2.0 * pi.mass * pj.mass * star.pressure * inv_rho_i * inv_rho_j * dw_h;
-  if constexpr (FORM == ContinuityForm::CONTACT) {
-    t.drho_i = -continuity_factor * pj.mass * pi.rho * inv_rho_j * dw_h * rel_i;
-    t.drho_j = continuity_factor * pi.mass * pj.rho * inv_rho_i * dw_h * rel_j;
-  } else {
+  if constexpr (FORM == ContinuityForm::MEAN) {
     const double half_factor = 0.5 * continuity_factor;    // (6) is (14) with U* -> mean U
     const double du = pi.velocity_r - pj.velocity_r;
     t.drho_i = -half_factor * pj.mass * pi.rho * inv_rho_j * dw_h * du;
     t.drho_j = -half_factor * pi.mass * pj.rho * inv_rho_i * dw_h * du;
+  } else {
+    t.drho_i = -continuity_factor * pj.mass * pi.rho * inv_rho_j * dw_h * rel_i;
+    t.drho_j = continuity_factor * pi.mass * pj.rho * inv_rho_i * dw_h * rel_j;
   }
   t.de_i = -t.force_r * rel_i / pi.mass;
   t.de_j = t.force_r * rel_j / pj.mass;

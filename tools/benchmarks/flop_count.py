@@ -163,8 +163,8 @@ def flops_section(extra, gas, scenes, stamp_md):
         % (FLOP_N, FLOP_STEPS, flops.MACHINE_RULE, extra.compiler))
     out.append("")
     for kind, title in (("acoustic", "gas, ACOUSTIC solver (eval<3, 1, 0, ACOUSTIC, "
-                         "HEAT_NONE>)"), ("elastic", "solid, ELASTIC (eval<3, 1, 0, ELASTIC, "
-                                          "HEAT_NONE>)")):
+                         "HeatModel::NONE>)"), ("elastic", "solid, ELASTIC (eval<3, 1, 0, ELASTIC, "
+                                          "HeatModel::NONE>)")):
         rows = [[what, "every listed pair" if where == "listed" else "inside the support",
                  a, m, d, s, a + m + d + s] for what, a, m, d, s, where in flops.HAND_COUNTS[kind]]
         ta, tm, td, ts = flops.hand_by_kind(kind)

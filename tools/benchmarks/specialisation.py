@@ -202,7 +202,7 @@ def variant_section(extra, mode, stamp_md):
         "The pair loop is a template specialised at compile time on what the scene uses "
         "(kernel dimension, newton, continuity form, solver, heat model; "
         "`PairSPHRiemann::eval_dispatch`). `cmake -D %s` (macro RIEMANN_SPH_GAS_ONLY) builds a "
-        "plugin without the ELASTIC solver and the HEAT_CLEARY / HEAT_CONTACT specialisations; "
+        "plugin without the ELASTIC solver and the HeatModel::CLEARY / CONTACT specialisations; "
         "pair sph/riemann then stops on a scene that needs them. tools/bench builds it into "
         "`%s` (outside the checkout, configured once, recompiled by ninja only when the "
         "sources change; in this run: %s, %.0f s) with the main build's LAMMPS and Release "
