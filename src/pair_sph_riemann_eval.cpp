@@ -20,6 +20,7 @@
 #include "core/riemann_exact.h"
 #include "core/riemann_two_shock.h"
 #include "core/solid_gradient_terms.h"
+#include "core/solid_pair_terms.h"
 #include "core/strength.h"
 
 #include "atom.h"
@@ -188,6 +189,18 @@ void PairSPHRiemann::eval()
   const int *numneigh = list->numneigh;
   int *const *firstneigh = list->firstneigh;
 
+  // a particle of a solid as core/solid_pair_terms.h takes it (strength: sdev and
+  // impedance_t exist)
+  [[maybe_unused]] auto solid_particle = [&](int k) -> SolidParticle {
+    return {rmass[k],
+            rho[k],
+            pressure[k],
+            from_voigt(sdev[k]),
+            {vest[k][0], vest[k][1], vest[k][2]},
+            impedance[k],
+            impedance_t[k]};
+  };
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -235,86 +248,42 @@ void PairSPHRiemann::eval()
       const bool j_owned_here = NEWTON_PAIR || j < nlocal;
 
       if constexpr (SOLVER == ELASTIC) {
+        // core/solid_pair_terms.h: the paper's contact (31), (32), or method muscl's
+        // Bonet-Lok force with the limited contact dissipation within a body
         const double inv_r = 1.0 / r;
-        const Vec3 e{dx * inv_r, dy * inv_r, dz * inv_r};
-        const Vec3 dr{dx, dy, dz};
-        const Vec3 ui{vxi, vyi, vzi}, uj{vest[j][0], vest[j][1], vest[j][2]};
-        const SymTensor si = from_voigt(sdev[i]), sj = from_voigt(sdev[j]);
+        const PairGeometry pair{{dx, dy, dz}, r, {dx * inv_r, dy * inv_r, dz * inv_r}, h, dw};
+        const SolidParticle si = solid_particle(i), sj = solid_particle(j);
         const bool slip = type_pair_slip[itype * (ntypes + 1) + type[j]];
-        if (RECONSTRUCT && !slip) {
-          // method muscl within a body (core/solid_gradient_terms.h): the Bonet-Lok force
-          // V_i V_j (sigma_i L_i + sigma_j L_j) grad_i W_ij, grad_i W_ij = |W'|/(h r) dr, and
-          // along e the upwind part of the acoustic breakup of the reconstructed normal
-          // velocities; its work is heat, shared at the pair mean velocity
-          const double vv = rmass[i] * rmass[j] / (rho[i] * rho[j]);
-          const double c = -dw / (h * r);
-          const Vec3 central = (vv * c) *
-              (corrected_stress_vector(pressure[i], si, correction[i], dr) +
-               corrected_stress_vector(pressure[j], sj, correction[j], dr));
-          const double uni = dot(ui, e), unj = dot(uj, e);
-          // e . (grad v) dr of each particle: its estimate of the normal velocity change
-          const double ev[3] = {e.x, e.y, e.z}, d[3] = {dx, dy, dz};
-          const PairStates un =
-              reconstruct_pair(limiter_kind, uni, unj, projected_change(correction[i] + 12, ev, d),
-                               projected_change(correction[j] + 12, ev, d));
-          const double dissipation =
-              normal_contact_dissipation(impedance[i], impedance[j], un.left, un.right);
-          const double kd = 2.0 * vv * (-dw) / h * dissipation;    // |k| times the stress
-          const double fx = central.x + kd * e.x, fy = central.y + kd * e.y,
-                       fz = central.z + kd * e.z;
-          fxi += fx;
-          fyi += fy;
-          fzi += fz;
-          const double umean = 0.5 * (uni + unj);
-          desphi -= kd * (uni - umean) / rmass[i];
+        const bool gradient_form = RECONSTRUCT && !slip;
+        const SolidPairTerms t = gradient_form
+            ? solid_gradient_pair_terms(si, sj, pair, correction[i], correction[j],
+                                        correction[i] + 12, correction[j] + 12, limiter_kind)
+            : solid_contact_pair_terms(si, sj, pair, slip);
+        if (t.open) continue;
+        fxi += t.force.x;
+        fyi += t.force.y;
+        fzi += t.force.z;
+        desphi += t.de_i;
+        if (j_owned_here) {
+          add_pair_force(f[j], fsph[j], -t.force.x, -t.force.y, -t.force.z);
+          desph[j] += t.de_j;
+        }
+        // method paper: the density (14) and stress rates (A.4), (A.6) from the contact;
+        // method muscl takes them from each body's velocity gradient, without its contacts
+        // with other bodies
+        if constexpr (!RECONSTRUCT) {
+          const Vec3 &e = pair.e;
+          const double ustar = CONTINUITY == ContinuityForm::MEAN
+              ? 0.5 * (dot(si.velocity, e) + dot(sj.velocity, e))
+              : t.contact_normal_velocity;
+          drhoi -= continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw *
+              (dot(si.velocity, e) - ustar);
+          const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
+          add_stress_rates(rates[i], 2.0 * type_shear[itype], ci, t.du_i, pair.dr, r);
           if (j_owned_here) {
-            add_pair_force(f[j], fsph[j], -fx, -fy, -fz);
-            desph[j] += kd * (unj - umean) / rmass[j];
-          }
-        } else {
-          // elastic-plastic contact, (23)-(28), in (31), (32), (14), (A.4), (A.6)
-          Vec3 ti = stress_vector(pressure[i], si, e), tj = stress_vector(pressure[j], sj, e);
-          double zti = impedance_t[i], ztj = impedance_t[j];
-          if (slip) {
-            // free slip (55): no shear stress across a contact of different materials
-            ti = dot(ti, e) * e;
-            tj = dot(tj, e) * e;
-            zti = ztj = 0.0;
-          }
-          const SolidContact c =
-              solid_contact({ui, ti, impedance[i], zti}, {uj, tj, impedance[j], ztj}, e);
-          // separate bodies hold no tension: a slipping contact that would pull opens
-          if (slip && dot(c.traction, e) > 0.0) continue;
-          // F_i = -k sigma*, m_i dE_i = k sigma*.(U_i - U*); j sees the axis -e and the
-          // stress vector -sigma*: F_j = -F_i, m_j dE_j = -k sigma*.(U_j - U*)
-          const double k = 2.0 * rmass[i] * rmass[j] * dw / (rho[i] * rho[j] * h);
-          // across a slipping contact each side keeps its own tangential velocity
-          const Vec3 du_i = slip ? (dot(ui, e) - dot(c.velocity, e)) * e : ui - c.velocity;
-          const Vec3 du_j = slip ? (dot(uj, e) - dot(c.velocity, e)) * e : uj - c.velocity;
-          const double fx = -k * c.traction.x, fy = -k * c.traction.y, fz = -k * c.traction.z;
-          fxi += fx;
-          fyi += fy;
-          fzi += fz;
-          desphi += k * dot(c.traction, du_i) / rmass[i];
-          if (j_owned_here) {
-            add_pair_force(f[j], fsph[j], -fx, -fy, -fz);
-            desph[j] -= k * dot(c.traction, du_j) / rmass[j];
-          }
-          // method muscl takes the density and stress rates from each body's velocity
-          // gradient, without its contacts with other bodies
-          if constexpr (!RECONSTRUCT) {
-            const double ustar = CONTINUITY == ContinuityForm::MEAN
-                ? 0.5 * (dot(ui, e) + dot(uj, e))
-                : dot(c.velocity, e);
-            drhoi -=
-                continuity_factor * rmass[j] * rho[i] / (rho[j] * h) * dw * (dot(ui, e) - ustar);
-            const double ci = rmass[j] * dw / (rho[j] * h), cj = rmass[i] * dw / (rho[i] * h);
-            add_stress_rates(rates[i], 2.0 * type_shear[itype], ci, du_i, dr, r);
-            if (j_owned_here) {
-              drho[j] +=
-                  continuity_factor * rmass[i] * rho[j] / (rho[i] * h) * dw * (dot(uj, e) - ustar);
-              add_stress_rates(rates[j], 2.0 * type_shear[type[j]], cj, du_j, -1.0 * dr, r);
-            }
+            drho[j] += continuity_factor * rmass[i] * rho[j] / (rho[i] * h) * dw *
+                (dot(sj.velocity, e) - ustar);
+            add_stress_rates(rates[j], 2.0 * type_shear[type[j]], cj, t.du_j, -1.0 * pair.dr, r);
           }
         }
       } else if constexpr (MECHANICS) {

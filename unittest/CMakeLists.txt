@@ -16,6 +16,7 @@ add_executable(test_core
   core/test_riemann_two_shock.cpp
   core/test_gradient.cpp
   core/test_solid_gradient_terms.cpp
+  core/test_solid_pair_terms.cpp
   core/test_neighbour_reach.cpp
   core/test_courant_limit.cpp)
 target_link_libraries(test_core PRIVATE riemann_sph_core GTest::gtest GTest::gtest_main)
