@@ -58,12 +58,12 @@ class FixSPHRiemann : public Fix {
   int kdk_storage;     // 'stored' allocated, with its callbacks and restart data
   void allocate_kdk_storage();
   void free_kdk_storage();
-  double beta;    // Courant factor of (B.17)
-  int beta_given;
+  double beta;         // Courant factor of (B.17)
+  int beta_given;      // beta set by keyword (else the default of the scheme)
   double beta_heat;    // Courant factor of the thermal step (41)
   int beta_heat_given;
   int from_temperature;               // set E = Cv T at the first setup
-  int energy_set_from_temperature;    // done         // beta set by keyword (else the default of the scheme)
+  int energy_set_from_temperature;    // done
   int adapt;                          // set the time step by (B.17) every step
   int energy_paper;                   // 1: E += dt dE/dt as printed; 0: energy-consistent update
   double dtmax;                       // upper bound on the adaptive time step (0 = none)

@@ -65,7 +65,7 @@ struct PairGeometry {
 };
 
 struct SolidPairTerms {
-  bool open = false;    // a slipping contact that would pull: no terms
+  bool open = false;                // a slipping contact that would pull: no terms
   Vec3 force{0.0, 0.0, 0.0};        // on i; on j it is -force
   double de_i = 0.0, de_j = 0.0;    // dE/dt of each (specific internal energy)
   // method paper: U_i - U* and U_j - U* (the stress rates (A.4), (A.6) of each side), and the
