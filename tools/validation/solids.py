@@ -11,7 +11,8 @@ import sod_report
 from riemann_sph_tools import runner as lammps
 from validation.common import FIGURES
 
-CANTILEVER = [(6, "muscl", None), (12, "muscl", None), (12, "muscl", 1.25), (6, "paper", None)]
+CANTILEVER = [(6, "muscl", None), (12, "muscl", None), (16, "muscl", None), (12, "muscl", 1.25),
+              (6, "paper", None)]
 
 
 def _run(example, **variables):
@@ -109,7 +110,8 @@ def section(tmp):
     r9 = next(r for r in rub if r[:3] == ("rubber-monaghan2000", 9, "muscl"))[3]
     e80 = next(r for r in imp if r[:2] == (80, "muscl"))[2]
     normal80 = e80["cube_vx"]
-    c12 = next(r for r in cant if r[1] == "muscl" and r[0] == 12)[2]
+    finest_rows = max(r[0] for r in cant if r[1] == "muscl")
+    c12 = next(r for r in cant if r[1] == "muscl" and r[0] == finest_rows)[2]
 
     def ok(flag):
         return "yes" if flag else "**no**"
@@ -138,7 +140,7 @@ def section(tmp):
              f"v_x = {normal80:.0f} m/s (into the plate: > 0) | {ok(normal80 < 0)} |",
              f"| cantilever period within 5 %, loss < 5 % per period | "
              f"{c12.get('period_ratio', float('nan')):.3f} of Euler-Bernoulli, "
-             f"{c12.get('amplitude_loss_per_period', float('nan')):.3f} per period (12 rows) | "
+             f"{c12.get('amplitude_loss_per_period', float('nan')):.3f} per period ({finest_rows} rows) | "
              f"{ok(abs(c12.get('period_ratio', 9) - 1) <= 0.05 and c12.get('amplitude_loss_per_period', 1) < 0.05)} |",
              "| Fig. 11 numerical viscosity <= 0.5 m^2/s | a liquid (G = 0): fluid path, "
              "section 10 | - |",
@@ -196,12 +198,23 @@ def section(tmp):
         loss = (f"{r['amplitude_loss_per_period']:.4f}"
                 if "amplitude_loss_per_period" in r and "period_ratio" in r else "-")
         lines.append(f"| {n_rows} | {spec} | {ratio} | {loss} | {steps} | {wall:.1f} |")
+    study = sorted(((n, r) for n, spec, r, _, _ in cant if spec == "muscl" and "period_ratio" in r),
+                   key=lambda nr: nr[0])
+    periods = ", ".join("%+.1f %% at %d rows" % (100 * (r["period_ratio"] - 1), n) for n, r in study)
+    losses = ", ".join("%.1f %% at %d rows" % (100 * r.get("amplitude_loss_per_period",
+                                                          float("nan")), n) for n, r in study)
     lines += ["", "The period converges from above with the particles across the thickness "
               "(the support 2h = 3 spacings smooths the bending stress over a fixed share of "
-              "the plate); 5 % needs some 16 rows. With smoothing 1.25 a hinge of disordered "
-              "particles grows at the root, where the bending stress is largest (particle-scale "
-              "modes are damped by the limited contact, not stiffened). The paper's scheme "
-              "freezes the plate bent: its numerical viscosity turns the swing into heat.", "",
+              "the plate): %s; the amplitude lost per period: %s. With smoothing 1.25 a hinge of "
+              "disordered particles grows at the root, where the bending stress is largest "
+              "(particle-scale modes are damped by the limited contact, not stiffened). At 16 "
+              "rows the loss per period grows instead of falling: near the root, on the side in "
+              "tension, neighbouring rows pair up and open gaps within the first quarter period "
+              "(seen in a dump of that run: the tensile instability of SPH, Swegle et al., J. "
+              "Comput. Phys. 116 (1995) 123, which Gray, Monaghan & Swift ran this test with "
+              "an artificial stress to suppress; none is built here). The "
+              "paper's scheme freezes the plate bent: its numerical viscosity turns the swing "
+              "into heat." % (periods, losses), "",
               "![cantilever](figures/cantilever.png)", ""]
 
     lines += ["**Elastic fronts** (examples/solid-bar at 1 m/s, 400 particles, 1D kernel) and "
