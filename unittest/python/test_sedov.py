@@ -11,15 +11,16 @@ defaults against the similarity solution (tools/sedov.py), measured by tools/sed
 - the shocked shell is denser than the gas ahead (peak > 2 rho0, exact 4 rho0) and the centre
   empties (innermost particle below rho0 / 10; exact 0).
 2D at n = 101 (8000 particles on a hex lattice), 3D at n = 21 (4900 on fcc, coarse: only the
-front and the energy are asserted there)."""
+front and the energy are asserted there); and the 2D blast on 1 and 2 MPI ranks."""
 
 import json
 
+import numpy as np
 import pytest
 
 import sedov
 from conftest import run_example
-from riemann_sph_tools import runner
+from riemann_sph_tools import dumps, runner
 
 GAMMA = 5.0 / 3.0
 
@@ -48,3 +49,22 @@ def test_blast_front_and_energy(tmp_path, dim, n, t):
         assert abs(e["anisotropy"]) < 1.0 / n / radius, e
         assert e["peak_density"] * 4.0 > 2.0, e
         assert e["centre_density"] < 0.1, e
+
+
+def test_one_and_two_ranks_agree(tmp_path):
+    """The 2D blast (n = 51, chunked runs that re-size the reach as the centre empties) on 1
+    and 2 MPI ranks: the same particles in the same states to the dump's 12 digits (the ranks
+    only reorder sums).  create_atoms numbers the particles by rank, so they are matched by
+    their final positions."""
+    states = []
+    for nprocs in (1, 2):
+        out = tmp_path / ("np%d" % nprocs)
+        done = run_example("sedov/in.sedov", out, "n", 51, nprocs=nprocs)
+        assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+        _, _, c = dumps.read_last_snapshot(out / "sedov_2d_n51_hex_default.dump")
+        order = np.lexsort((np.round(c["y"], 6), np.round(c["x"], 6)))
+        states.append({k: c[k][order] for k in ("x", "y", "vx", "vy", "c_state[1]")})
+    one, two = states
+    for k in one:
+        scale = np.max(np.abs(one[k]))
+        assert np.max(np.abs(one[k] - two[k])) <= 1e-9 * scale, k
