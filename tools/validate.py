@@ -64,11 +64,47 @@ def header():
             "(`method paper`) and say where and by how much they differ.", ""]
 
 
+# the sections that run alone: module name -> module (their section(tmp) writes the section)
+ONE_SECTION = {m.__name__.split(".")[-1]: m for m in (
+    blast, heat, fig4, rubber, sliding, plate, impact, solids, piston, vacuum, sedov)}
+
+
+def replace_section(name):
+    """Runs ONE_SECTION[name] and puts its lines in place of the section of the same heading
+    number in doc/validation.md, noting the rerun under the document's header."""
+    path = REPO / "doc/validation.md"
+    old = path.read_text().split("\n")
+    with tempfile.TemporaryDirectory() as tmp:
+        new = ONE_SECTION[name].section(pathlib.Path(tmp))
+    number = new[0].split()[1]    # "## 16. ..." -> "16."
+    start = next(k for k, line in enumerate(old) if line.startswith("## " + number + " "))
+    end = next((k for k in range(start + 1, len(old)) if old[k].startswith("## ")), len(old))
+    while new and new[-1] == "":
+        new = new[:-1]
+    note = ("Section %s was run again alone on %s (`tools/validate --only %s`); the others are "
+            "from the full run above." % (number.rstrip("."), datetime.date.today().isoformat(),
+                                          name))
+    summary = next(k for k, line in enumerate(old) if line.startswith("Summary:"))
+    notes = [k for k in range(summary) if old[k].startswith("Section ") and "run again" in old[k]]
+    head = [line for k, line in enumerate(old[:summary]) if k not in notes and not (
+        k - 1 in notes and line == "")]
+    text = head + [note, ""] + old[summary:start] + new + [""] + old[end:]
+    path.write_text("\n".join(text))
+    print("wrote section %s of %s" % (number, path))
+    return 0
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="Sod up to N = 400 only")
+    parser.add_argument("--only", choices=sorted(ONE_SECTION),
+                        help="run one section and replace it in doc/validation.md (the rest of "
+                             "the document stays as the last full run wrote it; the header's "
+                             "summary line says which section was run again, and when)")
     args = parser.parse_args(argv)
     FIGURES.mkdir(parents=True, exist_ok=True)
+    if args.only:
+        return replace_section(args.only)
     ns = [200, 400] if args.quick else [200, 400, 800, 1600]
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
