@@ -144,6 +144,6 @@ def section(tmp):
               "front (the densest particle; on a square lattice the rows are the axes and the "
               "spikes larger: hence the hex and fcc defaults of the example). The paper's "
               "scheme (`method paper`, continuity (14)) lets the central particles' density, "
-              "and so their diameters and neighbour counts, run away until LAMMPS's neighbour "
-              "list overflows." % (front2, front3, peak2, peak3), ""]
+              "and so their diameters, run away until LAMMPS can no longer build the neighbour "
+              "list (the error in the table)." % (front2, front3, peak2, peak3), ""]
     return lines
