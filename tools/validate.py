@@ -27,7 +27,8 @@ plots them and writes its part of the document):
 16. sedov: Sedov-Taylor blasts in 2D and 3D against the similarity solution.
 
 Run through tools/validate (which builds the plugin and sets the environment of
-tools/env.sh).
+tools/env.sh); `tools/validate --only NAME` (blast, heat, ..., sedov) runs one section and
+replaces it in the document, which then says so under its header.
 """
 
 import argparse
@@ -90,7 +91,7 @@ def replace_section(name):
         k - 1 in notes and line == "")]
     text = head + [note, ""] + old[summary:start] + new + [""] + old[end:]
     path.write_text("\n".join(text))
-    print("wrote section %s of %s" % (number, path))
+    print("wrote section %s of %s" % (number.rstrip("."), path))
     return 0
 
 
