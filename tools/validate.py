@@ -70,28 +70,42 @@ ONE_SECTION = {m.__name__.split(".")[-1]: m for m in (
     blast, heat, fig4, rubber, sliding, plate, impact, solids, piston, vacuum, sedov)}
 
 
-def replace_section(name):
-    """Runs ONE_SECTION[name] and puts its lines in place of the section of the same heading
-    number in doc/validation.md, noting the rerun under the document's header."""
-    path = REPO / "doc/validation.md"
-    old = path.read_text().split("\n")
-    with tempfile.TemporaryDirectory() as tmp:
-        new = ONE_SECTION[name].section(pathlib.Path(tmp))
-    number = new[0].split()[1]    # "## 16. ..." -> "16."
-    start = next(k for k, line in enumerate(old) if line.startswith("## " + number + " "))
+def splice_section(old, new, name, date):
+    """The lines of a document OLD with the section that NEW's first line heads ("## N. ...")
+    in place of OLD's section N (up to the next "## " heading), and under the header (before
+    the "Summary:" line) a note that section N was run again alone on DATE, replacing an
+    earlier note of that section."""
+    number = new[0].split()[1].rstrip(".")    # "## 16. ..." -> "16"
+    start = next(k for k, line in enumerate(old) if line.startswith("## %s. " % number))
     end = next((k for k in range(start + 1, len(old)) if old[k].startswith("## ")), len(old))
     while new and new[-1] == "":
         new = new[:-1]
-    note = ("Section %s was run again alone on %s (`tools/validate --only %s`); the others are "
-            "from the full run above." % (number.rstrip("."), datetime.date.today().isoformat(),
-                                          name))
     summary = next(k for k, line in enumerate(old) if line.startswith("Summary:"))
-    notes = [k for k in range(summary) if old[k].startswith("Section ") and "run again" in old[k]]
-    head = [line for k, line in enumerate(old[:summary]) if k not in notes and not (
-        k - 1 in notes and line == "")]
-    text = head + [note, ""] + old[summary:start] + new + [""] + old[end:]
+    mine = "Section %s was run again alone" % number
+    head = []
+    for line in old[:summary]:
+        if line.startswith(mine):
+            continue
+        if line == "" and head and head[-1] == "":
+            continue
+        head.append(line)
+    note = ("%s on %s (`tools/validate --only %s`); the others are from the full run above."
+            % (mine, date, name))
+    if head and head[-1] != "":
+        head.append("")
+    return head + [note, ""] + old[summary:start] + new + [""] + old[end:]
+
+
+def replace_section(name):
+    """Runs ONE_SECTION[name] and puts its lines in place of its section of
+    doc/validation.md (splice_section)."""
+    path = REPO / "doc/validation.md"
+    with tempfile.TemporaryDirectory() as tmp:
+        new = ONE_SECTION[name].section(pathlib.Path(tmp))
+    text = splice_section(path.read_text().split("\n"), new, name,
+                          datetime.date.today().isoformat())
     path.write_text("\n".join(text))
-    print("wrote section %s of %s" % (number.rstrip("."), path))
+    print("wrote section %s of %s" % (new[0].split()[1].rstrip("."), path))
     return 0
 
 
