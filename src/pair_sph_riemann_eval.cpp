@@ -75,8 +75,8 @@ template <int DIM> void PairSPHRiemann::eval_dispatch()
 
 // the contact solvers: continuity (14) with U* (ContinuityForm::CONTACT), with the pair mean
 // (ContinuityForm::MEAN), or (14) with the particles moved by their contact velocities
-// (ContinuityForm::CONTACT_TRANSPORT, pair_style ... transport contact); method muscl: the reconstructed
-// contact states with the mean form (resolve_method allows no other)
+// (ContinuityForm::CONTACT_TRANSPORT, pair_style ... transport contact); method muscl: the
+// reconstructed contact states with the mean form (resolve_method allows no other)
 template <int DIM, int SOLVER> void PairSPHRiemann::eval_continuity_dispatch(int newton)
 {
   if (reconstruct()) {
@@ -208,6 +208,8 @@ void PairSPHRiemann::eval()
     const double vxi = vest[i][0], vyi = vest[i][1], vzi = vest[i][2];
     const double di = diameter[i];
     GasParticle pi{rmass[i], rho[i], pressure[i], impedance[i], 0.0};
+    [[maybe_unused]] SolidParticle si{};
+    if constexpr (SOLVER == ELASTIC) si = solid_particle(i);
     [[maybe_unused]] const double gammai = type_gamma[itype];
     [[maybe_unused]] ThermalParticle ti{};
     if constexpr (HEAT != HeatModel::NONE)
@@ -252,7 +254,7 @@ void PairSPHRiemann::eval()
         // Bonet-Lok force with the limited contact dissipation within a body
         const double inv_r = 1.0 / r;
         const PairGeometry pair{{dx, dy, dz}, r, {dx * inv_r, dy * inv_r, dz * inv_r}, h, dw};
-        const SolidParticle si = solid_particle(i), sj = solid_particle(j);
+        const SolidParticle sj = solid_particle(j);
         const bool slip = type_pair_slip[itype * (ntypes + 1) + type[j]];
         const bool gradient_form = RECONSTRUCT && !slip;
         const SolidPairTerms t = gradient_form
