@@ -111,9 +111,9 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
       scheme_given = 1;
       scheme = RiemannSPHKeywords::choice(lmp, FIX, key, value, {"euler", "kdk"});    // enum Scheme
     } else if (key == "beta") {
-      beta = RiemannSPHKeywords::number(lmp, FIX, key, arg[iarg + 1], COURANT_FACTOR);
+      beta = RiemannSPHKeywords::number(lmp, FIX, key, value, COURANT_FACTOR);
     } else if (key == "beta_heat") {
-      beta_heat = RiemannSPHKeywords::number(lmp, FIX, key, arg[iarg + 1], COURANT_FACTOR);
+      beta_heat = RiemannSPHKeywords::number(lmp, FIX, key, value, COURANT_FACTOR);
     } else if (key == "stress") {
       if (iarg + 7 > narg) utils::missing_cmd_args(FLERR, "fix sph/riemann stress", error);
       stress_variables.clear();
@@ -133,11 +133,9 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "energy") {
       energy_paper = RiemannSPHKeywords::choice(lmp, FIX, key, value, {"conservative", "paper"});
     } else if (key == "tstop") {
-      tstop =
-          RiemannSPHKeywords::number(lmp, FIX, key, arg[iarg + 1], RiemannSPHKeywords::positive());
+      tstop = RiemannSPHKeywords::number(lmp, FIX, key, value, RiemannSPHKeywords::positive());
     } else if (key == "dtmax") {
-      dtmax =
-          RiemannSPHKeywords::number(lmp, FIX, key, arg[iarg + 1], RiemannSPHKeywords::positive());
+      dtmax = RiemannSPHKeywords::number(lmp, FIX, key, value, RiemannSPHKeywords::positive());
     } else {
       error->all(FLERR, "Fix sph/riemann: unknown keyword '{}'", key);
     }

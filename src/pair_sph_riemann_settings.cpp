@@ -144,15 +144,15 @@ void PairSPHRiemann::settings(int narg, char **arg)
     } else if (key == "mechanics") {
       mechanics_on = utils::logical(FLERR, value, false, lmp);
     } else if (key == "growth") {
-      growth_choice = RiemannSPHKeywords::number(lmp, PAIR, key, arg[iarg + 1],
-                                                 RiemannSPHKeywords::at_least(1.0));
+      growth_choice =
+          RiemannSPHKeywords::number(lmp, PAIR, key, value, RiemannSPHKeywords::at_least(1.0));
     } else if (key == "smoothing") {
       smoothing_choice = RiemannSPHKeywords::number(
-          lmp, PAIR, key, arg[iarg + 1], RiemannSPHKeywords::between(0.5, true, 3.0, true));
+          lmp, PAIR, key, value, RiemannSPHKeywords::between(0.5, true, 3.0, true));
     } else if (key == "continuity") {
       continuity_choice = keyword_choice(lmp, key, value, {"contact", "mean"});
     } else if (key == "continuity_factor") {
-      continuity_factor = RiemannSPHKeywords::number(lmp, PAIR, "continuity factor", arg[iarg + 1],
+      continuity_factor = RiemannSPHKeywords::number(lmp, PAIR, "continuity factor", value,
                                                      RiemannSPHKeywords::positive());
     } else {
       error->all(FLERR, "Pair style sph/riemann: unknown keyword '{}'", key);

@@ -38,7 +38,7 @@ std::string RiemannSPHKeywords::Bounds::describe() const
 }
 
 double RiemannSPHKeywords::number(LAMMPS *lmp, const std::string &command, const std::string &what,
-                                  const char *value, const Bounds &bounds)
+                                  const std::string &value, const Bounds &bounds)
 {
   const double x = utils::numeric(FLERR, value, false, lmp);
   const bool above = bounds.lo_closed ? x >= bounds.lo : x > bounds.lo;

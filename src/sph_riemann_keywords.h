@@ -39,7 +39,7 @@ struct Bounds {
 // VALUE as a number (LAMMPS's utils::numeric) within BOUNDS; otherwise an error "COMMAND:
 // WHAT must be DESCRIPTION, not VALUE" (WHAT: the keyword, or its name in words)
 double number(LAMMPS_NS::LAMMPS *lmp, const std::string &command, const std::string &what,
-              const char *value, const Bounds &bounds);
+              const std::string &value, const Bounds &bounds);
 
 inline Bounds positive()
 {

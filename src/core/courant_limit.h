@@ -37,7 +37,7 @@ inline double paper_euler_courant_limit_1d(double pressure, double rho, double s
 // the same for an ideal gas, whatever its state: rho C^2 / P = gamma, so min(1, gamma / 2)
 inline double paper_euler_courant_limit_1d(double gamma)
 {
-  return paper_euler_courant_limit_1d(1.0, 1.0, std::sqrt(gamma));
+  return std::min(1.0, 0.5 * gamma);
 }
 
 // the amplification matrix of one euler step (B.11)-(B.16) of the linearised 1D scheme, kernel
