@@ -10,3 +10,12 @@ def run_example(example, **variables):
     """Runs examples/EXAMPLE from the repository root with -var NAME VALUE for each keyword;
     returns its screen output, or raises with the output's tail if it fails."""
     return lammps.run_example(example, variables, timeout=1200).stdout
+
+
+def run_loops(example, timeout=1200, **variables):
+    """Runs examples/EXAMPLE with -var NAME VALUE for each keyword, without raising on a
+    failure; returns (the completed process, the loop time and the steps summed over the
+    input's runs)."""
+    done = lammps.run_example(example, variables, check=False, timeout=timeout)
+    loops = lammps.loops(done.stdout)
+    return done, sum(l.time for l in loops), sum(l.steps for l in loops)

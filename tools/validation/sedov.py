@@ -2,13 +2,12 @@
 solution (tools/sedov.py, measured by tools/sedov_report.py)."""
 
 import json
-import time
 
 import numpy as np
 
 import sedov
 from riemann_sph_tools import dumps, runner as lammps
-from validation.common import FIGURES
+from validation.common import FIGURES, run_loops
 
 # (dim, n, lattice, method): the resolution studies with the defaults, then the comparisons
 CASES_2D = [(2, 51, "hex", "default"), (2, 101, "hex", "default"), (2, 201, "hex", "default"),
@@ -22,15 +21,12 @@ T_END = {2: 0.08, 3: 0.05}
 
 def run(tmp, dim, n, lattice, method):
     out = tmp / ("sedov_%dd_%d_%s_%s" % (dim, n, lattice, method))
-    variables = [("dim", dim), ("n", n), ("lattice", lattice), ("method", method), ("out", out)]
+    variables = dict(dim=dim, n=n, lattice=lattice, method=method, out=out)
     if method == "paper":
-        variables.append(("chunk", 3))    # its diameters grow by (14), faster than summed ones
-    start = time.time()
-    done = lammps.run_example("sedov/in.sedov", variables, check=False, timeout=3000)
-    row = {"dim": dim, "n": n, "lattice": lattice, "method": method, "wall": time.time() - start}
-    loops = lammps.loops(done.stdout)
-    row["steps"] = sum(l.steps for l in loops)
-    row["loop"] = sum(float(l.time) for l in loops)
+        variables["chunk"] = 3    # its diameters grow by (14), faster than summed ones
+    done, loop, steps = run_loops("sedov/in.sedov", timeout=3000, **variables)
+    row = {"dim": dim, "n": n, "lattice": lattice, "method": method, "steps": steps,
+           "loop": loop}
     stem = out / ("sedov_%dd_n%d_%s_%s" % (dim, n, lattice, method))
     path = stem.with_suffix(".json")
     if done.returncode != 0 or not path.exists():

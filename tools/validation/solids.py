@@ -9,23 +9,17 @@ import numpy as np
 
 import sod_report
 from riemann_sph_tools import runner as lammps
-from validation.common import FIGURES
+from validation.common import FIGURES, run_loops
 
 CANTILEVER = [(6, "muscl", None), (12, "muscl", None), (16, "muscl", None), (12, "muscl", 1.25),
               (6, "paper", None)]
-
-
-def _run(example, **variables):
-    done = lammps.run_example(example, variables, check=False)
-    loops = lammps.loops(done.stdout)
-    return done, sum(l.time for l in loops), sum(l.steps for l in loops)
 
 
 def disc(tmp):
     rows = {}
     for method in ("muscl", "paper"):
         out = tmp / f"disc_{method}"
-        done, wall, steps = _run("disc/in.disc", out=out, method=method)
+        done, wall, steps = run_loops("disc/in.disc", out=out, method=method)
         r = json.loads((out / "disc.json").read_text())
         rows[method] = (r["frames"][-1]["lz_ratio"], r["frames"][-1]["angle"], wall, steps)
         if method == "muscl":
@@ -41,7 +35,7 @@ def rubber(tmp):
                                      ("rubber-monaghan2000", 9, "paper"),
                                      ("rubber-fig10", 3, "muscl")]:
         out = tmp / f"rubber_{material}_{n_rows}_{method}"
-        done, wall, steps = _run("rubber/in.rubber", out=out, rows=n_rows, method=method,
+        done, wall, steps = run_loops("rubber/in.rubber", out=out, rows=n_rows, method=method,
                                  rubber=material)
         if done.returncode != 0 or not (out / "rubber.json").exists():
             rows.append((material, n_rows, method, None, lammps.error_line(done.stdout), wall,
@@ -59,7 +53,7 @@ def impact(tmp):
     for angle in (80, 0):
         for method in ("muscl", "paper"):
             out = tmp / f"impact_{angle}_{method}"
-            done, wall, steps = _run("impact/in.impact", angle=angle, out=out, method=method,
+            done, wall, steps = run_loops("impact/in.impact", angle=angle, out=out, method=method,
                                      images="no")
             r = json.loads((out / f"impact_{angle}.json").read_text())
             rows.append((angle, method, r, wall, steps))
@@ -71,7 +65,7 @@ def cantilever(tmp):
     for n_rows, method, smoothing in CANTILEVER:
         out = tmp / f"cantilever_{n_rows}_{method}_{smoothing}"
         spec = method if smoothing is None else f"{method} smoothing {smoothing}"
-        done, wall, steps = _run("cantilever/in.cantilever", out=out, rows=n_rows,
+        done, wall, steps = run_loops("cantilever/in.cantilever", out=out, rows=n_rows,
                                  method=spec, periods=2)
         r = json.loads((out / "cantilever.json").read_text()) if done.returncode == 0 else {}
         rows.append((n_rows, spec, r, wall, steps))
@@ -89,13 +83,13 @@ def bar_fronts(tmp):
         fronts = []
         for tend in (2.5e-6, 5e-6):
             out = tmp / f"bar_{method}_{tend}"
-            _run("solid-bar/in.bar", out=out, method=method, tend=tend)
+            run_loops("solid-bar/in.bar", out=out, method=method, tend=tend)
             _, _, c = sod_report.read_last_snapshot(out / "bar_aluminium-elastic_v1.0.dump")
             right = c["x"] > 0.05
             fronts.append(c["x"][right][c["vx"][right] > -0.5].max())
             overshoot = c["vx"][right].max()
         out = tmp / f"fig4_{method}"
-        _run("fig4/in.fig4", out=out, method=method)
+        run_loops("fig4/in.fig4", out=out, method=method)
         l1 = json.loads((out / "fig4_N200.json").read_text())["l1_sigma"]
         speed = (fronts[1] - fronts[0]) / 2.5e-6
         lag = (0.05 + c_l * 5e-6 - fronts[1]) / 0.00025
