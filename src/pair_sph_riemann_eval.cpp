@@ -347,12 +347,16 @@ void PairSPHRiemann::eval()
         }
         // U*^R less the pair mean: the contact velocity vector is the pair mean plus jump e
         [[maybe_unused]] const double jump = star.velocity - 0.5 * (pi.velocity_r + pj.velocity_r);
-        // kernel-gradient correction: the pair direction L e with L the mean of the two
-        // particles' renormalisation matrices; the contact solution stays along e
+        // kernel-gradient correction (correction gradient): the pair direction L e with L
+        // the mean of the two particles' renormalisation matrices; the contact solution
+        // stays along e.  Method muscl for a gas in 1D leaves it off by default: its summed
+        // density changes at the rate of the plain kernel gradient, and the L-weighted work
+        // of (16) departs from that compression wherever the spacing is irregular, which
+        // grows entropy waves of 5-8 spacings at rest (doc/theory.md section 15)
         double gx = ex, gy = ey, gz = ez;
         GasParticle pi_g = pi, pj_g = pj;
         ContactState star_g = star;
-        if (RECONSTRUCT || gradient_correction) {
+        if (gradient_correction) {
           const double *li = correction[i], *lj = correction[j];
           gx = 0.5 * ((li[0] + lj[0]) * ex + (li[3] + lj[3]) * ey + (li[4] + lj[4]) * ez);
           gy = 0.5 * ((li[3] + lj[3]) * ex + (li[1] + lj[1]) * ey + (li[5] + lj[5]) * ez);

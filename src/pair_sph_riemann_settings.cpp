@@ -288,9 +288,15 @@ void PairSPHRiemann::resolve_method()
                  solver_choice == EXACT ? "exact" : "twoshock");
     solver = given_or(solver_choice, strength_on ? ACOUSTIC : TWO_SHOCK);
     continuity_mean = 1;
-    gradient_correction = given_or(correction_choice, 1);
-    limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
     const int dim = kernel_dim ? kernel_dim : domain->dimension;
+    // a gas in 1D: the plain kernel gradient in the pair force, at the rate of which the
+    // summed density changes.  L is 1 on any evenly spaced line there (h scales with D) and
+    // acts only where the spacing is irregular, where it makes the work of (16) depart from
+    // the summed compression and grows entropy waves of 5-8 spacings at rest (doc/theory.md
+    // section 15).  In 2D and 3D L corrects the anisotropic compression of a lattice;
+    // solids take their corrected velocity gradient regardless
+    gradient_correction = given_or(correction_choice, strength_on || dim > 1 ? 1 : 0);
+    limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
     smoothing = smoothing_choice > 0.0
         ? smoothing_choice
         : (strength_on ? SOLID_MUSCL_SMOOTHING[dim] : MUSCL_SMOOTHING[dim]);

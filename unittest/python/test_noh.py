@@ -13,6 +13,8 @@ at speed 1/3, a test of the Rankine-Hugoniot density a scheme converges to.  Bou
 
 import json
 
+import numpy as np
+
 from conftest import run_example
 
 
@@ -32,3 +34,15 @@ def test_muscl_recovers_the_noh_state(tmp_path):
 def test_paper_method_misses_the_noh_state(tmp_path):
     m = run_noh(tmp_path, 100, "paper")
     assert abs(m["plateau_rho"] - 4.0) > 0.4, m
+
+
+def test_muscl_converges_on_noh(tmp_path):
+    """L1 at N = 400 at most 0.013 and an observed order of at least 0.7 from N = 100 to 400
+    (the issue's targets; a first-order scheme's shock and wall-heating dip, each a fixed
+    number of particles wide, give order 1)."""
+    coarse = run_noh(tmp_path / "n100", 100, "muscl")
+    fine = run_noh(tmp_path / "n400", 400, "muscl")
+    assert fine["l1_rho"] <= 0.013, fine
+    order = np.log(coarse["l1_rho"] / fine["l1_rho"]) / np.log(4.0)
+    assert order >= 0.7, (coarse["l1_rho"], fine["l1_rho"], order)
+    assert abs(fine["plateau_rho"] - 4.0) <= 0.04, fine

@@ -136,3 +136,65 @@ def test_paper_scheme_1d_limit_is_the_von_neumann_one(contact):
     except Exception:    # the growing mode stopped the run (a particle outgrew the cutoff)
         u = np.inf
     assert u > 1e-4
+
+
+def entropy_wave(period, amplitude=0.01, n=160):
+    """A 1D gas at rest at equal pressure (rho 4, P 4/3, gamma 5/3, the planar Noh plateau
+    at N = 400) whose entropy varies with the wavelength PERIOD spacings: the spacing of
+    particle k is dx (1 + amplitude cos(2 pi k / period)), its energy in proportion."""
+    length = 0.1
+    dx = length / n
+    pattern = np.cos(2.0 * np.pi * np.arange(n) / period)
+    spacing = dx * (1.0 + amplitude * pattern)
+    spacing *= length / spacing.sum()
+    x = np.cumsum(spacing) - 0.5 * spacing
+    e = 0.5 * spacing / dx
+    sets = "\n".join(f"set atom {k + 1} x {x[k]:.17g} sph/e {e[k]:.17g}" for k in range(n))
+    return f"""
+units si
+atom_style sph/riemann
+dimension 3
+boundary p f f
+atom_modify map array
+region box block 0 {length} {-4 * dx} {4 * dx} {-4 * dx} {4 * dx} units box
+create_box 1 box
+region line block 0 {length} {-0.5 * dx} {0.5 * dx} {-0.5 * dx} {0.5 * dx} units box
+lattice sc {dx} origin 0.5 0.0 0.0
+create_atoms 1 region line
+set group all sph/rho 4.0
+set group all mass {4.0 * dx}
+{sets}
+pair_style sph/riemann kernel 1d
+pair_coeff * * gas-dynamics.materials monatomic-gas
+neigh_modify every 1 delay 0 check yes
+fix integrate all sph/riemann tstop 0.6
+fix line all setforce NULL 0.0 0.0
+variable t equal time
+fix stop all halt 1 v_t >= $(0.6 * (1.0 - 1.0e-12)) error continue
+"""
+
+
+@pytest.mark.parametrize("period", [5, 6, 8])
+def test_entropy_wave_at_rest_does_not_grow_in_1d(period):
+    """An entropy wave at equal pressure is a steady state of the Euler equations: its
+    amplitude must not grow.  With the corrected pair direction (L_i + L_j) e / 2 in 1D the
+    waves of 5-8 spacings grew (to 36 % from 1 % by t = 0.6 at 5 spacings: the instability
+    behind the planar Noh error, doc/theory.md section 15); the default (correction none
+    with the 1D kernel) keeps them."""
+    lmp = new_lammps()
+    try:
+        lmp.commands_string(entropy_wave(period))
+        lmp.command("run 0")
+
+        def log_entropy():
+            rho, e = per_atom(lmp, "rho"), per_atom(lmp, "esph")
+            a = np.log(2.0 / 3.0 * rho * e / rho ** (5.0 / 3.0))
+            return a - a.mean()
+
+        before = np.abs(log_entropy()).max()
+        lmp.command("run 100000")
+        assert lmp.get_thermo("time") == pytest.approx(0.6, rel=1e-9)
+        assert np.abs(log_entropy()).max() <= before
+        assert np.abs(per_atom(lmp, "v")).max() < 1e-2 * np.sqrt(5.0 / 3.0 * (4.0 / 3.0) / 4.0)
+    finally:
+        lmp.close()
