@@ -29,8 +29,10 @@ if(NOT RIEMANN_SPH_PHYSICS MATCHES "^(full|gas)$")
 endif()
 
 # ---- physics core: no LAMMPS dependency ------------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)    # header-only: principal stresses (core/artificial_stress.h)
 add_library(riemann_sph_core STATIC src/core/material_file.cpp)
 target_include_directories(riemann_sph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(riemann_sph_core PUBLIC Eigen3::Eigen)
 target_compile_options(riemann_sph_core PRIVATE -Wall -Wextra)
 
 # ---- the LAMMPS plugin -------------------------------------------------------

@@ -10,6 +10,7 @@
 #include "pair_sph_riemann.h"
 
 #include "atom_vec_sph_riemann.h"
+#include "core/artificial_stress.h"
 #include "core/gas_pair_terms.h"
 #include "core/heat_exchange.h"
 #include "core/kernel.h"
@@ -50,7 +51,8 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), comm_payload(CommPayload::VISCOUS_PRESSURE), gradient_columns(6), cut_global(0.0),
     nmax(0), pressure(nullptr), impedance(nullptr), diameter(nullptr), strain_rate(nullptr),
     temperature_local(nullptr), impedance_t(nullptr), stress_rates(nullptr),
-    transport_sums(nullptr), gradients(nullptr), density_sums(nullptr), list_state(nullptr)
+    transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr), density_sums(nullptr),
+    list_state(nullptr)
 {
   set_defaults();
   strength_on = 0;
@@ -76,6 +78,7 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(impedance_t);
   memory->destroy(stress_rates);
   memory->destroy(transport_sums);
+  memory->destroy(tensile_stress);
   memory->destroy(gradients);
   memory->destroy(density_sums);
   memory->destroy(list_state);
@@ -337,6 +340,10 @@ void PairSPHRiemann::compute_particle_states(int nall)
       if (plane_stress_on) pressure[i] = sdev[i][2];    // the thin plate: -P + S^zz = 0
       impedance[i] = rho[i] * longitudinal_wave_speed(s.sound_speed, g, rho[i]);
       impedance_t[i] = rho[i] * transverse_speed(g, rho[i]);
+      if (tensile_stress)    // method muscl: against the tensile instability
+        to_voigt(
+            artificial_stress(pressure[i], from_voigt(sdev[i]), rho[i], artificial_stress_epsilon),
+            tensile_stress[i]);
     } else {
       impedance[i] = rho[i] * s.sound_speed;
     }
@@ -474,6 +481,10 @@ void PairSPHRiemann::grow_per_atom_arrays()
     memory->destroy(transport_sums);
   else if (grow || !transport_sums)
     memory->grow(transport_sums, nmax, 4, "pair:transport_sums");
+  if (!artificial_stress_on())
+    memory->destroy(tensile_stress);
+  else if (grow || !tensile_stress)
+    memory->grow(tensile_stress, nmax, 6, "pair:tensile_stress");
   // the correction matrix alone (6) or with the gradients of the reconstruction
   const int columns = gradient_fields() ? GRADIENT_COLUMNS : 6;
   if (!gradient_correction && !gradient_fields()) {
@@ -491,7 +502,8 @@ double PairSPHRiemann::memory_usage()
 {
   double columns = 3.0 + (strain_rate ? 1 : 0) + (temperature_local ? 1 : 0) +
       (impedance_t ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) + (transport_sums ? 4 : 0) +
-      (gradients ? gradient_columns : 0) + (density_sums ? 1 : 0) + LIST_STATE_COLUMNS;
+      (tensile_stress ? 6 : 0) + (gradients ? gradient_columns : 0) + (density_sums ? 1 : 0) +
+      LIST_STATE_COLUMNS;
   return Pair::memory_usage() + columns * nmax * sizeof(double);
 }
 

@@ -92,7 +92,7 @@ class PairSPHRiemann : public Pair {
   // the keywords as given (NOT_GIVEN: the default of the method, resolved in init_style)
   static constexpr int NOT_GIVEN = -1;
   int method_choice, solver_choice, continuity_choice, correction_choice, limiter_choice;
-  double smoothing_choice, growth_choice;
+  double smoothing_choice, growth_choice, artificial_stress_choice;
   // in effect for this run
   int method;                    // METHOD_PAPER or METHOD_MUSCL
   int limiter;                   // RiemannSPH::Limiter of the reconstruction (method muscl)
@@ -111,6 +111,7 @@ class PairSPHRiemann : public Pair {
   int plane_stress_on;           // 2D solids: thin plate, sigma^zz = 0 (P = S^zz)
   int transport_contact;         // particles move with the mean of their contact velocities
   int gradient_correction;       // renormalised kernel gradient (L = M^-1 per particle)
+  double artificial_stress_epsilon;    // method muscl solids: epsilon of GMS (4.11), 0: off
   // interface/pair: per pair of materials, slip (1) or bonded (0), overriding interface
   std::vector<std::pair<std::pair<std::string, std::string>, int>> interface_pairs;
   std::vector<char> type_pair_slip;    // (ntypes+1)^2: free slip (55) between the two types
@@ -137,6 +138,7 @@ class PairSPHRiemann : public Pair {
   double *impedance_t;          // strength: rho C^t (impedance holds rho C^l)
   double **stress_rates;        // strength: dS/dt (A.4) and omega (A.6), STRESS_RATE_COLUMNS
   double **transport_sums;      // transport contact: sum w U* (3) and sum w (1)
+  double **tensile_stress;      // artificial stress R (6, Voigt) of core/artificial_stress.h
   // correction gradient / method muscl: L of each particle (6, Voigt), then the corrected
   // gradients of rho (3, at 6), P (3, at 9) and the velocity (9, d v_a / d x_b at 12 + 3 a + b)
   static constexpr int GRADIENT_COLUMNS = 21;
@@ -154,6 +156,7 @@ class PairSPHRiemann : public Pair {
   // the gradient pass computes the fields' gradients, not only L: for the reconstruction,
   // and for the velocity gradient that the elastic terms of method muscl are made of
   bool gradient_fields() const { return reconstruct() || solid_muscl(); }
+  bool artificial_stress_on() const { return solid_muscl() && artificial_stress_epsilon > 0.0; }
   double **comm_array(int &columns) const;
   void set_defaults();
   void resolve_method();

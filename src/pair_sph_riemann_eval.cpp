@@ -12,6 +12,7 @@
 #include "pair_sph_riemann.h"
 
 #include "atom_vec_sph_riemann.h"
+#include "core/artificial_stress.h"
 #include "core/gas_pair_terms.h"
 #include "core/gradient.h"
 #include "core/heat_exchange.h"
@@ -172,6 +173,7 @@ void PairSPHRiemann::eval()
   double *const *const fsph = avec->fsph;
   [[maybe_unused]] const double *const *const sdev = avec->sdev;
   [[maybe_unused]] double *const *const rates = stress_rates;
+  [[maybe_unused]] const double *const *const tensile = tensile_stress;
   // L (the correction matrix) of each particle at 0-5, the gradients of the
   // reconstruction after it (pair_sph_riemann_gradients.cpp)
   [[maybe_unused]] const double *const *const correction = this->gradients;
@@ -269,6 +271,24 @@ void PairSPHRiemann::eval()
         if (j_owned_here) {
           add_pair_force(f[j], fsph[j], -t.force.x, -t.force.y, -t.force.z);
           desph[j] += t.de_j;
+        }
+        // method muscl within a body: the artificial stress against the tensile
+        // instability (core/artificial_stress.h), the particle spacing dp = (D_i + D_j) / 2
+        if (gradient_form && tensile) {
+          const double weight = artificial_stress_weight(r, h, h / smoothing);
+          if (weight > 0.0) {
+            const ArtificialStressTerms a = artificial_stress_pair_terms(
+                si.mass, sj.mass, from_voigt(tensile[i]), from_voigt(tensile[j]), pair.e, h, dw,
+                weight, dot(si.velocity, pair.e), dot(sj.velocity, pair.e));
+            fxi += a.force.x;
+            fyi += a.force.y;
+            fzi += a.force.z;
+            desphi += a.de_i;
+            if (j_owned_here) {
+              add_pair_force(f[j], fsph[j], -a.force.x, -a.force.y, -a.force.z);
+              desph[j] += a.de_j;
+            }
+          }
         }
         // method paper: the density (14) and stress rates (A.4), (A.6) from the contact;
         // method muscl takes them from each body's velocity gradient, without its contacts

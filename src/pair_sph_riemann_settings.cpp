@@ -41,6 +41,11 @@ static constexpr double MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.25, 1.3};
 // (Fig. 4 as accurate as the paper's scheme)
 static constexpr double SOLID_MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.5, 1.5};
 
+// method muscl for solids: epsilon of the artificial stress (core/artificial_stress.h), the
+// value of Gray, Monaghan & Swift (2001) for all their solids, from Monaghan's (2000)
+// dispersion analysis with n = 4
+static constexpr double SOLID_ARTIFICIAL_STRESS = 0.3;
+
 /* ----------------------------------------------------------------------
    the defaults of every keyword, stated once (doc/pair_sph_riemann.md, Default)
 ------------------------------------------------------------------------- */
@@ -49,7 +54,8 @@ void PairSPHRiemann::set_defaults()
 {
   method_choice = solver_choice = continuity_choice = correction_choice = limiter_choice =
       NOT_GIVEN;
-  smoothing_choice = 0.0;    // not given
+  smoothing_choice = 0.0;             // not given
+  artificial_stress_choice = -1.0;    // not given
   method = METHOD_PAPER;
   limiter = static_cast<int>(Limiter::NONE);
   kernel_dim = 0;
@@ -67,6 +73,7 @@ void PairSPHRiemann::set_defaults()
   plane_stress_on = 0;
   transport_contact = 0;
   gradient_correction = 0;
+  artificial_stress_epsilon = 0.0;
 }
 
 static const char *const PAIR = "Pair style sph/riemann";
@@ -87,6 +94,7 @@ static int keyword_choice(LAMMPS *lmp, const std::string &key, const std::string
                           [plane strain|stress]
                           [continuity contact|mean] [continuity_factor C]
                           [correction none|gradient] [transport particle|contact]
+                          [artificial_stress EPSILON]
 ------------------------------------------------------------------------- */
 
 void PairSPHRiemann::settings(int narg, char **arg)
@@ -149,6 +157,9 @@ void PairSPHRiemann::settings(int narg, char **arg)
     } else if (key == "smoothing") {
       smoothing_choice = RiemannSPHKeywords::number(
           lmp, PAIR, key, value, RiemannSPHKeywords::between(0.5, true, 3.0, true));
+    } else if (key == "artificial_stress") {
+      artificial_stress_choice = RiemannSPHKeywords::number(
+          lmp, PAIR, "artificial_stress", value, RiemannSPHKeywords::between(0.0, true, 1.0, true));
     } else if (key == "continuity") {
       continuity_choice = keyword_choice(lmp, key, value, {"contact", "mean"});
     } else if (key == "continuity_factor") {
@@ -288,6 +299,15 @@ void PairSPHRiemann::resolve_method()
                  solver_choice == EXACT ? "exact" : "twoshock");
     solver = given_or(solver_choice, strength_on ? ACOUSTIC : TWO_SHOCK);
     continuity_mean = 1;
+    limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
+    if (!strength_on && artificial_stress_choice > 0.0)
+      error->all(FLERR,
+                 "Pair style sph/riemann: artificial_stress {} applies to materials with a shear "
+                 "modulus (the tensile instability of solids); no material here has one",
+                 artificial_stress_choice);
+    artificial_stress_epsilon = !strength_on ? 0.0
+        : artificial_stress_choice >= 0.0    ? artificial_stress_choice
+                                             : SOLID_ARTIFICIAL_STRESS;
     const int dim = kernel_dim ? kernel_dim : domain->dimension;
     // a gas in 1D: the plain kernel gradient in the pair force, at the rate of which the
     // summed density changes.  L is 1 on any evenly spaced line there (h scales with D) and
@@ -296,7 +316,6 @@ void PairSPHRiemann::resolve_method()
     // section 15).  In 2D and 3D L corrects the anisotropic compression of a lattice;
     // solids take their corrected velocity gradient regardless
     gradient_correction = given_or(correction_choice, strength_on || dim > 1 ? 1 : 0);
-    limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
     smoothing = smoothing_choice > 0.0
         ? smoothing_choice
         : (strength_on ? SOLID_MUSCL_SMOOTHING[dim] : MUSCL_SMOOTHING[dim]);
@@ -305,6 +324,12 @@ void PairSPHRiemann::resolve_method()
       error->all(FLERR,
                  "Pair style sph/riemann: limiter applies to method muscl (method paper uses "
                  "first-order contact states)");
+    if (artificial_stress_choice > 0.0)
+      error->all(FLERR,
+                 "Pair style sph/riemann: artificial_stress {} applies to method muscl (the "
+                 "paper's solid scheme has none)",
+                 artificial_stress_choice);
+    artificial_stress_epsilon = 0.0;
     solver = given_or(solver_choice, ACOUSTIC);
     continuity_mean = given_or(continuity_choice, 0);
     gradient_correction = given_or(correction_choice, 0);

@@ -12,7 +12,7 @@ from riemann_sph_tools import runner as lammps
 from validation.common import FIGURES, run_loops
 
 CANTILEVER = [(6, "muscl", None), (12, "muscl", None), (16, "muscl", None), (12, "muscl", 1.25),
-              (6, "paper", None)]
+              (16, "muscl artificial_stress 0", None), (6, "paper", None)]
 
 
 def disc(tmp):
@@ -199,14 +199,16 @@ def section(tmp):
                                                           float("nan")), n) for n, r in study)
     lines += ["", "The period converges from above with the particles across the thickness "
               "(the support 2h = 3 spacings smooths the bending stress over a fixed share of "
-              "the plate): %s; the amplitude lost per period: %s. With smoothing 1.25 a hinge of "
-              "disordered particles grows at the root, where the bending stress is largest "
-              "(particle-scale modes are damped by the limited contact, not stiffened). At 16 "
-              "rows the loss per period grows instead of falling: near the root, on the side in "
-              "tension, neighbouring rows pair up and open gaps (a dump at 1.25 periods "
-              "shows them: the tensile instability of SPH, Swegle et al., J. "
-              "Comput. Phys. 116 (1995) 123, which Gray, Monaghan & Swift ran this test with "
-              "an artificial stress to suppress; none is built here). The "
+              "the plate): %s; the amplitude lost per period: %s. Without the artificial stress "
+              "(`artificial_stress 0`, the row above) the 16-row plate loses far more per "
+              "period: near the root, on the side in tension, neighbouring rows pair up and "
+              "open gaps (the tensile instability of SPH, Swegle et al., J. Comput. Phys. 116 "
+              "(1995) 123, which Gray, Monaghan & Swift ran this test with an artificial stress "
+              "to suppress); with it (the default, pairs closer than the spacing pushed apart "
+              "under tension, theory section 16) the rows stay ordered. Before the artificial "
+              "stress, smoothing 1.25 grew a hinge of disordered particles at the root (the "
+              "12-row plate 32 %% slow, 38 %% lost per period); the row above shows it with "
+              "the artificial stress. The "
               "paper's scheme freezes the plate bent: its numerical viscosity turns the swing "
               "into heat." % (periods, losses), "",
               "![cantilever](figures/cantilever.png)", ""]

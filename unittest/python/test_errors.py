@@ -140,6 +140,7 @@ def test_missing_pair_coeff():
     ("sph/riemann continuity sideways", "continuity must be contact or mean, not 'sideways'"),
     ("sph/riemann continuity_factor -1", "continuity factor must be > 0, not -1"),
     ("sph/riemann smoothing 9", "smoothing must be in [0.5, 3], not 9"),
+    ("sph/riemann artificial_stress 2", "artificial_stress must be in [0, 1], not 2"),
     ("sph/riemann bogus 1", "unknown keyword 'bogus'"),
     ("sph/riemann kernel", "pair_style sph/riemann kernel"),
 ])
@@ -275,6 +276,14 @@ def test_solid_muscl_needs_the_acoustic_solver():
     # method muscl dissipates in solids by the acoustic breakup (23)-(24) only
     expect_run_error("method muscl solver twoshock", "aluminium-elastic", "",
                      "solver acoustic, not twoshock")
+
+
+def test_artificial_stress_belongs_to_solids_under_method_muscl():
+    # the tensile instability is one of solids; the paper's solid scheme has no such term
+    expect_run_error("artificial_stress 0.3", "gas-gamma1.4", "",
+                     "artificial_stress 0.3 applies to materials with a shear modulus")
+    expect_run_error("method paper artificial_stress 0.3", "aluminium-elastic", "",
+                     "artificial_stress 0.3 applies to method muscl")
 
 
 def test_yield_stress_without_shear_modulus(tmp_path):
