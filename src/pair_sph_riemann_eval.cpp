@@ -264,14 +264,18 @@ void PairSPHRiemann::eval()
                                         correction[i] + 12, correction[j] + 12, limiter_kind)
             : solid_contact_pair_terms(si, sj, pair, slip);
         if (t.open) continue;
-        fxi += t.force.x;
-        fyi += t.force.y;
-        fzi += t.force.z;
-        desphi += t.de_i;
-        if (j_owned_here) {
-          add_pair_force(f[j], fsph[j], -t.force.x, -t.force.y, -t.force.z);
-          desph[j] += t.de_j;
-        }
+        // a pair force on i (-force on j) and the energy rates of both
+        auto add_pair_terms = [&](const Vec3 &force, double de_i, double de_j) {
+          fxi += force.x;
+          fyi += force.y;
+          fzi += force.z;
+          desphi += de_i;
+          if (j_owned_here) {
+            add_pair_force(f[j], fsph[j], -force.x, -force.y, -force.z);
+            desph[j] += de_j;
+          }
+        };
+        add_pair_terms(t.force, t.de_i, t.de_j);
         // method muscl within a body: the artificial stress against the tensile
         // instability (core/artificial_stress.h), the particle spacing dp = (D_i + D_j) / 2
         if (gradient_form && tensile) {
@@ -280,14 +284,7 @@ void PairSPHRiemann::eval()
             const ArtificialStressTerms a = artificial_stress_pair_terms(
                 si.mass, sj.mass, from_voigt(tensile[i]), from_voigt(tensile[j]), pair.e, h, dw,
                 weight, dot(si.velocity, pair.e), dot(sj.velocity, pair.e));
-            fxi += a.force.x;
-            fyi += a.force.y;
-            fzi += a.force.z;
-            desphi += a.de_i;
-            if (j_owned_here) {
-              add_pair_force(f[j], fsph[j], -a.force.x, -a.force.y, -a.force.z);
-              desph[j] += a.de_j;
-            }
+            add_pair_terms(a.force, a.de_i, a.de_j);
           }
         }
         // method paper: the density (14) and stress rates (A.4), (A.6) from the contact;

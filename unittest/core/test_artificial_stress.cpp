@@ -18,8 +18,12 @@ constexpr double kEpsilon = 0.3;
 void uniaxial(double s, const Vec3 &n, double &pressure, SymTensor &deviator)
 {
   pressure = -s / 3.0;
-  deviator = {s * n.x * n.x + pressure, s * n.y * n.y + pressure, s * n.z * n.z + pressure,
-              s * n.x * n.y,            s * n.x * n.z,            s * n.y * n.z};
+  deviator = {s * n.x * n.x + pressure,
+              s * n.y * n.y + pressure,
+              s * n.z * n.z + pressure,
+              s * n.x * n.y,
+              s * n.x * n.z,
+              s * n.y * n.z};
 }
 
 void expect_tensor_near(const SymTensor &a, const SymTensor &b, double tol)
@@ -95,7 +99,8 @@ TEST(ArtificialStress, WeightActsOnlyOnPairsCloserThanTheSpacing)
   // r falls)
   const double dr = 1e-6;
   const double slope = -artificial_stress_weight(dp - dr, h, dp) / dr;
-  const double expected = 4.0 * cubic_spline_shape_derivative(dp / h) / (h * cubic_spline_shape(dp / h));
+  const double expected =
+      4.0 * cubic_spline_shape_derivative(dp / h) / (h * cubic_spline_shape(dp / h));
   EXPECT_NEAR(slope, expected, 1e-4 * std::fabs(expected));
 }
 
