@@ -501,10 +501,14 @@ void FixSPHRiemann::final_integrate()
 
 void FixSPHRiemann::end_of_step()
 {
-  if (adapt) stable_timestep_set();
-  int wanted = pair->list_rebuild_wanted(update->dt) ? 1 : 0, wanted_all = 0;
-  MPI_Allreduce(&wanted, &wanted_all, 1, MPI_INT, MPI_MAX, world);
-  if (wanted_all) next_reneighbor = update->ntimestep + 1;
+  // one reduction for both: the stable step (min) and whether some rank wants the list
+  // rebuilt before the next step (-1 there, the min of -1 and 0)
+  double local[2] = {adapt ? local_stable_timestep() : BIG,
+                     pair->list_rebuild_wanted(update->dt) ? -1.0 : 0.0};
+  double all[2];
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (adapt) set_timestep(all[0]);
+  if (all[1] < 0.0) next_reneighbor = update->ntimestep + 1;
 }
 
 /* ----------------------------------------------------------------------
@@ -524,10 +528,19 @@ void FixSPHRiemann::pre_exchange()
 }
 
 /* ----------------------------------------------------------------------
-   (B.17) over the atoms of the group
+   (B.17) over the atoms of the group: this rank's (local_stable_timestep)
+   and all ranks'
 ------------------------------------------------------------------------- */
 
 double FixSPHRiemann::stable_timestep()
+{
+  const double dtmin = local_stable_timestep();
+  double dtall;
+  MPI_Allreduce(&dtmin, &dtall, 1, MPI_DOUBLE, MPI_MIN, world);
+  return dtall;
+}
+
+double FixSPHRiemann::local_stable_timestep()
 {
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
@@ -556,14 +569,17 @@ double FixSPHRiemann::stable_timestep()
                                                      eta * d, mat.conductivity));
     }
   }
-  double dtall;
-  MPI_Allreduce(&dtmin, &dtall, 1, MPI_DOUBLE, MPI_MIN, world);
-  return dtall;
+  return dtmin;
 }
 
 void FixSPHRiemann::stable_timestep_set()
 {
-  double dt = stable_timestep();
+  set_timestep(stable_timestep());
+}
+
+// the step from the stable one of all ranks: at most dtmax, landing on tstop
+void FixSPHRiemann::set_timestep(double dt)
+{
   if (dtmax > 0.0) dt = std::min(dt, dtmax);
   if (dt >= BIG) {
     if (dtmax > 0.0)

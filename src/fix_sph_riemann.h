@@ -77,7 +77,9 @@ class FixSPHRiemann : public Fix {
 
   void kick(int, double);
   void stable_timestep_set();
+  void set_timestep(double stable_dt);
   double stable_timestep();
+  double local_stable_timestep();
   void swap_stored();
   void velocities_of_other_fixes();
   void swap_stored(int i);
