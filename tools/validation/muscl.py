@@ -24,19 +24,26 @@ def _run(example, variables, check=False):
     return done, (loops[-1].time if loops else None)
 
 
+# Noh variants: the default, the default with the corrected pair direction that method
+# muscl used in 1D before (doc/theory.md section 15), the paper's scheme
+NOH_VARIANTS = [("muscl", ""), ("muscl", "correction gradient"), ("paper", "")]
+
+
 def noh(tmp):
     rows = []
-    for method in ("muscl", "paper"):
+    for method, extra in NOH_VARIANTS:
+        label = (method + " " + extra).strip()
         for n in NOH_NS if method == "muscl" else (100, 400):
-            out = tmp / ("noh_%s_%d" % (method, n))
-            done, loop = _run("noh/in.noh", [("N", n), ("method", method), ("out", out)])
+            out = tmp / ("noh_%s_%d" % (label.replace(" ", "_"), n))
+            done, loop = _run("noh/in.noh", [("N", n), ("method", method), ("extra", extra),
+                                             ("out", out)])
             if done.returncode != 0:
-                rows.append({"method": method, "n": n, "error": lammps.error_line(done.stdout)})
+                rows.append({"method": label, "n": n, "error": lammps.error_line(done.stdout)})
                 continue
             m = json.loads((out / ("noh_N%d_%s.json" % (n, method))).read_text())
-            m.update(method=method, n=n, loop=loop)
+            m.update(method=label, n=n, loop=loop)
             rows.append(m)
-            if n in (100, 400):
+            if n in (100, 400) and not extra:
                 shutil.copy(out / ("noh_N%d_%s.png" % (n, method)),
                             FIGURES / ("noh_N%d_%s.png" % (n, method)))
     return rows
@@ -148,12 +155,13 @@ def section(tmp):
               "| blast shell within 10 %% of %.2f at 400 particles (median) | %.4f | %s |" % (
                   rho_shell, muscl_blast["median"], "yes" if abs(muscl_blast["median"] / rho_shell - 1) <= 0.1 else "no"),
               "| shock2d L1(rho)/0.75 <= 0.008 at s = 1 | %.4f | %s |" % (s2d_l1, "yes" if s2d_l1 <= 0.008 else "no"),
-              "", "Why the misses: the Noh error stops falling beyond N = 200 because entropy "
-              "left unevenly by the shock's formation near the centre (pressure uniform, "
-              "density in a zig-zag) is not in equilibrium with a summed density between "
-              "particles of equal mass: the zig-zag grows instead of staying frozen "
-              "(`doc/pair_sph_riemann.md`). On shock2d the 2D lattice's free ends and the "
-              "rarefaction keep part of the paper scheme's plateau bias.", ""]
+              "", "Why the misses: on shock2d the 2D lattice's free ends and the rarefaction "
+              "keep part of the paper scheme's plateau bias. The Noh rows `muscl correction "
+              "gradient` show the 1D scheme with the corrected pair direction (L_i + L_j) e / 2 "
+              "that method muscl used before: it grows entropy waves of 5-8 spacings at rest "
+              "(theory section 15, test_quiescent.py), which amplified the uneven entropy the "
+              "wall heating leaves at the centre, and its L1 stops falling with N; the default "
+              "1D pair force uses the plain kernel gradient.", ""]
     lines += ["### Planar Noh (`examples/noh`, `tools/noh_report.py`)", "",
               "gamma 5/3, cold gas at u = +1 | -1, t = 0.6; L1 = integral over [0.5, 1.5] of "
               "|rho - rho_exact| dx (Spheral's measure: GSPH 0.0484, CRKSPH 0.0506, SPH 0.0538 at "
