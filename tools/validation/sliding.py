@@ -7,27 +7,41 @@ import os
 from validation.common import FIGURES, run_example
 
 
-def section(tmp):
-    out = tmp / "sliding"
+def run(tmp, method):
+    out = tmp / ("sliding_" + method)
     out.mkdir()
-    run_example("sliding/in.sliding", out=out)
-    fits = json.loads((out / "sliding.json").read_text())
+    run_example("sliding/in.sliding", out=out, method=method)
+    return out, json.loads((out / "sliding.json").read_text())
+
+
+def section(tmp):
+    out, fits = run(tmp, "paper")
     os.replace(out / "sliding.png", FIGURES / "sliding.png")
+    _, fits_muscl = run(tmp, "muscl")
     lines = ["## 10. Numerical viscosity: sliding half-spaces (paper Fig. 11)", "",
              "EOS (54) with rho0 = 2700 kg/m^3, C0 = 5200 m/s, no shear modulus (a liquid), 20 x 20 "
              "particles of 3.85 mm, the halves at -/+ 250 m/s along x (periodic in x, free "
              "surfaces above and below; examples/sliding/in.sliding). With no physical viscosity "
              "the velocity spreads like the first Stokes problem; the fit of U0 erf(y/(2 sqrt(nu "
              "t))) gives the numerical viscosity (tools/viscosity_fit.py). The paper reports 7 "
-             "m^2/s.", "",
-             "Regenerate: `tools/validate` (alone: `tools/lmp -in examples/sliding/in.sliding`).", "",
-             "| t [us] | nu [m^2/s] | rms misfit / U0 |", "|---|---|---|"]
-    for f in fits:
-        lines.append(f"| {f['t'] * 1e6:.0f} | {f['nu']:.3g} | {f['rms_residual']:.2%} |")
+             "m^2/s. Target (issue \"Elastic solids that stay elastic\"): <= 0.5 m^2/s.", "",
+             "Regenerate: `tools/validate` (alone: `tools/lmp -in examples/sliding/in.sliding`, "
+             "`-var method muscl`).", "",
+             "| t [us] | nu [m^2/s], method paper (the default for a liquid) | rms misfit / U0 | "
+             "nu [m^2/s], method muscl | rms misfit / U0 |", "|---|---|---|---|---|"]
+    for f, g in zip(fits, fits_muscl):
+        lines.append(f"| {f['t'] * 1e6:.0f} | {f['nu']:.3g} | {f['rms_residual']:.2%} | "
+                     f"{g['nu']:.3g} | {g['rms_residual']:.2%} |")
+    worst = max(g["nu"] for g in fits_muscl)
     lines += ["", f"Our numerical viscosity, {fits[0]['nu']:.2g} m^2/s, is about a third of the "
               "paper's. It is of the order of C0 D/8 = 5200 x 0.00385/8 = 2.5 m^2/s: the shear "
               "between the layers is carried only by the normal contact stresses of oblique pairs, "
               "whose acoustic solution damps relative motion with the impedance rho C0. At 99 us "
-              "the free surfaces of the 20-row slab bend the profile.", "",
+              "the free surfaces of the 20-row slab bend the profile. Method muscl (not the "
+              "default for a liquid: its summed density loses support at free surfaces) "
+              "reconstructs the normal velocities to the contact point, so a linear shear gives "
+              f"no jump there: at most {worst:.2g} m^2/s "
+              f"({'within' if worst <= 0.5 else 'above'} the 0.5 target), falling with time as "
+              "the initial step's start-up fades.", "",
               "![sliding](figures/sliding.png)", ""]
     return lines
