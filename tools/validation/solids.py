@@ -63,7 +63,7 @@ def impact(tmp):
 def cantilever(tmp):
     rows = []
     for n_rows, method, smoothing in CANTILEVER:
-        out = tmp / f"cantilever_{n_rows}_{method}_{smoothing}"
+        out = tmp / f"cantilever_{n_rows}_{method}_{smoothing}".replace(" ", "_")
         spec = method if smoothing is None else f"{method} smoothing {smoothing}"
         done, wall, steps = run_loops("cantilever/in.cantilever", out=out, rows=n_rows,
                                  method=spec, periods=2)
