@@ -16,7 +16,10 @@ TORO_NS = (400, 1600)
 TORO_LEFT = (1.0, -2.0, 0.4, 1.4)
 TORO_RIGHT = (1.0, 2.0, 0.4, 1.4)
 DEFAULT_GROWTH = 1.5     # pair sph/riemann's default here: method muscl, non-periodic y, z
-SHOCK2D = ((1.0, 2.0), (0.25, 7.0))    # spacing, the growth its free ends need to t = 20
+# spacing, the growth its free ends need to t = 20: at s = 0.25 the outermost particles, at
+# the free ends expanding into vacuum, grow more than 10-fold (growth 7 and 10 stop at steps
+# 377 and 449 of 468)
+SHOCK2D = ((1.0, 2.0), (0.25, 40.0))
 SHOCK2D_ETA = 1.25    # method muscl's smoothing with the 2D kernel
 SHOCK2D_SKIN = 0.3    # of the spacing (the input's neighbor command)
 ALLOWANCE = 0.1       # core/neighbour_reach.h
