@@ -211,7 +211,11 @@ void PairSPHRiemann::eval()
     const double di = diameter[i];
     GasParticle pi{rmass[i], rho[i], pressure[i], impedance[i], 0.0};
     [[maybe_unused]] SolidParticle si{};
-    if constexpr (SOLVER == ELASTIC) si = solid_particle(i);
+    [[maybe_unused]] SymTensor tensile_i{};    // method muscl solids: R of the artificial stress
+    if constexpr (SOLVER == ELASTIC) {
+      si = solid_particle(i);
+      if (tensile) tensile_i = from_voigt(tensile[i]);
+    }
     [[maybe_unused]] const double gammai = type_gamma[itype];
     [[maybe_unused]] ThermalParticle ti{};
     if constexpr (HEAT != HeatModel::NONE)
@@ -282,8 +286,8 @@ void PairSPHRiemann::eval()
           const double weight = artificial_stress_weight(r, h, h / smoothing);
           if (weight > 0.0) {
             const ArtificialStressTerms a = artificial_stress_pair_terms(
-                si.mass, sj.mass, from_voigt(tensile[i]), from_voigt(tensile[j]), pair.e, h, dw,
-                weight, dot(si.velocity, pair.e), dot(sj.velocity, pair.e));
+                si.mass, sj.mass, tensile_i, from_voigt(tensile[j]), pair.e, h, dw, weight,
+                dot(si.velocity, pair.e), dot(sj.velocity, pair.e));
             add_pair_terms(a.force, a.de_i, a.de_j);
           }
         }

@@ -47,9 +47,6 @@
 
 namespace RiemannSPH {
 
-// GMS's exponent n of f^n (4.9)
-constexpr int artificial_stress_exponent = 4;
-
 // R of (GMS 4.11) for the stress -P I + S of a particle of density rho: zero where no
 // principal stress is tensile
 inline SymTensor artificial_stress(double pressure, const SymTensor &deviator, double rho,
@@ -75,11 +72,12 @@ inline SymTensor artificial_stress(double pressure, const SymTensor &deviator, d
 }
 
 // The weight of a pair at distance r with smoothing length h and particle spacing dp:
-// f^n - 1 of f = W(r)/W(dp) where the pair is closer than dp, else 0
+// f^n - 1 (GMS's n = 4) of f = W(r)/W(dp) where the pair is closer than dp, else 0
 inline double artificial_stress_weight(double r, double h, double spacing)
 {
+  if (r >= spacing) return 0.0;    // most pairs: no kernel evaluation
   const double reference = cubic_spline_shape(spacing / h);
-  if (!(reference > 0.0) || r >= spacing) return 0.0;
+  if (!(reference > 0.0)) return 0.0;
   const double f = cubic_spline_shape(r / h) / reference;
   const double f2 = f * f;
   return f2 * f2 - 1.0;
