@@ -48,11 +48,11 @@ static constexpr int DENSITY_SETUP_PASSES = 50;
 /* ---------------------------------------------------------------------- */
 
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
-    Pair(lmp), comm_payload(CommPayload::VISCOUS_PRESSURE), gradient_columns(6), cut_global(0.0),
-    nmax(0), pressure(nullptr), impedance(nullptr), diameter(nullptr), strain_rate(nullptr),
-    temperature_local(nullptr), impedance_t(nullptr), stress_rates(nullptr),
-    transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr), density_sums(nullptr),
-    list_state(nullptr)
+    Pair(lmp), fluid_gravity(nullptr), comm_payload(CommPayload::VISCOUS_PRESSURE),
+    gradient_columns(6), cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr),
+    diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr), impedance_t(nullptr),
+    stress_rates(nullptr), transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr),
+    density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
 {
   set_defaults();
   strength_on = 0;
@@ -81,6 +81,7 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(tensile_stress);
   memory->destroy(gradients);
   memory->destroy(density_sums);
+  memory->destroy(wall_sums);
   memory->destroy(list_state);
   if (allocated) {
     memory->destroy(setflag);
@@ -124,6 +125,7 @@ void PairSPHRiemann::init_style()
   for (int itype = 1; itype <= atom->ntypes; itype++)
     if (material_of_type(itype).has_strength()) strength_on = 1;
   resolve_method();
+  resolve_walls();
 
   type_gamma.assign(atom->ntypes + 1, 0.0);
   type_cv.assign(atom->ntypes + 1, 0.0);
@@ -495,6 +497,10 @@ void PairSPHRiemann::grow_per_atom_arrays()
   }
   gradient_columns = columns;
   vector(density_sums, density_summation(), "pair:density_sums");
+  if (!walls_on())
+    memory->destroy(wall_sums);
+  else if (grow || !wall_sums)
+    memory->grow(wall_sums, nmax, WALL_COLUMNS, "pair:wall_sums");
   if (grow || !list_state) memory->grow(list_state, nmax, LIST_STATE_COLUMNS, "pair:list_state");
 }
 
@@ -503,7 +509,7 @@ double PairSPHRiemann::memory_usage()
   double columns = 3.0 + (strain_rate ? 1 : 0) + (temperature_local ? 1 : 0) +
       (impedance_t ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) + (transport_sums ? 4 : 0) +
       (tensile_stress ? 6 : 0) + (gradients ? gradient_columns : 0) + (density_sums ? 1 : 0) +
-      LIST_STATE_COLUMNS;
+      (wall_sums ? WALL_COLUMNS : 0) + LIST_STATE_COLUMNS;
   return Pair::memory_usage() + columns * nmax * sizeof(double);
 }
 
@@ -552,7 +558,7 @@ void PairSPHRiemann::compute(int eflag, int vflag)
 /* ----------------------------------------------------------------------
    the neighbour passes of one force call in their order: the diameters,
    the summed density (method muscl), the particle states (pressure,
-   impedance) of that density, the correction matrices and gradients,
+   impedance) of that density, the wall pressures, the correction matrices and gradients,
    the viscous pressure of solver mean, the pair loop
 ------------------------------------------------------------------------- */
 
@@ -573,6 +579,7 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
     }
   }
   compute_particle_states(nall);    // pressure, impedance (and T) of the density in use
+  if (walls_on()) extrapolate_wall_pressures<DIM>();
   if (gradient_fields())
     compute_gradients<DIM, true>();
   else if (gradient_correction)

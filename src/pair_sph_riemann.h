@@ -112,6 +112,10 @@ class PairSPHRiemann : public Pair {
   int transport_contact;         // particles move with the mean of their contact velocities
   int gradient_correction;       // renormalised kernel gradient (L = M^-1 per particle)
   double artificial_stress_epsilon;    // method muscl solids: epsilon of GMS (4.11), 0: off
+  // walls: atom types whose pressure is extrapolated from the fluid (core/wall_pressure.h)
+  std::string wall_types;         // as given ("" = none), resolved in init_style
+  std::vector<char> type_wall;    // (ntypes+1): the type is a wall
+  const double *fluid_gravity;    // fix gravity's acceleration vector (force/mass), or null
   // interface/pair: per pair of materials, slip (1) or bonded (0), overriding interface
   std::vector<std::pair<std::pair<std::string, std::string>, int>> interface_pairs;
   std::vector<char> type_pair_slip;    // (ntypes+1)^2: free slip (55) between the two types
@@ -121,7 +125,8 @@ class PairSPHRiemann : public Pair {
     DEVIATORIC_STRESS,    // strength: S (forward, 6), its rate and the rotation rate (reverse, 9)
     TRANSPORT_SUMS,       // transport contact: the sums of the contact corrections (reverse, 4)
     GRADIENTS,            // correction matrix and gradients (reverse sums, forward results)
-    DENSITY               // density summation: sum W (reverse, 1), rho (forward, 1)
+    DENSITY,              // density summation: sum W (reverse, 1), rho (forward, 1)
+    WALL_PRESSURE         // walls: the sums (reverse, 15), the pressure and normal (forward, 4)
   };
   CommPayload comm_payload;
   int gradient_columns;    // columns of 'gradients' in use: 6 (correction) or GRADIENT_COLUMNS
@@ -170,6 +175,14 @@ class PairSPHRiemann : public Pair {
   template <int DIM, bool FIELDS> void compute_gradients();
   template <int DIM> double sum_density();
   double *density_sums;    // density summation: sum_j W_ij of each particle
+  bool walls_on() const { return !wall_types.empty(); }
+  // walls, per wall particle: the sums of (27) (2), its unit normal axis after the wall pass
+  // (3, at 2; its pressure goes to 'pressure'), the moments of its wall neighbours (10)
+  static constexpr int MOMENTS = 5;
+  static constexpr int WALL_COLUMNS = MOMENTS + 10;
+  double **wall_sums;
+  void resolve_walls();
+  template <int DIM> void extrapolate_wall_pressures();
   // the list checks (core/neighbour_reach.h): x at the last build (3), the half-support at
   // the force call before the last and at the last (2), of each owned particle
   static constexpr int LIST_STATE_COLUMNS = 5;

@@ -35,6 +35,9 @@ double **PairSPHRiemann::comm_array(int &columns) const
     case CommPayload::DENSITY:    // forward: rho; reverse: the sums, see below
       columns = 1;
       return nullptr;
+    case CommPayload::WALL_PRESSURE:    // forward: the pressure and normal, see below
+      columns = WALL_COLUMNS;
+      return wall_sums;
     default:
       columns = 1;
       return nullptr;
@@ -52,6 +55,14 @@ int PairSPHRiemann::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_
     for (int k = 0; k < n; k++) buf[k] = atom->rho[list_[k]];
     return n;
   }
+  if (comm_payload == CommPayload::WALL_PRESSURE) {
+    int m = 0;
+    for (int k = 0; k < n; k++) {
+      buf[m++] = pressure[list_[k]];
+      for (int c = 2; c < MOMENTS; c++) buf[m++] = wall_sums[list_[k]][c];
+    }
+    return m;
+  }
   int columns;
   double **src = comm_array(columns);
   int m = 0;
@@ -68,6 +79,14 @@ void PairSPHRiemann::unpack_forward_comm(int n, int first, double *buf)
   }
   if (comm_payload == CommPayload::DENSITY) {
     for (int k = 0; k < n; k++) atom->rho[first + k] = buf[k];
+    return;
+  }
+  if (comm_payload == CommPayload::WALL_PRESSURE) {
+    int m = 0;
+    for (int k = first; k < first + n; k++) {
+      pressure[k] = buf[m++];
+      for (int c = 2; c < MOMENTS; c++) wall_sums[k][c] = buf[m++];
+    }
     return;
   }
   int columns;

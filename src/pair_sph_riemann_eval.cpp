@@ -23,6 +23,7 @@
 #include "core/solid_gradient_terms.h"
 #include "core/solid_pair_terms.h"
 #include "core/strength.h"
+#include "core/wall_pressure.h"
 
 #include "atom.h"
 #include "error.h"
@@ -178,6 +179,8 @@ void PairSPHRiemann::eval()
   // reconstruction after it (pair_sph_riemann_gradients.cpp)
   [[maybe_unused]] const double *const *const correction = this->gradients;
   [[maybe_unused]] const Limiter limiter_kind = static_cast<Limiter>(limiter);
+  // walls: the unit normal of each wall particle at 2-4 (pair_sph_riemann_walls.cpp)
+  [[maybe_unused]] const double *const *const wall_normal = walls_on() ? wall_sums : nullptr;
   const double *rmass = atom->rmass;
   const double *rho = atom->rho;
   const int *type = atom->type;
@@ -313,14 +316,29 @@ void PairSPHRiemann::eval()
         const double inv_r = 1.0 / r;
 
         const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
-        pi.velocity_r = vxi * ex + vyi * ey + vzi * ez;
+        // the velocities the contact sees: the particles' own, except on the wall's side of
+        // a fluid-wall pair (pair_style ... wall): the fluid's mirrored in the wall
+        double vi[3] = {vxi, vyi, vzi}, vj[3] = {vest[j][0], vest[j][1], vest[j][2]};
+        bool wall_pair = false;
+        if (wall_normal) {
+          const bool wall_i = type_wall[itype], wall_j = type_wall[type[j]];
+          if (wall_i != wall_j) {
+            wall_pair = true;
+            if (wall_j)
+              mirrored_wall_velocity(vi, vest[j], wall_normal[j] + 2, vj);
+            else
+              mirrored_wall_velocity(vj, vest[i], wall_normal[i] + 2, vi);
+          }
+        }
+        pi.velocity_r = vi[0] * ex + vi[1] * ey + vi[2] * ez;
         const GasParticle pj{rmass[j], rho[j], pressure[j], impedance[j],
-                             vest[j][0] * ex + vest[j][1] * ey + vest[j][2] * ez};
+                             vj[0] * ex + vj[1] * ey + vj[2] * ez};
         // the two sides of the contact: the particles' own states (first order, the
-        // paper) or the limited linear reconstruction at the pair midpoint (method muscl)
+        // paper) or the limited linear reconstruction at the pair midpoint (method muscl;
+        // a fluid-wall pair stays first order: the wall has no fluid gradients)
         double rho_l = pi.rho, u_l = pi.velocity_r, p_l = pi.pressure;
         double rho_r = pj.rho, u_r = pj.velocity_r, p_r = pj.pressure;
-        if constexpr (RECONSTRUCT) {
+        if (RECONSTRUCT && !wall_pair) {
           const double *gi = correction[i], *gj = correction[j];
           auto along = [&](const double *g) {
             return g[0] * dx + g[1] * dy + g[2] * dz;
@@ -382,11 +400,11 @@ void PairSPHRiemann::eval()
           gx = 0.5 * ((li[0] + lj[0]) * ex + (li[3] + lj[3]) * ey + (li[4] + lj[4]) * ez);
           gy = 0.5 * ((li[3] + lj[3]) * ex + (li[1] + lj[1]) * ey + (li[5] + lj[5]) * ez);
           gz = 0.5 * ((li[4] + lj[4]) * ex + (li[5] + lj[5]) * ey + (li[2] + lj[2]) * ez);
-          const double ux = 0.5 * (vxi + vest[j][0]) + jump * ex;
-          const double uy = 0.5 * (vyi + vest[j][1]) + jump * ey;
-          const double uz = 0.5 * (vzi + vest[j][2]) + jump * ez;
-          pi_g.velocity_r = vxi * gx + vyi * gy + vzi * gz;
-          pj_g.velocity_r = vest[j][0] * gx + vest[j][1] * gy + vest[j][2] * gz;
+          const double ux = 0.5 * (vi[0] + vj[0]) + jump * ex;
+          const double uy = 0.5 * (vi[1] + vj[1]) + jump * ey;
+          const double uz = 0.5 * (vi[2] + vj[2]) + jump * ez;
+          pi_g.velocity_r = vi[0] * gx + vi[1] * gy + vi[2] * gz;
+          pj_g.velocity_r = vj[0] * gx + vj[1] * gy + vj[2] * gz;
           star_g.velocity = ux * gx + uy * gy + uz * gz;
         }
         const GasPairTerms t =

@@ -74,6 +74,7 @@ void PairSPHRiemann::set_defaults()
   transport_contact = 0;
   gradient_correction = 0;
   artificial_stress_epsilon = 0.0;
+  wall_types.clear();
 }
 
 static const char *const PAIR = "Pair style sph/riemann";
@@ -94,7 +95,7 @@ static int keyword_choice(LAMMPS *lmp, const std::string &key, const std::string
                           [plane strain|stress]
                           [continuity contact|mean] [continuity_factor C]
                           [correction none|gradient] [transport particle|contact]
-                          [artificial_stress EPSILON]
+                          [artificial_stress EPSILON] [wall TYPES]
 ------------------------------------------------------------------------- */
 
 void PairSPHRiemann::settings(int narg, char **arg)
@@ -160,6 +161,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
     } else if (key == "artificial_stress") {
       artificial_stress_choice = RiemannSPHKeywords::number(
           lmp, PAIR, "artificial_stress", value, RiemannSPHKeywords::between(0.0, true, 1.0, true));
+    } else if (key == "wall") {
+      wall_types = value;    // a type range, checked against the types in init_style
     } else if (key == "continuity") {
       continuity_choice = keyword_choice(lmp, key, value, {"contact", "mean"});
     } else if (key == "continuity_factor") {

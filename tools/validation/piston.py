@@ -2,11 +2,12 @@
 piston moved by another fix (fix setforce on particles of the fix group, or fix move outside
 it), against the exact piston solution (tools/piston_report.py); a water column at rest under
 gravity between walls of boundary particles (examples/hydrostatic) against the exact
-hydrostatic state (tools/hydrostatic_report.py)."""
+hydrostatic state (tools/hydrostatic_report.py); the dam break (tools/validation/dam_break.py)."""
 
 import json
 
 from riemann_sph_tools import runner as lammps
+from validation import dam_break
 
 
 def section(tmp):
@@ -49,6 +50,7 @@ def section(tmp):
               "low and the shock ahead (section 1's deficit); where it stops, the particles "
               "next to the piston or the wall have outgrown the neighbour cutoff.", ""]
     lines += hydrostatic(tmp)
+    lines += dam_break.section(tmp)
     return lines
 
 
@@ -56,8 +58,11 @@ def hydrostatic(tmp):
     lines = ["### Walls of boundary particles: a water column at rest (`examples/hydrostatic`)", "",
              "2D, 10 x 20 particles of 1 cm, water-c20 (rho0 = 1000 kg/m^3, C0 = 20 m/s), "
              "g = 9.81 m/s^2, 10^4 steps; walls: three layers of particles below and beside "
-             "the column outside fix sph/riemann's group (at rest), with the hydrostatic "
-             "density and mass extrapolated into them. Errors against rho = rho0 (1 + g (H - y)"
+             "the column outside fix sph/riemann's group (at rest); walls `set`: the hydrostatic "
+             "density and mass set in them once; walls `extrapolate`: set at rho0, their "
+             "pressure extrapolated from the water at every step (`pair_style ... wall 2`, eq. "
+             "(27) of Adami, Hu & Adams 2012, with the water's velocity mirrored in the wall). "
+             "Errors against rho = rho0 (1 + g (H - y)"
              " / C0^2): speed / sqrt(2 g H); density L1 and largest over the bulk (all but the "
              "two top rows) / the hydrostatic range rho0 g H / C0^2 (4.9 kg/m^3); the top row's "
              "mean error / that range; the slope d rho/dy through the bulk / (-rho0 g / C0^2); "
@@ -65,24 +70,20 @@ def hydrostatic(tmp):
              "compaction). test_hydrostatic.py asserts speed < 1 %, |drift| < 0.25, slope "
              "within 5 %.", "",
              "method default is the paper's scheme (the default for a liquid).", "",
-             "| method | speed max | rho L1 | rho max | top row | slope | centre drift | steps "
-             "| wall s |", "|---|---|---|---|---|---|---|---|---|"]
+             "| method | walls | speed max | rho L1 | rho max | top row | slope | centre drift "
+             "| steps | wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
     res = {}
-    for method in ("default", "muscl"):
-        out = tmp / f"hydrostatic_{method}"
-        done = lammps.run_example("hydrostatic/in.hydrostatic", {"method": method, "out": out},
-                                  check=False)
-        loops = lammps.loops(done.stdout)
-        path = out / f"hydrostatic_{method}.json"
-        if done.returncode != 0 or not path.exists():
-            lines.append(f"| {method} | stopped: {lammps.error_line(done.stdout)[:110]} | | | | | "
-                         "| | |")
-            continue
-        e = res[method] = json.loads(path.read_text())
-        lines.append(f"| {method} | {e['speed_max']:.2g} | {e['rho_l1']:.3f} | "
-                     f"{e['rho_max']:.3f} | {e['rho_top']:+.3f} | {e['slope']:.4f} | "
-                     f"{e['centre_drift']:+.3f} | {sum(l.steps for l in loops)} | "
-                     f"{sum(l.time for l in loops):.2f} |")
+    for walls in ("set", "extrapolate"):
+        for method in ("default", "muscl"):
+            res[(method, walls)] = e = hydrostatic_case(tmp, method, walls)
+            if "stopped" in e:
+                lines.append(f"| {method} | {walls} | stopped: {e['stopped'][:110]} | | | | | "
+                             "| | |")
+                continue
+            lines.append(f"| {method} | {walls} | {e['speed_max']:.2g} | {e['rho_l1']:.3f} | "
+                         f"{e['rho_max']:.3f} | {e['rho_top']:+.3f} | {e['slope']:.4f} | "
+                         f"{e['centre_drift']:+.3f} | {e['steps']} | {e['loop']:.2f} |")
+    res = {m: r for (m, w), r in res.items() if w == "set" and "stopped" not in r}
     if "muscl" in res and "default" in res:
         m, p = res["muscl"], res["default"]
         lines += ["", "Method muscl's summed density leaves a zig-zag between neighbouring rows "
@@ -92,9 +93,26 @@ def hydrostatic(tmp):
                   "hydrostatic ranges off, in tension. The default for a liquid, the paper's "
                   "scheme, whose continuity equation keeps the bulk to L1 %.3f of the range, "
                   "is the better choice here; its column's centre moves by %+.3f "
-                  "spacings. A dam break against published front positions is not done yet."
+                  "spacings (with walls `set`; the rows `extrapolate` show the walls that need "
+                  "nothing of the exact state)."
                   % (m["rho_l1"], m["rho_max"], m["rho_top"], p["rho_l1"], p["centre_drift"]),
                   ""]
     lines += ["Regenerate: `tools/validate` (one case: `tools/lmp -in examples/hydrostatic/"
-              "in.hydrostatic -var method muscl`).", ""]
+              "in.hydrostatic -var method muscl -var walls extrapolate`).", ""]
     return lines
+
+
+def hydrostatic_case(tmp, method, walls):
+    """The errors of one water column (tools/hydrostatic_report.py) with its steps and loop
+    time, or {'stopped': the error line}."""
+    out = tmp / f"hydrostatic_{method}_{walls}"
+    done = lammps.run_example("hydrostatic/in.hydrostatic",
+                              {"method": method, "walls": walls, "out": out}, check=False)
+    loops = lammps.loops(done.stdout)
+    path = out / f"hydrostatic_{method}_{walls}.json"
+    if done.returncode != 0 or not path.exists():
+        return {"stopped": lammps.error_line(done.stdout)}
+    e = json.loads(path.read_text())
+    e["steps"] = sum(l.steps for l in loops)
+    e["loop"] = sum(l.time for l in loops)
+    return e

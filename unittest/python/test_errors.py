@@ -422,3 +422,43 @@ group rest subtract all one
 fix integrate rest sph/riemann
 fix push one move linear 1.0 0.0 0.0 units box
 run 0""", "fix push (move) cannot follow", "adapt no")
+
+
+TWO_TYPE_BOX = """
+units si
+atom_style sph/riemann
+atom_modify map array
+region box block 0 0.04 0 0.04 0 0.04 units box
+create_box 2 box
+lattice sc 0.01 origin 0.5 0.5 0.5
+create_atoms 1 box
+set type 1 sph/rho 1000
+set type 1 mass 1e-3
+set type 1 sph/e 0
+set group all type/fraction 2 0.5 7
+fix integrate all sph/riemann
+"""
+
+
+@pytest.mark.parametrize("types,fragment", [
+    ("3", "wall 3: not a range of the atom types 1-2"),
+    ("0", "wall 0: not a range of the atom types 1-2"),
+    ("2*1", "wall 2*1: not a range of the atom types 1-2"),
+    ("x", "wall x: not a range of the atom types 1-2"),
+    ("*", "wall * makes every atom type a wall"),
+])
+def test_wall_types_must_leave_a_fluid(types, fragment):
+    expect_error(TWO_TYPE_BOX + f"""pair_style sph/riemann wall {types}
+pair_coeff * * liquids.materials water-c20 water-c20
+run 0""", fragment)
+
+
+def test_wall_needs_one_gravity_and_a_fluid():
+    expect_error(TWO_TYPE_BOX + """pair_style sph/riemann wall 2
+pair_coeff * * liquids.materials water-c20 water-c20
+fix g1 all gravity 9.81 vector 0 0 -1
+fix g2 all gravity 1.0 vector 1 0 0
+run 0""", "wall 2 takes the fluid's acceleration from its fix gravity; there are 2")
+    expect_error(TWO_TYPE_BOX + """pair_style sph/riemann wall 2
+pair_coeff * * parshikov-medin.materials aluminium-elastic aluminium-elastic
+run 0""", "wall 2 extrapolates the pressure of a fluid")

@@ -1,6 +1,8 @@
 """A water column at rest under gravity between walls of boundary particles
 (examples/hydrostatic: three layers outside the fix group, at rest, with the hydrostatic state
-extrapolated into them), 10^4 steps, with the default (the paper's scheme for a liquid) and method muscl.  Against the exact state at rest,
+set in them once, or with the pressure extrapolated into them from the water at every step by
+pair_style ... wall, eq. (27) of Adami, Hu & Adams 2012), 10^4 steps, with the default (the
+paper's scheme for a liquid) and method muscl.  Against the exact state at rest,
 rho = rho0 (1 + g (H - y) / C0^2):
 - it stays at rest: no speed above 1 % of sqrt(2 g H), the front speed it would reach if the
   walls let it go;
@@ -17,11 +19,12 @@ import pytest
 from conftest import run_example
 
 
-@pytest.mark.parametrize("method", ["default", "muscl"])
-def test_water_column_stays_hydrostatic(method, tmp_path):
-    done = run_example("hydrostatic/in.hydrostatic", tmp_path, "method", method)
+@pytest.mark.parametrize("method,walls", [("default", "set"), ("muscl", "set"),
+                                          ("default", "extrapolate")])
+def test_water_column_stays_hydrostatic(method, walls, tmp_path):
+    done = run_example("hydrostatic/in.hydrostatic", tmp_path, "method", method, "walls", walls)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
-    e = json.loads((tmp_path / f"hydrostatic_{method}.json").read_text())
+    e = json.loads((tmp_path / f"hydrostatic_{method}_{walls}.json").read_text())
     assert e["speed_max"] < 0.01, e
     assert abs(e["centre_drift"]) < 0.25, e
     assert e["slope"] == pytest.approx(1.0, abs=0.05), e

@@ -1,0 +1,95 @@
+"""Section 14, the dam break: a water column of height 2a on a base a collapsing on a dry
+floor between walls whose pressure pair_style ... wall extrapolates from the water
+(examples/dam-break), its surge front against the measurements of Martin & Moyce (1952) and
+Koshizuka & Oka (1996) at 10 to 80 particles across the column (tools/dambreak_report.py)."""
+
+import json
+
+import dambreak_report
+from validation.common import FIGURES, run_loops
+
+RESOLUTIONS = (10, 20, 40, 80)
+
+
+def plot(fronts, name="dam_break_front.png"):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    for n, (t, z) in sorted(fronts.items()):
+        ax.plot(t, z, label=f"sph/riemann, {n} across")
+    td, zd, source = dambreak_report.measured()
+    labels = {"mm1": "Martin & Moyce, a = 1.125 in", "mm2": "Martin & Moyce, a = 2.25 in",
+              "ko": "Koshizuka & Oka"}
+    for tag, marker in (("mm1", "o"), ("mm2", "s"), ("ko", "^")):
+        pick = source == tag
+        ax.plot(td[pick], zd[pick], marker, mfc="none", color="k", label=labels[tag])
+    tt = np.linspace(0.0, 3.0, 20)
+    ax.plot(tt, 1.0 + 2.0 * tt, "k:", label="Ritter's bound 1 + 2T")
+    ax.set_xlim(0.0, 3.2)
+    ax.set_ylim(0.9, 4.6)
+    ax.set_xlabel("T = t sqrt(2g/a)")
+    ax.set_ylabel("Z / a")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    path = FIGURES / name
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def section(tmp):
+    lines = ["### A dam break: the surge front over a dry floor (`examples/dam-break`)", "",
+             "2D, a water column a x 2a (a = 0.1 m, N x 2N particles), water-c20, g = 9.81 "
+             "m/s^2, released from its hydrostatic state at rest; walls: three layers under "
+             "the floor (to x = 5a) and behind the column, at rest, outside fix sph/riemann's "
+             "group, `pair_style ... wall 2`: their pressure extrapolated from the water at "
+             "every step (eq. (27) of Adami, Hu & Adams 2012, with fix gravity's acceleration) "
+             "and the water's velocity mirrored in the wall's normal axis (the axis along "
+             "which the wall's own particles spread least, `core/wall_pressure.h`). Front Z: "
+             "the furthest water particle plus half a spacing. Measured fronts: Martin & Moyce "
+             "1952 (n^2 = 2, a = 1.125 in: mm1, a = 2.25 in: mm2, their Fig. 3) and Koshizuka "
+             "& Oka 1996 (ko); columns 'mean' and 'largest': the simulated front over the "
+             "measured one, less 1, over the measured points with 1 <= T <= 3; speed: the "
+             "largest dZ/dT over windows of 0.1 (Ritter's shallow-water bound 2); lowest: the "
+             "lowest water particle's centre over the floor in spacings (the wall holds above "
+             "-0.5).", "",
+             "| N | mm1 mean | mm1 largest | mm2 mean | mm2 largest | ko mean | ko largest | "
+             "Z/a at T = 2 | Z/a at T = 3 | speed | lowest | steps | loop s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    fronts, rows = {}, {}
+    for n in RESOLUTIONS:
+        out = tmp / f"dambreak_{n}"
+        done, loop, steps = run_loops("dam-break/in.dambreak", N=n, out=out)
+        path = out / f"dambreak_N{n}_default.json"
+        if done.returncode != 0 or not path.exists():
+            lines.append(f"| {n} | stopped | | | | | | | | | | {steps} | |")
+            continue
+        e = rows[n] = json.loads(path.read_text())
+        t, z, _ = dambreak_report.read_front(out / f"front_N{n}_default.txt")
+        fronts[n] = (t, z)
+        lines.append(f"| {n} | {e['mm1_mean']:+.3f} | {e['mm1_largest']:+.3f} | "
+                     f"{e['mm2_mean']:+.3f} | {e['mm2_largest']:+.3f} | {e['ko_mean']:+.3f} | "
+                     f"{e['ko_largest']:+.3f} | {e['Z_at_T2']:.3f} | {e['Z_at_T3']:.3f} | "
+                     f"{e['speed_max']:.2f} | {e['lowest_water']:+.2f} | {steps} | {loop:.3g} |")
+    if fronts:
+        lines += ["", "![dam break front](figures/%s)" % plot(fronts).name, ""]
+    if 20 in rows and 80 in rows:
+        z20, z80 = rows[20]["Z_at_T3"], rows[80]["Z_at_T3"]
+        lines += ["The front converges slowly: at T = 3 it moves by %.0f %% from 20 to 80 "
+                  "particles across (the tolerance test_dam_break.py gives the comparison at 20 "
+                  "across), the contact dissipation of the paper's first-order scheme (the "
+                  "default for a liquid) braking the thin tongue at the front, a few particles "
+                  "thick. From 40 particles across it lies ahead of the measured fronts at late "
+                  "times, as an inviscid front does (the measurements include the gate's lifting "
+                  "and the floor's friction; Ritter's bound 1 + 2T is far above both). Before "
+                  "the wall took the water's velocity mirrored in its normal, the wall "
+                  "particles' own velocity (at rest) let each pair at an angle to the floor see "
+                  "the water's flow along it as a jump, and the front was 19 %% slow at 20 "
+                  "particles across and 12 %% at 40 (the mean against mm2)." %
+                  (100.0 * (z80 / z20 - 1.0)), ""]
+    lines += ["Regenerate: `tools/validate` (one case: `tools/lmp -in examples/dam-break/"
+              "in.dambreak -var N 40`).", ""]
+    return lines

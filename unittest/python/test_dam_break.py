@@ -1,0 +1,49 @@
+"""The collapse of a water column on a dry floor (examples/dam-break: Martin & Moyce's n^2 = 2
+column, walls of boundary particles whose pressure pair_style ... wall extrapolates from the
+water at every step, with the water's velocity mirrored in the wall), 20 particles across the
+column, to T = t sqrt(2 g / a) = 3:
+- the wall holds: no water particle's centre gets below the floor's surface (y = 0; the top
+  wall layer's centres lie half a spacing below it);
+- the front stays behind Ritter's shallow-water bound Z/a = 1 + 2 T (a reservoir of depth 2a
+  on a dry, frictionless bed: no surge runs faster);
+- the front agrees with the measured ones (Martin & Moyce 1952, both column sizes, and
+  Koshizuka & Oka 1996) at every measured T from 1 to 3 within 15 %, the resolution error at
+  20 particles across: the front at T = 3 moves by 15 % between 20 and 80 particles across
+  (doc/validation.md section 14);
+- on 2 MPI ranks the front is that of 1 rank to round-off (the wall pass communicates the
+  wall's sums, pressures and normals).
+"""
+
+import json
+
+import numpy as np
+import pytest
+
+from conftest import run_example
+
+import dambreak_report
+
+
+def front(tmp_path, n, nprocs=1):
+    done = run_example("dam-break/in.dambreak", tmp_path, "N", str(n), nprocs=nprocs)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    return dambreak_report.read_front(tmp_path / f"front_N{n}_default.txt")
+
+
+def test_dam_break_front_against_the_measurements(tmp_path):
+    t, z, lowest = front(tmp_path, 20)
+    e = json.loads((tmp_path / "dambreak_N20_default.json").read_text())
+    assert t[-1] >= 3.0, e
+    assert lowest.min() > 0.0, e
+    assert np.all(z <= 1.0 + 2.0 * t + 1e-12), e
+    td, zd, _ = dambreak_report.measured()
+    pick = (td >= 1.0) & (td <= 3.0)
+    ratio = np.interp(td[pick], t, z) / zd[pick]
+    assert np.all(np.abs(ratio - 1.0) <= 0.15), (td[pick], ratio)
+
+
+def test_dam_break_on_two_ranks_is_that_of_one(tmp_path):
+    one = front(tmp_path / "one", 10)
+    two = front(tmp_path / "two", 10, nprocs=2)
+    assert len(one[0]) == len(two[0])
+    assert np.max(np.abs(one[1] - two[1])) == pytest.approx(0.0, abs=1e-10)
