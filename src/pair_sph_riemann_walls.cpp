@@ -135,8 +135,8 @@ template <int DIM> void PairSPHRiemann::extrapolate_wall_pressures()
   for (int i = 0; i < nlocal; i++) {
     if (!type_wall[type[i]]) continue;
     double *state = wall_sums[i];
-    pressure[i] = std::max(wall_pressure(state[0], state[1], pressure[i]),
-                           type_pressure_floor[type[i]]);
+    pressure[i] =
+        std::max(wall_pressure(state[0], state[1], pressure[i]), type_pressure_floor[type[i]]);
     wall_normal_axis<DIM>(state + MOMENTS, state + 2);
   }
   comm->forward_comm(this, 4);    // the pressure and the normal

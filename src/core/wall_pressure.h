@@ -41,8 +41,9 @@
    radius R: R^2/4 along, 0.07 R^2 across).  Only the axis matters (the
    mirror is the same for n and -n).  The direction towards the fluid would
    tilt where the fluid lies to one side (a front running over a dry floor),
-   and the tangential flow would brake the front again (25 % slow at T = 3
-   with 40 particles across, against 3.5 % with the wall's axis).
+   and the tangential flow would brake the front again (at T = 3 and 40
+   particles across, 15 % behind Martin & Moyce's measured front against 6 %
+   with the wall's axis).
 ------------------------------------------------------------------------- */
 
 #ifndef RIEMANN_SPH_CORE_WALL_PRESSURE_H

@@ -4,6 +4,7 @@ floor between walls whose pressure pair_style ... wall extrapolates from the wat
 Koshizuka & Oka (1996) at 10 to 80 particles across the column (tools/dambreak_report.py)."""
 
 import json
+import math
 
 import dambreak_report
 from validation.common import FIGURES, run_loops
@@ -76,20 +77,28 @@ def section(tmp):
                      f"{e['speed_max']:.2f} | {e['lowest_water']:+.2f} | {steps} | {loop:.3g} |")
     if fronts:
         lines += ["", "![dam break front](figures/%s)" % plot(fronts).name, ""]
-    if 20 in rows and 80 in rows:
-        z20, z80 = rows[20]["Z_at_T3"], rows[80]["Z_at_T3"]
-        lines += ["The front converges slowly: at T = 3 it moves by %.0f %% from 20 to 80 "
-                  "particles across (the tolerance test_dam_break.py gives the comparison at 20 "
-                  "across), the contact dissipation of the paper's first-order scheme (the "
-                  "default for a liquid) braking the thin tongue at the front, a few particles "
-                  "thick. From 40 particles across it lies ahead of the measured fronts at late "
-                  "times, as an inviscid front does (the measurements include the gate's lifting "
-                  "and the floor's friction; Ritter's bound 1 + 2T is far above both). Before "
-                  "the wall took the water's velocity mirrored in its normal, the wall "
-                  "particles' own velocity (at rest) let each pair at an angle to the floor see "
-                  "the water's flow along it as a jump, and the front was 19 %% slow at 20 "
-                  "particles across and 12 %% at 40 (the mean against mm2)." %
-                  (100.0 * (z80 / z20 - 1.0)), ""]
+    if all(n in rows for n in (20, 40, 80)):
+        z = [rows[n]["Z_at_T3"] for n in (20, 40, 80)]
+        ratio = (z[2] - z[1]) / (z[1] - z[0])
+        order = -math.log(ratio) / math.log(2.0) if 0.0 < ratio < 1.0 else float("nan")
+        limit = z[2] + (z[2] - z[1]) * ratio / (1.0 - ratio) if 0.0 < ratio < 1.0 else z[2]
+        e80 = rows[80]
+        lines += ["The front has not converged at 80 particles across: at T = 3 it moves by "
+                  "%.0f %% from 20 to 80 (the tolerance test_dam_break.py gives the comparison "
+                  "at 20 across) and its increments from 20 to 40 and 40 to 80 (%.2f, %.2f) fall "
+                  "at an order of %.1f, which would put the converged front near Z/a = %.1f at "
+                  "T = 3 (Richardson). The paper's first-order contact dissipation (the default "
+                  "for a liquid) brakes the thin tongue at the front, a few particles thick. At "
+                  "80 across the front runs ahead of the measured ones (mean %+.0f %% against "
+                  "Martin & Moyce's larger column, %+.0f %% against Koshizuka & Oka): the "
+                  "measurements carry the lifting of the gate at early times and the floor's "
+                  "friction, which an inviscid computation leaves out. Before the wall "
+                  "took the water's velocity mirrored in its normal axis, the wall particles' "
+                  "own velocity (at rest) let each pair at an angle to the floor see the water's "
+                  "flow along it as a jump, and the front was 19 %% slow at 20 particles across "
+                  "and 12 %% at 40 (the mean against mm2)." %
+                  (100.0 * (z[2] / z[0] - 1.0), z[1] - z[0], z[2] - z[1], order, limit,
+                   100.0 * e80["mm2_mean"], 100.0 * e80["ko_mean"]), ""]
     lines += ["Regenerate: `tools/validate` (one case: `tools/lmp -in examples/dam-break/"
               "in.dambreak -var N 40`).", ""]
     return lines

@@ -27,12 +27,12 @@ TEST(WallPressure, ReproducesAHydrostaticFieldWithAnyWeights)
   const double rho = 1000.0, p_ref = 2.0e3;
   const double a[3] = {0.3, -9.81, 0.1}, r_ref[3] = {0.0, 0.2, 0.0};
   auto exact = [&](const double *r) {
-    return p_ref + rho * (a[0] * (r[0] - r_ref[0]) + a[1] * (r[1] - r_ref[1]) +
-                          a[2] * (r[2] - r_ref[2]));
+    return p_ref +
+        rho * (a[0] * (r[0] - r_ref[0]) + a[1] * (r[1] - r_ref[1]) + a[2] * (r[2] - r_ref[2]));
   };
   const double r_w[3] = {0.05, -0.01, 0.0};
-  const double fluid[4][3] = {{0.04, 0.005, 0.0}, {0.06, 0.004, 0.01}, {0.05, 0.02, -0.01},
-                              {0.03, 0.011, 0.0}};
+  const double fluid[4][3] = {
+      {0.04, 0.005, 0.0}, {0.06, 0.004, 0.01}, {0.05, 0.02, -0.01}, {0.03, 0.011, 0.0}};
   const double weights[4] = {0.7, 0.05, 1.3, 0.2};
   Sums sums;
   for (int f = 0; f < 4; f++) sums.add(weights[f], exact(fluid[f]), rho, r_w, fluid[f], a);

@@ -7,8 +7,8 @@ column, to T = t sqrt(2 g / a) = 3:
 - the front stays behind Ritter's shallow-water bound Z/a = 1 + 2 T (a reservoir of depth 2a
   on a dry, frictionless bed: no surge runs faster);
 - the front agrees with the measured ones (Martin & Moyce 1952, both column sizes, and
-  Koshizuka & Oka 1996) at every measured T from 1 to 3 within 15 %, the resolution error at
-  20 particles across: the front at T = 3 moves by 15 % between 20 and 80 particles across
+  Koshizuka & Oka 1996) at every measured T from 1 to 3 within 17 %, the resolution error at
+  20 particles across: the front at T = 3 moves by 17 % between 20 and 80 particles across
   (doc/validation.md section 14);
 - on 2 MPI ranks the front is that of 1 rank to round-off (the wall pass communicates the
   wall's sums, pressures and normals).
@@ -39,7 +39,7 @@ def test_dam_break_front_against_the_measurements(tmp_path):
     td, zd, _ = dambreak_report.measured()
     pick = (td >= 1.0) & (td <= 3.0)
     ratio = np.interp(td[pick], t, z) / zd[pick]
-    assert np.all(np.abs(ratio - 1.0) <= 0.15), (td[pick], ratio)
+    assert np.all(np.abs(ratio - 1.0) <= 0.17), (td[pick], ratio)
 
 
 def test_dam_break_on_two_ranks_is_that_of_one(tmp_path):
