@@ -56,6 +56,7 @@ if(LAMMPS_SOURCE_DIR)
     src/fix_sph_riemann.cpp
     src/fix_sph_riemann_checks.cpp
     src/fix_sph_riemann_storage.cpp
+    src/fix_sph_riemann_timestep.cpp
     src/compute_sph_riemann_atom.cpp
     src/sph_riemann_keywords.cpp)
   target_include_directories(riemannsphplugin PRIVATE ${LAMMPS_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)

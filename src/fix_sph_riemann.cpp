@@ -27,7 +27,9 @@
    scheme's own truncation error.
 
    Time step (B.17): dt = min_i beta D_i / sqrt(C_i^2 + (4 D_i eps_i)^2),
-   and with heat conduction also (41): dt = min_i beta_heat rho_i Cv_i h_i^2 / lambda_i.
+   and with heat conduction also (41): dt = min_i beta_heat rho_i Cv_i h_i^2 / lambda_i
+   (fix_sph_riemann_timestep.cpp; the checks of the input in fix_sph_riemann_checks.cpp, the
+   per-atom state of kdk in fix_sph_riemann_storage.cpp).
 ------------------------------------------------------------------------- */
 
 #include "fix_sph_riemann.h"
@@ -497,20 +499,6 @@ void FixSPHRiemann::final_integrate()
   }
 }
 
-/* ---------------------------------------------------------------------- */
-
-void FixSPHRiemann::end_of_step()
-{
-  // one reduction for both: the stable step (min) and whether some rank wants the list
-  // rebuilt before the next step (-1 there, the min of -1 and 0)
-  double local[2] = {adapt ? local_stable_timestep() : BIG,
-                     pair->list_rebuild_wanted(update->dt) ? -1.0 : 0.0};
-  double all[2];
-  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MIN, world);
-  if (adapt) set_timestep(all[0]);
-  if (all[1] < 0.0) next_reneighbor = update->ntimestep + 1;
-}
-
 /* ----------------------------------------------------------------------
    before each neighbour list build: the radii the size-based list of the
    pair is built with (core/neighbour_reach.h); at setup with room for the
@@ -525,90 +513,4 @@ void FixSPHRiemann::setup_pre_exchange()
 void FixSPHRiemann::pre_exchange()
 {
   pair->set_list_radii(false);
-}
-
-/* ----------------------------------------------------------------------
-   (B.17) over the atoms of the group: this rank's (local_stable_timestep)
-   and all ranks'
-------------------------------------------------------------------------- */
-
-double FixSPHRiemann::stable_timestep()
-{
-  const double dtmin = local_stable_timestep();
-  double dtall;
-  MPI_Allreduce(&dtmin, &dtall, 1, MPI_DOUBLE, MPI_MIN, world);
-  return dtall;
-}
-
-double FixSPHRiemann::local_stable_timestep()
-{
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
-  double dtmin = BIG;
-  const bool mechanics = pair->mechanics();
-  const bool heat_on = pair->heat_model() != RiemannSPH::HeatModel::NONE;
-  const double eta = pair->smoothing_factor();
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double d = pair->particle_diameter(i);
-    if (mechanics) {
-      const double c = pair->sound_speed(i);
-      const double eps = atom->drho[i] / atom->rho[i];
-      const double speed = std::sqrt(c * c + 16.0 * d * d * eps * eps);
-      if (!std::isfinite(speed))
-        error->one(FLERR,
-                   "Fix sph/riemann: atom {} has sound speed {} and strain rate {} (density {}, "
-                   "energy {}) at step {}: no time step (B.17)",
-                   atom->tag[i], c, eps, atom->rho[i], atom->esph[i], update->ntimestep);
-      if (speed > 0.0) dtmin = std::min(dtmin, beta * d / speed);
-    }
-    if (heat_on) {
-      const auto &mat = pair->material_of_type(atom->type[i]);
-      dtmin = std::min(dtmin,
-                       RiemannSPH::thermal_time_step(beta_heat, atom->rho[i], mat.heat_capacity,
-                                                     eta * d, mat.conductivity));
-    }
-  }
-  return dtmin;
-}
-
-void FixSPHRiemann::stable_timestep_set()
-{
-  set_timestep(stable_timestep());
-}
-
-// the step from the stable one of all ranks: at most dtmax, landing on tstop
-void FixSPHRiemann::set_timestep(double dt)
-{
-  if (dtmax > 0.0) dt = std::min(dt, dtmax);
-  if (dt >= BIG) {
-    if (dtmax > 0.0)
-      dt = dtmax;
-    else
-      error->all(FLERR,
-                 "Fix sph/riemann {}: no signal speed anywhere: the sound speeds and strain rates "
-                 "of all {} particles of group '{}' are zero (e.g. gas with E = 0 at rest); set "
-                 "dtmax or use adapt no",
-                 id, group->count(igroup), group->names[igroup]);
-  }
-  if (tstop > 0.0) {
-    // land exactly on tstop: the time after this step is atime + (steps since atimestep + 1) dt
-    const double now = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-    const double remaining = tstop - now;
-    if (remaining > 1.0e-12 * tstop && dt > remaining) dt = remaining;
-  }
-  if (dt == update->dt) return;
-  update->update_time();
-  update->dt = dt;
-  update->dt_default = 0;
-  if (force->pair) force->pair->reset_dt();
-  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
-  output->reset_dt();
-}
-
-void FixSPHRiemann::reset_dt() {}
-
-double FixSPHRiemann::compute_scalar()
-{
-  return stable_timestep();
 }
