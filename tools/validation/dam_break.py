@@ -10,6 +10,7 @@ import dambreak_report
 from validation.common import FIGURES, run_loops
 
 RESOLUTIONS = (10, 20, 40, 80)
+MUSCL_RESOLUTIONS = (20, 40)    # method muscl (not the default for a liquid), for comparison
 
 
 def plot(fronts, name="dam_break_front.png"):
@@ -57,21 +58,30 @@ def section(tmp):
              "largest dZ/dT over windows of 0.1 (Ritter's shallow-water bound 2); lowest: the "
              "lowest water particle's centre over the floor in spacings (the wall holds above "
              "-0.5).", "",
-             "| N | mm1 mean | mm1 largest | mm2 mean | mm2 largest | ko mean | ko largest | "
-             "Z/a at T = 2 | Z/a at T = 3 | speed | lowest | steps | loop s |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| method | N | mm1 mean | mm1 largest | mm2 mean | mm2 largest | ko mean | "
+             "ko largest | Z/a at T = 2 | Z/a at T = 3 | speed | lowest | steps | loop s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     fronts, rows = {}, {}
-    for n in RESOLUTIONS:
-        out = tmp / f"dambreak_{n}"
-        done, loop, steps = run_loops("dam-break/in.dambreak", N=n, out=out)
-        path = out / f"dambreak_N{n}_default.json"
+    cases = [("default", n) for n in RESOLUTIONS] + [("muscl", n) for n in MUSCL_RESOLUTIONS]
+    for method, n in cases:
+        out = tmp / f"dambreak_{method}_{n}"
+        done, loop, steps = run_loops("dam-break/in.dambreak", N=n, method=method, out=out)
+        path = out / f"dambreak_N{n}_{method}.json"
         if done.returncode != 0 or not path.exists():
-            lines.append(f"| {n} | stopped | | | | | | | | | | {steps} | |")
+            lines.append(f"| {method} | {n} | stopped | | | | | | | | | | {steps} | |")
             continue
-        e = rows[n] = json.loads(path.read_text())
+        e = json.loads(path.read_text())
+        if method != "default":
+            lines.append(f"| {method} | {n} | {e['mm1_mean']:+.3f} | {e['mm1_largest']:+.3f} | "
+                         f"{e['mm2_mean']:+.3f} | {e['mm2_largest']:+.3f} | "
+                         f"{e['ko_mean']:+.3f} | {e['ko_largest']:+.3f} | {e['Z_at_T2']:.3f} | "
+                         f"{e['Z_at_T3']:.3f} | {e['speed_max']:.2f} | "
+                         f"{e['lowest_water']:+.2f} | {steps} | {loop:.3g} |")
+            continue
+        rows[n] = e
         t, z, _ = dambreak_report.read_front(out / f"front_N{n}_default.txt")
         fronts[n] = (t, z)
-        lines.append(f"| {n} | {e['mm1_mean']:+.3f} | {e['mm1_largest']:+.3f} | "
+        lines.append(f"| {method} | {n} | {e['mm1_mean']:+.3f} | {e['mm1_largest']:+.3f} | "
                      f"{e['mm2_mean']:+.3f} | {e['mm2_largest']:+.3f} | {e['ko_mean']:+.3f} | "
                      f"{e['ko_largest']:+.3f} | {e['Z_at_T2']:.3f} | {e['Z_at_T3']:.3f} | "
                      f"{e['speed_max']:.2f} | {e['lowest_water']:+.2f} | {steps} | {loop:.3g} |")
@@ -96,7 +106,10 @@ def section(tmp):
                   "took the water's velocity mirrored in its normal axis, the wall particles' "
                   "own velocity (at rest) let each pair at an angle to the floor see the water's "
                   "flow along it as a jump, and the front was 19 %% slow at 20 particles across "
-                  "and 12 %% at 40 (the mean against mm2)." %
+                  "and 12 %% at 40 (the mean against mm2). Method muscl (not the default for a "
+                  "liquid: its summed density puts a free surface in tension, section 14's "
+                  "water column) reaches at 40 particles across the front the paper's scheme "
+                  "reaches at 80, at about the same loop time." %
                   (100.0 * (z[2] / z[0] - 1.0), z[1] - z[0], z[2] - z[1], order, limit,
                    100.0 * e80["mm2_mean"], 100.0 * e80["ko_mean"]), ""]
     lines += ["Regenerate: `tools/validate` (one case: `tools/lmp -in examples/dam-break/"
