@@ -20,6 +20,7 @@
 #include "core/eos.h"
 #include "core/gas_pair_terms.h"
 #include "core/heat_exchange.h"
+#include "core/kernel.h"
 #include "core/reconstruction.h"
 
 #include <string>
@@ -78,6 +79,7 @@ class PairSPHRiemann : public Pair {
   RiemannSPH::HeatModel heat_model() const { return heat; }
   int mechanics() const { return mechanics_on; }
   double smoothing_factor() const { return smoothing; }
+  RiemannSPH::KernelShape kernel_shape_in_use() const { return kernel_shape; }
   int contact_solver() const { return solver; }
 
   int pack_forward_comm(int, int *, double *, int, int *) override;
@@ -118,6 +120,8 @@ class PairSPHRiemann : public Pair {
   const double *fluid_gravity;    // fix gravity's acceleration vector (force/mass), or null
   // interface/pair: per pair of materials, slip (1) or bonded (0), overriding interface
   std::vector<std::pair<std::pair<std::string, std::string>, int>> interface_pairs;
+  // the kernel of every pass: the cubic spline (47) (default) or Wendland C2 (core/kernel.h)
+  RiemannSPH::KernelShape kernel_shape;
   std::vector<char> type_pair_slip;    // (ntypes+1)^2: free slip (55) between the two types
   // what the pair's own communication carries
   enum class CommPayload {

@@ -188,6 +188,7 @@ void PairSPHRiemann::eval()
   double *desph = atom->desph;
   const int nlocal = atom->nlocal;
   [[maybe_unused]] const int ntypes = atom->ntypes;
+  const KernelShape shape = kernel_shape;    // loop-invariant: the branch in kernel.h predicts
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -255,7 +256,7 @@ void PairSPHRiemann::eval()
                    atom->tag[i], atom->tag[j], xi, yi, zi);
 
       const double r = std::sqrt(rsq);
-      const double dw = kernel_derivative<DIM>(r, h);
+      const double dw = kernel_derivative<DIM>(r, h, shape);
       const bool j_owned_here = NEWTON_PAIR || j < nlocal;
 
       if constexpr (SOLVER == ELASTIC) {
@@ -411,7 +412,7 @@ void PairSPHRiemann::eval()
             gas_pair_terms<CONTINUITY>(pi_g, pj_g, star_g, h, dw, continuity_factor);
         if constexpr (TRANSPORT) {
           // each particle moves with the mean of its pairs' jump e
-          const double w = kernel_value<DIM>(r, h);
+          const double w = kernel_value<DIM>(r, h, shape);
           const double cx = jump * ex;
           const double cy = jump * ey;
           const double cz = jump * ez;

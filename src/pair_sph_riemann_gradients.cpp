@@ -49,6 +49,7 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
   const double floor = bodies ? moment_determinant_floor_solid : moment_determinant_floor;
   // solids use the velocity gradient only (their density and pressure are not reconstructed)
   const int first_field = bodies ? 2 : 0;
+  const KernelShape shape = kernel_shape;
   // the array has COLUMNS columns (grow_per_atom_arrays allocates by the same rule)
   if (nall > 0) memset(&gradients[0][0], 0, sizeof(double) * COLUMNS * nall);
 
@@ -64,7 +65,7 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
       const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
       if (rsq >= kernel_support * kernel_support * h * h || rsq <= 0.0) continue;
       const double r = std::sqrt(rsq);
-      const double c = -kernel_derivative<DIM>(r, h) / (h * r);    // |W'| / (h r)
+      const double c = -kernel_derivative<DIM>(r, h, shape) / (h * r);    // |W'| / (h r)
       const double wi = rmass[j] / rho[j] * c, wj = rmass[i] / rho[i] * c;
       const bool j_owned_here = newton || j < nlocal;
       double *gj = gradients[j];

@@ -59,6 +59,7 @@ void PairSPHRiemann::set_defaults()
   method = METHOD_PAPER;
   limiter = static_cast<int>(Limiter::NONE);
   kernel_dim = 0;
+  kernel_shape = KernelShape::CUBIC;
   growth_choice = 0.0;    // not given
   smoothing = 1.0;
   continuity_factor = 2.0;
@@ -87,7 +88,8 @@ static int keyword_choice(LAMMPS *lmp, const std::string &key, const std::string
 
 /* ----------------------------------------------------------------------
    pair_style sph/riemann [method paper|muscl] [limiter none|minmod|vanleer|mc]
-                          [kernel 1d|2d|3d] [solver acoustic|exact|mean|twoshock]
+                          [kernel 1d|2d|3d] [kernel_shape cubic|wendland]
+                          [solver acoustic|exact|mean|twoshock]
                           [viscosity A B] [growth G] [smoothing ETA]
                           [heat none|cleary|contact] [mechanics yes|no]
                           [interface bonded|slip]
@@ -109,6 +111,10 @@ void PairSPHRiemann::settings(int narg, char **arg)
     const std::string value = arg[iarg + 1];
     if (key == "kernel") {
       kernel_dim = 1 + keyword_choice(lmp, key, value, {"1d", "2d", "3d"});
+    } else if (key == "kernel_shape") {
+      // the order of enum RiemannSPH::KernelShape
+      kernel_shape =
+          static_cast<KernelShape>(keyword_choice(lmp, key, value, {"cubic", "wendland"}));
     } else if (key == "method") {
       method_choice = keyword_choice(lmp, key, value, {"paper", "muscl"});    // enum Method
     } else if (key == "limiter") {

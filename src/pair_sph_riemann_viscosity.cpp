@@ -64,6 +64,7 @@ template <int DIM, int NEWTON_PAIR> void PairSPHRiemann::strain_rate_pass()
   const double *rmass = atom->rmass;
   const double *rho = atom->rho;
   const int nlocal = atom->nlocal;
+  const KernelShape shape = kernel_shape;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
@@ -79,7 +80,7 @@ template <int DIM, int NEWTON_PAIR> void PairSPHRiemann::strain_rate_pass()
       const double du_r = ((vest[i][0] - vest[j][0]) * dx + (vest[i][1] - vest[j][1]) * dy +
                            (vest[i][2] - vest[j][2]) * dz) /
           r;
-      const double g = -kernel_derivative<DIM>(r, h) / h * du_r;
+      const double g = -kernel_derivative<DIM>(r, h, shape) / h * du_r;
       epsi += rmass[j] / rho[j] * g;
       if (NEWTON_PAIR || j < nlocal) strain_rate[j] += rmass[i] / rho[i] * g;
     }

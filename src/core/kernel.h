@@ -2,7 +2,9 @@
    Riemann SPH plugin for LAMMPS: physics core (no LAMMPS dependencies).
 
    Cubic spline smoothing kernel of Parshikov & Medin (2002), eq. (47),
-   and the particle diameter / smoothing distance of eqs. (48), (B.1).
+   the Wendland (1995) C2 kernel of the same support 2h (an option,
+   pair_style keyword kernel_shape), and the particle diameter /
+   smoothing distance of eqs. (48), (B.1).
 ------------------------------------------------------------------------- */
 
 #ifndef RIEMANN_SPH_CORE_KERNEL_H
@@ -47,15 +49,64 @@ inline double cubic_spline_shape_derivative(double phi)
   return 0.0;
 }
 
-// W_ij of eq. (47).
-template <int DIM> inline double kernel_value(double r, double h)
+// Wendland C2 kernel (Wendland, Adv. Comput. Math. 4 (1995) 389; Dehnen & Aly, MNRAS 425
+// (2012) 1068, table 1) with the support 2h of (47): q = r / (2h) = phi / 2,
+// W = (1-q)^3 (1+3q) (1D), (1-q)^4 (1+4q) (2D, 3D), normalised to unit integral.  Its
+// Fourier transform is non-negative, so a lattice at rest has no pairing mode (Dehnen & Aly
+// section 2.3), which (47) has.
+enum class KernelShape { CUBIC = 0, WENDLAND = 1 };
+
+// 1/N of the Wendland C2 kernel in terms of h (support H = 2h): 5/(4H) = 5/(8h) (1D),
+// 7/(pi H^2) = 7/(4 pi h^2) (2D), 21/(2 pi H^3) = 21/(16 pi h^3) (3D).
+template <int DIM> inline double wendland_inverse_norm(double h)
 {
+  static_assert(DIM >= 1 && DIM <= 3, "kernel dimension must be 1, 2 or 3");
+  constexpr double pi = 3.14159265358979323846;
+  if constexpr (DIM == 1)
+    return 5.0 / (8.0 * h);
+  else if constexpr (DIM == 2)
+    return 7.0 / (4.0 * pi * h * h);
+  else
+    return 21.0 / (16.0 * pi * h * h * h);
+}
+
+// Wendland C2 shape without its normalisation, as a function of phi = r/h (support 2).
+template <int DIM> inline double wendland_shape(double phi)
+{
+  if (phi >= 2.0) return 0.0;
+  const double q = 0.5 * phi, s = 1.0 - q;
+  if constexpr (DIM == 1)
+    return s * s * s * (1.0 + 3.0 * q);
+  else
+    return s * s * s * s * (1.0 + 4.0 * q);
+}
+
+// d/dphi of wendland_shape: -6 q (1-q)^2 (1D), -10 q (1-q)^3 (2D, 3D), <= 0.
+template <int DIM> inline double wendland_shape_derivative(double phi)
+{
+  if (phi >= 2.0) return 0.0;
+  const double q = 0.5 * phi, s = 1.0 - q;
+  if constexpr (DIM == 1)
+    return -6.0 * q * s * s;
+  else
+    return -10.0 * q * s * s * s;
+}
+
+// W_ij of eq. (47), or of the Wendland C2 kernel.
+template <int DIM>
+inline double kernel_value(double r, double h, KernelShape shape = KernelShape::CUBIC)
+{
+  if (shape == KernelShape::WENDLAND)
+    return wendland_shape<DIM>(r / h) * wendland_inverse_norm<DIM>(h);
   return cubic_spline_shape(r / h) * kernel_inverse_norm<DIM>(h);
 }
 
 // W'_ij = dW/dphi of eqs. (6)-(16); grad_i W_ij = W' (r_i - r_j) / (h |r_i - r_j|), eq. (5).
-template <int DIM> inline double kernel_derivative(double r, double h)
+template <int DIM>
+inline double kernel_derivative(double r, double h, KernelShape shape = KernelShape::CUBIC)
 {
+  if (shape == KernelShape::WENDLAND)
+    return wendland_shape_derivative<DIM>(r / h) * wendland_inverse_norm<DIM>(h);
   return cubic_spline_shape_derivative(r / h) * kernel_inverse_norm<DIM>(h);
 }
 
