@@ -52,8 +52,10 @@ inline double cubic_spline_shape_derivative(double phi)
 // Wendland C2 kernel (Wendland, Adv. Comput. Math. 4 (1995) 389; Dehnen & Aly, MNRAS 425
 // (2012) 1068, table 1) with the support 2h of (47): q = r / (2h) = phi / 2,
 // W = (1-q)^3 (1+3q) (1D), (1-q)^4 (1+4q) (2D, 3D), normalised to unit integral.  Its
-// Fourier transform is non-negative, so a lattice at rest has no pairing mode (Dehnen & Aly
-// section 2.3), which (47) has.
+// Fourier transform is non-negative, which in standard SPH rules out the pairing mode of a
+// lattice at rest (Dehnen & Aly section 2.3); with method muscl's corrected gradients and
+// contact forces lattice modes still grow outside windows of eta, shifted from those of
+// (47) (doc/theory.md section 15, tools/lattice_stability.py).
 enum class KernelShape { CUBIC = 0, WENDLAND = 1 };
 
 // 1/N of the Wendland C2 kernel in terms of h (support H = 2h): 5/(4H) = 5/(8h) (1D),
@@ -92,12 +94,24 @@ template <int DIM> inline double wendland_shape_derivative(double phi)
     return -10.0 * q * s * s * s;
 }
 
+// W and dW/dphi of the Wendland C2 kernel, out of line: inlined, their code in the pair
+// loops made gcc stop inlining the contact solver there (callgrind: +7 % instructions of the
+// cubic default on the 3D gas box); called, the cubic path keeps its code
+template <int DIM> [[gnu::noinline]] double wendland_value(double r, double h)
+{
+  return wendland_shape<DIM>(r / h) * wendland_inverse_norm<DIM>(h);
+}
+
+template <int DIM> [[gnu::noinline]] double wendland_derivative(double r, double h)
+{
+  return wendland_shape_derivative<DIM>(r / h) * wendland_inverse_norm<DIM>(h);
+}
+
 // W_ij of eq. (47), or of the Wendland C2 kernel.
 template <int DIM>
 inline double kernel_value(double r, double h, KernelShape shape = KernelShape::CUBIC)
 {
-  if (shape == KernelShape::WENDLAND)
-    return wendland_shape<DIM>(r / h) * wendland_inverse_norm<DIM>(h);
+  if (shape == KernelShape::WENDLAND) return wendland_value<DIM>(r, h);
   return cubic_spline_shape(r / h) * kernel_inverse_norm<DIM>(h);
 }
 
@@ -105,8 +119,7 @@ inline double kernel_value(double r, double h, KernelShape shape = KernelShape::
 template <int DIM>
 inline double kernel_derivative(double r, double h, KernelShape shape = KernelShape::CUBIC)
 {
-  if (shape == KernelShape::WENDLAND)
-    return wendland_shape_derivative<DIM>(r / h) * wendland_inverse_norm<DIM>(h);
+  if (shape == KernelShape::WENDLAND) return wendland_derivative<DIM>(r, h);
   return cubic_spline_shape_derivative(r / h) * kernel_inverse_norm<DIM>(h);
 }
 

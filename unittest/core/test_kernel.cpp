@@ -114,9 +114,9 @@ template <int DIM> double kernel_fourier(double k, KernelShape shape)
 
 TEST(Kernel, WendlandFourierTransformIsNonNegative)
 {
-  // Dehnen & Aly (2012) section 2.3: a kernel whose Fourier transform is negative for some k
-  // lets a lattice pair (the pairing instability); the Wendland C2 transform is positive in
-  // 2D and 3D, that of the cubic spline (47) is negative near k h = 4.5-5 (its first lobe)
+  // Dehnen & Aly (2012) section 2.3: in standard SPH a kernel whose Fourier transform is
+  // negative for some k lets a lattice pair (the pairing instability); the Wendland C2
+  // transform is positive in 2D and 3D, that of the cubic spline (47) has negative lobes
   double wendland_min2 = 1.0, wendland_min3 = 1.0, cubic_min2 = 1.0, cubic_min3 = 1.0;
   for (double k = 0.1; k < 30.0; k += 0.1) {
     wendland_min2 = std::min(wendland_min2, kernel_fourier<2>(k, KernelShape::WENDLAND));

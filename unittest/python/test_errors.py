@@ -135,6 +135,7 @@ def test_missing_pair_coeff():
 
 @pytest.mark.parametrize("style,message", [
     ("sph/riemann kernel 4d", "kernel must be 1d, 2d or 3d, not '4d'"),
+    ("sph/riemann kernel_shape gauss", "kernel_shape must be cubic or wendland, not 'gauss'"),
     ("sph/riemann solver hllc", "solver must be acoustic, exact, mean or twoshock, not 'hllc'"),
     ("sph/riemann growth 0.5", "growth must be >= 1, not 0.5"),
     ("sph/riemann continuity sideways", "continuity must be contact or mean, not 'sideways'"),
