@@ -7,7 +7,7 @@ growth rate of the largest speed fitted (least squares on its log) where it lies
 1e-12 and 1e-5 C after its last minimum, in units C/D per unit time.
 
     tools/lattice_stability.py --dim 2 --n 16 --shape cubic wendland --smoothing 1.25 1.4
-                               [--steps 20000] [--seed 1e-8] [--json FILE]
+                               [--steps 20000] [--seed 1e-8] [--hex (2D hex, 3D fcc)] [--json FILE]
 
 Each run is printed as one line: dim n shape eta rate (C/D) steps vmax_end/C, and the
 growth per step.  A negative rate: decay (no growing mode seen within STEPS).
@@ -25,11 +25,21 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DX = 0.01
 
 
-def lattice_input(dim, n, shape, eta, steps, seed, every):
+def lattice_input(dim, n, shape, eta, steps, seed, every, hexagonal=False):
+    """HEXAGONAL: hex in 2D (n x n/2 cells), fcc in 3D (n^3 cells of 4 particles)."""
     length = n * DX
+    ylength = length
     zlo, zhi = (0.0, length) if dim == 3 else (-0.5 * DX, 0.5 * DX)
-    lattice = "sc" if dim == 3 else "sq"
+    lattice = f"sc {DX}" if dim == 3 else f"sq {DX}"
     origin = "0.5 0.5 0.5" if dim == 3 else "0.5 0.5 0.0"
+    if hexagonal and dim == 3:    # fcc: n^3 cubes of side a, four particles each
+        a = DX * 4.0 ** (1.0 / 3.0)
+        length = ylength = zhi = n * a
+        lattice, origin = f"fcc {a}", "0.25 0.25 0.25"
+    elif hexagonal:    # 2D: n x n/2 cells of a x sqrt(3) a, two particles each, DX^2 per particle
+        a = DX * math.sqrt(2.0 / math.sqrt(3.0))
+        length, ylength = n * a, 0.5 * n * math.sqrt(3.0) * a
+        lattice, origin = f"hex {a}", "0.25 0.25 0.0"
     vz = "v_vz" if dim == 3 else "NULL"
     return f"""
 units si
@@ -37,9 +47,9 @@ atom_style sph/riemann
 dimension {dim}
 boundary p p p
 atom_modify map array
-region box block 0 {length} 0 {length} {zlo} {zhi} units box
+region box block 0 {length} 0 {ylength} {zlo} {zhi} units box
 create_box 1 box
-lattice {lattice} {DX} origin {origin}
+lattice {lattice} origin {origin}
 create_atoms 1 box
 set group all sph/rho 1.4
 set group all mass {1.4 * DX ** dim}
@@ -63,8 +73,8 @@ run {steps}
 """
 
 
-def run(dim, n, shape, eta, steps, seed, every):
-    text = lattice_input(dim, n, shape, eta, steps, seed, every)
+def run(dim, n, shape, eta, steps, seed, every, hexagonal=False):
+    text = lattice_input(dim, n, shape, eta, steps, seed, every, hexagonal)
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "in.lattice")
         with open(path, "w") as f:
@@ -119,18 +129,21 @@ def main(argv=None):
     ap.add_argument("--steps", type=int, default=20000)
     ap.add_argument("--seed", type=float, default=1e-8)
     ap.add_argument("--every", type=int, default=200)
+    ap.add_argument("--hex", action="store_true", help="a hexagonal lattice (2D, n even) or fcc (3D, n cells)")
     ap.add_argument("--json")
     args = ap.parse_args(argv)
     results = []
     for shape in args.shape:
         for eta in args.smoothing:
-            rows, loop = run(args.dim, args.n, shape, eta, args.steps, args.seed, args.every)
+            rows, loop = run(args.dim, args.n, shape, eta, args.steps, args.seed, args.every,
+                             args.hex)
             rate, per_step = fit(rows)
-            res = dict(dim=args.dim, n=args.n, shape=shape, eta=eta, rate=rate,
+            res = dict(dim=args.dim, n=args.n, hex=args.hex, shape=shape, eta=eta, rate=rate,
                        per_step=per_step, steps=rows[-1][0], vmax_end=rows[-1][2],
                        vmin=min(r[2] for r in rows), loop=loop)
             results.append(res)
-            print(f"{args.dim}D n={args.n} {shape:8s} eta={eta:.3f} rate={rate:+.2e} C/D "
+            name = ("hex" if args.dim == 2 else "fcc") if args.hex else ""
+            print(f"{args.dim}D {name} n={args.n} {shape:8s} eta={eta:.3f} rate={rate:+.2e} C/D "
                   f"({per_step:+.2e}/step) steps={res['steps']} vmin={res['vmin']:.1e} "
                   f"vend={res['vmax_end']:.1e} loop={loop}s", flush=True)
     if args.json:
