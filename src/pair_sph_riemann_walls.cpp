@@ -97,12 +97,13 @@ template <int DIM> void PairSPHRiemann::extrapolate_wall_pressures()
   double acceleration[3] = {0.0, 0.0, 0.0};
   if (fluid_gravity)
     for (int k = 0; k < 3; k++) acceleration[k] = fluid_gravity[k] * force->ftm2v;
+  const KernelShape shape = kernel_shape;
   if (nall > 0) memset(&wall_sums[0][0], 0, sizeof(double) * WALL_COLUMNS * nall);
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const bool wall_i = type_wall[type[i]];
-    if (wall_i) wall_sums[i][MOMENTS] += kernel_value<DIM>(0.0, smoothing * diameter[i]);
+    if (wall_i) wall_sums[i][MOMENTS] += kernel_value<DIM>(0.0, smoothing * diameter[i], shape);
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -113,7 +114,7 @@ template <int DIM> void PairSPHRiemann::extrapolate_wall_pressures()
       const double rsq = rij[0] * rij[0] + rij[1] * rij[1] + rij[2] * rij[2];
       const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
       if (rsq >= kernel_support * kernel_support * h * h) continue;
-      const double w = kernel_value<DIM>(std::sqrt(rsq), h);
+      const double w = kernel_value<DIM>(std::sqrt(rsq), h, shape);
       if (wall_i && wall_j) {    // the wall's geometry: its normal axis
         const double rji[3] = {-rij[0], -rij[1], -rij[2]};
         add_wall_neighbour(wall_sums[i] + MOMENTS, w, rji);
