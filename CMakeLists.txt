@@ -50,6 +50,7 @@ if(LAMMPS_SOURCE_DIR)
     src/pair_sph_riemann_settings.cpp
     src/pair_sph_riemann_density.cpp
     src/pair_sph_riemann_walls.cpp
+    src/pair_sph_riemann_list.cpp
     src/pair_sph_riemann_eval.cpp
     src/pair_sph_riemann_gradients.cpp
     src/pair_sph_riemann_viscosity.cpp

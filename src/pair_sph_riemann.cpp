@@ -394,65 +394,6 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
 }
 
 /* ----------------------------------------------------------------------
-   what the list checks need of each owned particle (LIST_STATE_COLUMNS):
-   its position at the last list build, its half-support at the force call
-   before this one and at this one (atoms keep their indices between builds)
-------------------------------------------------------------------------- */
-
-void PairSPHRiemann::start_list_state()
-{
-  const double *const *x = atom->x;
-  for (int i = 0; i < atom->nlocal; i++) {
-    double *state = list_state[i];
-    if (neighbor->ago == 0 || update->setupflag) {    // built for this force call
-      for (int k = 0; k < 3; k++) state[k] = x[i][k];
-      state[3] = state[4] = half_support(smoothing, particle_diameter(i));
-    } else {
-      state[3] = state[4];
-    }
-  }
-}
-
-void PairSPHRiemann::finish_list_state()
-{
-  for (int i = 0; i < atom->nlocal; i++) list_state[i][4] = half_support(smoothing, diameter[i]);
-}
-
-/* ----------------------------------------------------------------------
-   the radius each owned particle is listed with (core/neighbour_reach.h),
-   before a neighbour list build: its half-support and the allowance, or
-   at a run's setup twice its half-support (within the reach of the
-   cutoff), since the setup's density sums may still grow the particles
-   (at free surfaces and corners); the fix asks for a rebuild at the first
-   step
-------------------------------------------------------------------------- */
-
-void PairSPHRiemann::set_list_radii(bool setup)
-{
-  double *radius = atom->radius;
-  for (int i = 0; i < atom->nlocal; i++) {
-    const double s = half_support(smoothing, particle_diameter(i));
-    radius[i] = setup ? std::min(0.5 * cut_global, setup_list_factor * s) : list_radius(s);
-  }
-}
-
-// some owned particle may outgrow its listed radius within the next step of length dt: by
-// the growth its density rate predicts, or that of the last step (a summed density)
-bool PairSPHRiemann::list_rebuild_wanted(double dt) const
-{
-  const double *radius = atom->radius;
-  for (int i = 0; i < atom->nlocal; i++) {
-    const double *state = list_state[i];
-    const double observed = state[3] > 0.0 ? state[4] / state[3] - 1.0 : 0.0;
-    const double growth =
-        std::max(predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt), observed);
-    if (list_rebuild_needed(half_support(smoothing, particle_diameter(i)), radius[i], growth))
-      return true;
-  }
-  return false;
-}
-
-/* ----------------------------------------------------------------------
    per-atom work arrays of owned and ghost particles; a scene allocates only
    those of the physics it uses (the strain rate of solver mean, the
    temperature of heat, the transverse impedance and the stress rates of

@@ -7,9 +7,12 @@
    two-shock or exact contact solver).  See doc/pair_sph_riemann.md.
 
    Where things are: the pair loop eval<> and its dispatch in
-   pair_sph_riemann_eval.cpp, the gradient pass (correction matrices and
-   the gradients of the reconstruction) in pair_sph_riemann_gradients.cpp,
-   the physics (kernel, solvers, limiters, pair terms) in src/core/.
+   pair_sph_riemann_eval.cpp, the passes before it each in its own file
+   (the summed density: _density, the correction matrices and gradients of
+   the reconstruction: _gradients, the wall pressures: _walls, the viscous
+   pressure of solver mean: _viscosity), the size-based list in _list, the
+   communication in _comm, the keywords in _settings, the physics (kernel,
+   solvers, limiters, pair terms) in src/core/.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_SPH_RIEMANN_H

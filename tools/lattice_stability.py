@@ -17,11 +17,11 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+from riemann_sph_tools import runner as lammps
+
 DX = 0.01
 
 
@@ -79,25 +79,13 @@ def run(dim, n, shape, eta, steps, seed, every, hexagonal=False):
         path = os.path.join(tmp, "in.lattice")
         with open(path, "w") as f:
             f.write(text)
-        out = subprocess.run(["nice", "-n", "10", os.path.join(HERE, "lmp"), "-in", path,
-                              "-log", "none"], capture_output=True, text=True, cwd=tmp)
-    if out.returncode != 0:
-        raise RuntimeError(out.stdout[-2000:] + out.stderr[-2000:])
-    rows, loop = [], None
-    reading = False
-    for line in out.stdout.splitlines():
-        words = line.split()
-        if words[:3] == ["Step", "Time", "c_vmax"]:
-            reading = True
-            continue
-        if reading:
-            try:
-                rows.append((int(words[0]), float(words[1]), float(words[2])))
-            except (ValueError, IndexError):
-                reading = False
-        if line.startswith("Loop time"):
-            loop = float(line.split()[3])
-    return rows, loop
+        done = lammps.run(lammps.command(["-in", path, "-log", "none"]), cwd=tmp)
+    if done.returncode != 0:
+        raise lammps.LammpsError(done.stdout[-2000:] + done.stderr[-2000:])
+    columns = [lammps.thermo_column(done.stdout, name) for name in ("Step", "Time", "c_vmax")]
+    rows = [(int(a), b, c) for a, b, c in zip(*columns)]
+    loops = lammps.loops(done.stdout)
+    return rows, loops[-1].time if loops else None
 
 
 def fit(rows):
