@@ -19,3 +19,13 @@ def run_loops(example, timeout=1200, **variables):
     done = lammps.run_example(example, variables, check=False, timeout=timeout)
     loops = lammps.loops(done.stdout)
     return done, sum(l.time for l in loops), sum(l.steps for l in loops)
+
+
+def save_figure(fig, name, dpi=100):
+    """Lays out FIG, writes it to doc/figures/NAME and closes it; returns the path."""
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    path = FIGURES / name
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return path

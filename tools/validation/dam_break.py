@@ -7,7 +7,7 @@ import json
 import math
 
 import dambreak_report
-from validation.common import FIGURES, run_loops
+from validation.common import run_loops, save_figure
 
 RESOLUTIONS = (10, 20, 40, 80)
 MUSCL_RESOLUTIONS = (20, 40)    # method muscl (not the default for a liquid), for comparison
@@ -35,11 +35,7 @@ def plot(fronts, name="dam_break_front.png"):
     ax.set_xlabel("T = t sqrt(2g/a)")
     ax.set_ylabel("Z / a")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    path = FIGURES / name
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return save_figure(fig, name)
 
 
 def section(tmp):

@@ -11,7 +11,6 @@ from validation.common import FIGURES, run_example
 
 
 def section(tmp):
-    result = {}
     out = tmp / "shock2d"
     source = os.environ["LAMMPS_SOURCE_DIR"]
     ideal, ideal_profile = shock_tube.run_idealgas(out, source)

@@ -7,7 +7,7 @@ import numpy as np
 
 import sedov
 from riemann_sph_tools import dumps, runner as lammps
-from validation.common import FIGURES, run_loops
+from validation.common import run_loops, save_figure
 
 # (dim, n, lattice, method): the resolution studies with the defaults, then the comparisons
 CASES_2D = [(2, 51, "hex", "default"), (2, 101, "hex", "default"), (2, 201, "hex", "default"),
@@ -59,11 +59,7 @@ def plot(rows, name):
         ax.set_title("%dD %s n = %d (%d particles)" % (r["dim"], r["lattice"], r["n"],
                                                       r["particles"]), fontsize=9)
         ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout()
-    path = FIGURES / name
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return save_figure(fig, name)
 
 
 def table(rows):

@@ -38,7 +38,6 @@ def sod_plateaus(stem, t):
     contact = x0 + wave["u_star"] * t
     tail = x0 + wave["left"][2] * t
     shock = x0 + wave["right"][1] * t
-    dx = np.min(np.diff(np.sort(x)))
     out = {}
     for side, (a, b) in {"left": (tail, contact), "right": (contact, shock)}.items():
         inside = (x > a + 0.1 * (b - a)) & (x < b - 0.1 * (b - a))

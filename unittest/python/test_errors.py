@@ -425,14 +425,8 @@ fix push one move linear 1.0 0.0 0.0 units box
 run 0""", "fix push (move) cannot follow", "adapt no")
 
 
-TWO_TYPE_BOX = """
-units si
-atom_style sph/riemann
-atom_modify map array
-region box block 0 0.04 0 0.04 0 0.04 units box
-create_box 2 box
-lattice sc 0.01 origin 0.5 0.5 0.5
-create_atoms 1 box
+# the small box with half its particles of type 2, as water
+TWO_TYPE_BOX = BOX.replace("create_box 1 box", "create_box 2 box") + """
 set type 1 sph/rho 1000
 set type 1 mass 1e-3
 set type 1 sph/e 0
