@@ -21,8 +21,9 @@ plots them and writes its part of the document):
 12. impact: a steel cube on a steel plate (Figs. 13-15);
 13. solids: method muscl for solids against the paper's scheme (disc, rubber, cube,
     cantilever, elastic fronts);
-14. piston: a piston moved by another fix driving a shock into gas at rest, and a water
-    column at rest between walls of boundary particles;
+14. piston: a piston moved by another fix driving a shock into gas at rest, a water
+    column at rest between walls of boundary particles, and a dam break against measured
+    fronts;
 15. vacuum: near vacuum (Toro's double rarefaction) and the size-based neighbour list;
 16. sedov: Sedov-Taylor blasts in 2D and 3D against the similarity solution.
 
@@ -60,7 +61,7 @@ def header():
             "Summary: the targets of the open issues are tabled, measured and marked met or "
             "missed at the top of their sections: shocks (method muscl for gases) in section 0, "
             "elastic solids (method muscl for solids) in section 13, a piston moved by another "
-            "fix in section 14, near vacuum and the size-based neighbour list in section 15, Sedov-Taylor blasts in "
+            "fix, walls of boundary particles and a dam break in section 14, near vacuum and the size-based neighbour list in section 15, Sedov-Taylor blasts in "
             "section 16. Sections 1-12 reproduce the paper's figures with its scheme "
             "(`method paper`) and say where and by how much they differ.", ""]
 
