@@ -89,6 +89,13 @@ void FixSPHRiemann::check_initial_state()
                id, group->names[igroup]);
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
+    // pair_style ... wall: the wall's pressure follows the fluid, its particles stay put
+    if (pair->is_wall_type(atom->type[i]) && (atom->mask[i] & groupbit))
+      error->one(FLERR,
+                 "Fix sph/riemann {}: atom {} of wall type {} (pair_style sph/riemann wall) is in "
+                 "its group '{}': wall particles stay outside the group (at rest, or moved by a "
+                 "fix of their own)",
+                 id, atom->tag[i], atom->type[i], group->names[igroup]);
     const double *v = atom->v[i];
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
       error->one(FLERR,

@@ -64,6 +64,8 @@ class PairSPHRiemann : public Pair {
   double sound_speed(int i) const;
   double particle_pressure(int i) const;
   int plane_stress() const { return plane_stress_on; }
+  // pair_style ... wall: the atom type's particles are walls (core/wall_pressure.h)
+  bool is_wall_type(int itype) const { return !type_wall.empty() && type_wall[itype]; }
   // strength: (A.4) deviatoric stress rate (6, Voigt) and (A.6) rotation rate (3) of owned
   // particle i from the last force call
   static constexpr int STRESS_RATE_COLUMNS = 9;

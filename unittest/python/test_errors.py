@@ -457,3 +457,9 @@ run 0""", "wall 2 takes the fluid's acceleration from its fix gravity; there are
     expect_error(TWO_TYPE_BOX + """pair_style sph/riemann wall 2
 pair_coeff * * parshikov-medin.materials aluminium-elastic aluminium-elastic
 run 0""", "wall 2 extrapolates the pressure of a fluid")
+
+
+def test_wall_particles_stay_outside_the_fix_group():
+    expect_error(TWO_TYPE_BOX + """pair_style sph/riemann wall 2
+pair_coeff * * liquids.materials water-c20 water-c20
+run 0""", "of wall type 2 (pair_style sph/riemann wall) is in its group 'all'")
