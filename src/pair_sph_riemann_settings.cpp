@@ -27,11 +27,14 @@ using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
 // method muscl: h = eta (D_i + D_j)/2 with this eta (by kernel dimension) unless smoothing
-// is given.  A uniform lattice at rest with the summed density is stable only in windows of
-// eta: measured (test_quiescent.py, doc/pair_sph_riemann.md) round-off growing to 1e-4 of
-// the sound speed within 10^3 steps at eta = 1 in 2D and 3D and at 1.35-1.5, staying at
-// round-off at 1 (1D), 1.25 (2D), 1.3 (3D)
-static constexpr double MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.25, 1.3};
+// is given.  A uniform lattice at rest is stable only in windows of eta, where the acoustic
+// restoring force beats the uniform pressure acting through the kernel's curvature (the von
+// Neumann analysis of tools/lattice_dispersion.py, doc/theory.md section 15, which the LAMMPS
+// runs of tools/lattice_stability.py confirm): kernel (47) is stable on the 1D line at every
+// eta, on the square lattice at 1.20-1.22, on the hexagonal one up to 1.19 (1.2: the weakest
+// growth, 3.7e-3 C/D measured; 1.25: 0.05-0.1 C/D, 1e-15 to 1e-5 C in 2000-3000 steps), on
+// the simple cubic one nowhere, on fcc at 1.1 only; 1.3 in 3D is the measured compromise
+static constexpr double MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.2, 1.3};
 
 // method muscl for solids: the collocated velocity gradient cannot see particle-scale modes,
 // which only the limited contact dissipation holds; with eta = 1.25 they grew into a hinge

@@ -25,7 +25,7 @@ from riemann_sph_tools import runner as lammps
 DX = 0.01
 
 
-def lattice_input(dim, n, shape, eta, steps, seed, every, hexagonal=False):
+def lattice_input(dim, n, shape, eta, steps, seed, every, hexagonal=False, pair="", fix=""):
     """HEXAGONAL: hex in 2D (n x n/2 cells), fcc in 3D (n^3 cells of 4 particles)."""
     length = n * DX
     ylength = length
@@ -58,10 +58,10 @@ variable vx atom {seed}*sin(1e5*(12.9898*x+78.233*y+37.719*z))
 variable vy atom {seed}*sin(1e5*(39.346*x+11.135*y+83.155*z))
 variable vz atom {seed}*sin(1e5*(73.156*x+52.235*y+9.151*z))
 velocity all set v_vx v_vy {vz}
-pair_style sph/riemann kernel_shape {shape} smoothing {eta}
+pair_style sph/riemann kernel_shape {shape} smoothing {eta} {pair}
 pair_coeff * * gas-dynamics.materials diatomic-gas
 neighbor {0.3 * DX} bin
-fix integrate all sph/riemann
+fix integrate all sph/riemann {fix}
 variable speed atom sqrt(vx*vx+vy*vy+vz*vz)
 compute vmax all reduce max v_speed
 variable vmax equal c_vmax
@@ -73,8 +73,8 @@ run {steps}
 """
 
 
-def run(dim, n, shape, eta, steps, seed, every, hexagonal=False):
-    text = lattice_input(dim, n, shape, eta, steps, seed, every, hexagonal)
+def run(dim, n, shape, eta, steps, seed, every, hexagonal=False, pair="", fix=""):
+    text = lattice_input(dim, n, shape, eta, steps, seed, every, hexagonal, pair, fix)
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "in.lattice")
         with open(path, "w") as f:
@@ -118,13 +118,15 @@ def main(argv=None):
     ap.add_argument("--seed", type=float, default=1e-8)
     ap.add_argument("--every", type=int, default=200)
     ap.add_argument("--hex", action="store_true", help="a hexagonal lattice (2D, n even) or fcc (3D, n cells)")
+    ap.add_argument("--pair", default="", help="more pair_style keywords, e.g. 'limiter none'")
+    ap.add_argument("--fix", default="", help="fix sph/riemann keywords, e.g. 'beta 0.1'")
     ap.add_argument("--json")
     args = ap.parse_args(argv)
     results = []
     for shape in args.shape:
         for eta in args.smoothing:
             rows, loop = run(args.dim, args.n, shape, eta, args.steps, args.seed, args.every,
-                             args.hex)
+                             args.hex, args.pair, args.fix)
             rate, per_step = fit(rows)
             res = dict(dim=args.dim, n=args.n, hex=args.hex, shape=shape, eta=eta, rate=rate,
                        per_step=per_step, steps=rows[-1][0], vmax_end=rows[-1][2],

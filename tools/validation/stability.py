@@ -154,7 +154,8 @@ def plane_section():
     lines += ["", "At the paper's h = D the 2D and 3D lattices are unstable at every beta: no "
               "Courant factor makes a gas at rest under the paper's scheme stay at rest there "
               "(the grown mode saturates and the lattice rearranges). At smoothing "
-              "1.25 (method muscl's 2D window) the 2D lattice keeps round-off.", ""]
+              "1.25 the 2D lattice of this box keeps round-off (method muscl's 2D default is "
+              "1.2, theory section 15).", ""]
     return lines
 
 

@@ -20,7 +20,7 @@ DEFAULT_GROWTH = 1.5     # pair sph/riemann's default here: method muscl, non-pe
 # the free ends expanding into vacuum, grow more than 10-fold (growth 7 and 10 stop at steps
 # 377 and 449 of 468)
 SHOCK2D = ((1.0, 2.0), (0.25, 40.0))
-SHOCK2D_ETA = 1.25    # method muscl's smoothing with the 2D kernel
+SHOCK2D_ETA = 1.2    # method muscl's smoothing with the 2D kernel
 SHOCK2D_SKIN = 0.3    # of the spacing (the input's neighbor command)
 ALLOWANCE = 0.1       # core/neighbour_reach.h
 
