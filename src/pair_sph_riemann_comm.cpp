@@ -35,7 +35,7 @@ double **PairSPHRiemann::comm_array(int &columns) const
     case CommPayload::DENSITY:    // forward: rho; reverse: the sums, see below
       columns = 1;
       return nullptr;
-    case CommPayload::WALL_PRESSURE:    // forward: the pressure and normal, see below
+    case CommPayload::WALL_PRESSURE:    // reverse: the sums; forward: see below
       columns = WALL_COLUMNS;
       return wall_sums;
     default:

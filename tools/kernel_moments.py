@@ -27,6 +27,11 @@ import math
 import sys
 
 
+def inverse_norm(dim, h):
+    """1/N of eq. (47): N = 1.5 h (1D), 0.7 pi h^2 (2D), pi h^3 (3D)."""
+    return {1: 1.0 / (1.5 * h), 2: 1.0 / (0.7 * math.pi * h * h), 3: 1.0 / (math.pi * h ** 3)}[dim]
+
+
 def shape_derivative(phi):
     """N dW/dphi of eq. (47)."""
     if phi < 1.0:
@@ -36,13 +41,22 @@ def shape_derivative(phi):
     return 0.0
 
 
+def shape_second_derivative(phi):
+    """N d^2W/dphi^2 of eq. (47)."""
+    if phi < 1.0:
+        return -3.0 + 4.5 * phi
+    if phi < 2.0:
+        return 1.5 * (2.0 - phi)
+    return 0.0
+
+
 def gradient_moment(aspect, smoothing, dim=2):
     """g for the 2D kernel on the lattice (aspect, 1) with h = smoothing sqrt(aspect)."""
     assert dim == 2
     dx, dy = aspect, 1.0
     area = dx * dy
     h = smoothing * math.sqrt(area)
-    norm = 1.0 / (0.7 * math.pi * h * h)
+    norm = inverse_norm(2, h)
     reach = int(2.0 * h / min(dx, dy)) + 2
     total = 0.0
     for i in range(-reach, reach + 1):
@@ -57,7 +71,7 @@ def gradient_moment(aspect, smoothing, dim=2):
 
 def moment_determinant(dim, smoothing, keep):
     """det M of a lattice particle (spacing 1) whose neighbours satisfy keep(offset)."""
-    norm = {2: 1.0 / (0.7 * math.pi * smoothing ** 2), 3: 1.0 / (math.pi * smoothing ** 3)}[dim]
+    norm = inverse_norm(dim, smoothing)
     reach = int(2.0 * smoothing) + 1
     m = [[0.0] * dim for _ in range(dim)]
     for offset in itertools.product(range(-reach, reach + 1), repeat=dim):

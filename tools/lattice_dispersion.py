@@ -30,47 +30,34 @@ import sys
 
 import numpy as np
 
+import kernel_moments
+
 GAMMA = 1.4    # the measured lattices' diatomic gas; P / (rho C^2) = 1 / gamma
 
 
 def kernel_radial(shape, dim, h):
-    """(dW/dr, d2W/dr2) as functions of r for kernel (47) ('cubic') or Wendland C2 of
-    support 2h (src/core/kernel.h)."""
+    """(dW/dr, d2W/dr2) as functions of r for kernel (47) ('cubic', tools/kernel_moments.py)
+    or Wendland C2 of support 2h (src/core/kernel.h)."""
     if shape == "cubic":
-        norm = {1: 1.0 / (1.5 * h), 2: 1.0 / (0.7 * math.pi * h * h),
-                3: 1.0 / (math.pi * h ** 3)}[dim]
-
-        def d1(r):
-            p = r / h
-            return norm / h * np.where(p < 1, (-3.0 + 2.25 * p) * p,
-                                       np.where(p < 2, -0.75 * (2.0 - p) ** 2, 0.0))
-
-        def d2(r):
-            p = r / h
-            return norm / h ** 2 * np.where(p < 1, -3.0 + 4.5 * p,
-                                            np.where(p < 2, 1.5 * (2.0 - p), 0.0))
-        return d1, d2
+        norm = kernel_moments.inverse_norm(dim, h)
+        first = np.vectorize(kernel_moments.shape_derivative, otypes=[float])
+        second = np.vectorize(kernel_moments.shape_second_derivative, otypes=[float])
+        return (lambda r: norm / h * first(r / h)), (lambda r: norm / h ** 2 * second(r / h))
+    # Wendland C2: (1-q)^n (1+nq), q = r/(2h), n = 3 (1D) or 4 (2D, 3D); its derivatives in q
+    # are -n(n+1) q (1-q)^(n-1) and -n(n+1) [(1-q)^(n-1) - (n-1) q (1-q)^(n-2)]
     norm = {1: 5.0 / (8.0 * h), 2: 7.0 / (4.0 * math.pi * h * h),
             3: 21.0 / (16.0 * math.pi * h ** 3)}[dim]
-    if dim == 1:
-        def d1(r):
-            q = r / (2.0 * h)
-            return norm / (2.0 * h) * np.where(q < 1, -12.0 * q * (1.0 - q) ** 2, 0.0)
-
-        def d2(r):
-            q = r / (2.0 * h)
-            return norm / (2.0 * h) ** 2 * np.where(
-                q < 1, -12.0 * (1.0 - q) ** 2 + 24.0 * q * (1.0 - q), 0.0)
-        return d1, d2
+    n = 3 if dim == 1 else 4
+    c = n * (n + 1)
 
     def d1(r):
         q = r / (2.0 * h)
-        return norm / (2.0 * h) * np.where(q < 1, -20.0 * q * (1.0 - q) ** 3, 0.0)
+        return norm / (2.0 * h) * np.where(q < 1, -c * q * (1.0 - q) ** (n - 1), 0.0)
 
     def d2(r):
         q = r / (2.0 * h)
         return norm / (2.0 * h) ** 2 * np.where(
-            q < 1, -20.0 * (1.0 - q) ** 3 + 60.0 * q * (1.0 - q) ** 2, 0.0)
+            q < 1, -c * ((1.0 - q) ** (n - 1) - (n - 1) * q * (1.0 - q) ** (n - 2)), 0.0)
     return d1, d2
 
 
