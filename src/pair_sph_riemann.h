@@ -98,7 +98,8 @@ class PairSPHRiemann : public Pair {
  protected:
   // the keywords as given (NOT_GIVEN: the default of the method, resolved in init_style)
   static constexpr int NOT_GIVEN = -1;
-  int method_choice, solver_choice, continuity_choice, correction_choice, limiter_choice;
+  int method_choice, solver_choice, continuity_choice, correction_choice, limiter_choice,
+      work_choice;
   double smoothing_choice, growth_choice, artificial_stress_choice;
   // in effect for this run
   int method;                    // METHOD_PAPER or METHOD_MUSCL
@@ -118,6 +119,7 @@ class PairSPHRiemann : public Pair {
   int plane_stress_on;           // 2D solids: thin plate, sigma^zz = 0 (P = S^zz)
   int transport_contact;         // particles move with the mean of their contact velocities
   int gradient_correction;       // renormalised kernel gradient (L = M^-1 per particle)
+  int work_volume;               // method muscl fluids: core/gas_pair_terms.h work volume
   double artificial_stress_epsilon;    // method muscl solids: epsilon of GMS (4.11), 0: off
   // walls: atom types whose pressure is extrapolated from the fluid (core/wall_pressure.h)
   std::string wall_types;         // as given ("" = none), resolved in init_style

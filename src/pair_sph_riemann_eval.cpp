@@ -189,6 +189,7 @@ void PairSPHRiemann::eval()
   const int nlocal = atom->nlocal;
   [[maybe_unused]] const int ntypes = atom->ntypes;
   const KernelShape shape = kernel_shape;    // loop-invariant: the branch in kernel.h predicts
+  [[maybe_unused]] const bool volume_work = RECONSTRUCT && work_volume;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -408,8 +409,11 @@ void PairSPHRiemann::eval()
           pj_g.velocity_r = vj[0] * gx + vj[1] * gy + vj[2] * gz;
           star_g.velocity = ux * gx + uy * gy + uz * gz;
         }
-        const GasPairTerms t =
-            gas_pair_terms<CONTINUITY>(pi_g, pj_g, star_g, h, dw, continuity_factor);
+        // method muscl: the pair's work shared by the particles' own volume changes
+        // (work volume, core/gas_pair_terms.h); the paper's (15)-(16) otherwise
+        const GasPairTerms t = volume_work
+            ? volume_gas_pair_terms<CONTINUITY>(pi_g, pj_g, star_g, h, dw, continuity_factor)
+            : gas_pair_terms<CONTINUITY>(pi_g, pj_g, star_g, h, dw, continuity_factor);
         if constexpr (TRANSPORT) {
           // each particle moves with the mean of its pairs' jump e
           const double w = kernel_value<DIM>(r, h, shape);

@@ -56,7 +56,7 @@ static constexpr double SOLID_ARTIFICIAL_STRESS = 0.3;
 void PairSPHRiemann::set_defaults()
 {
   method_choice = solver_choice = continuity_choice = correction_choice = limiter_choice =
-      NOT_GIVEN;
+      work_choice = NOT_GIVEN;
   smoothing_choice = 0.0;             // not given
   artificial_stress_choice = -1.0;    // not given
   method = METHOD_PAPER;
@@ -77,6 +77,7 @@ void PairSPHRiemann::set_defaults()
   plane_stress_on = 0;
   transport_contact = 0;
   gradient_correction = 0;
+  work_volume = 0;
   artificial_stress_epsilon = 0.0;
   wall_types.clear();
 }
@@ -100,7 +101,7 @@ static int keyword_choice(LAMMPS *lmp, const std::string &key, const std::string
                           [plane strain|stress]
                           [continuity contact|mean] [continuity_factor C]
                           [correction none|gradient] [transport particle|contact]
-                          [artificial_stress EPSILON] [wall TYPES]
+                          [work contact|volume] [artificial_stress EPSILON] [wall TYPES]
 ------------------------------------------------------------------------- */
 
 void PairSPHRiemann::settings(int narg, char **arg)
@@ -155,6 +156,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
       iarg += 2;    // four words in all
     } else if (key == "correction") {
       correction_choice = keyword_choice(lmp, key, value, {"none", "gradient"});
+    } else if (key == "work") {
+      work_choice = keyword_choice(lmp, key, value, {"contact", "volume"});
     } else if (key == "transport") {
       transport_contact = keyword_choice(lmp, key, value, {"particle", "contact"});
     } else if (key == "plane") {
@@ -311,6 +314,14 @@ void PairSPHRiemann::resolve_method()
                  solver_choice == EXACT ? "exact" : "twoshock");
     solver = given_or(solver_choice, strength_on ? ACOUSTIC : TWO_SHOCK);
     continuity_mean = 1;
+    if (strength_on && work_choice != NOT_GIVEN)
+      error->all(FLERR,
+                 "Pair style sph/riemann: work {} applies to fluid scenes (with a material of "
+                 "shear modulus G every pair takes method muscl's solid path)",
+                 work_choice ? "volume" : "contact");
+    // fluids: the work of each pair shared by the particles' own volume changes, which the
+    // summed density follows (core/gas_pair_terms.h); work contact: the paper's (15)-(16)
+    work_volume = strength_on ? 0 : given_or(work_choice, 1);
     limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
     if (!strength_on && artificial_stress_choice > 0.0)
       error->all(FLERR,
@@ -341,6 +352,11 @@ void PairSPHRiemann::resolve_method()
                  "Pair style sph/riemann: artificial_stress {} applies to method muscl (the "
                  "paper's solid scheme has none)",
                  artificial_stress_choice);
+    if (work_choice == 1)
+      error->all(FLERR,
+                 "Pair style sph/riemann: work volume belongs to method muscl (it shares a pair's "
+                 "work by the volume changes of the summed density; method paper integrates (14))");
+    work_volume = 0;
     artificial_stress_epsilon = 0.0;
     solver = given_or(solver_choice, ACOUSTIC);
     continuity_mean = given_or(continuity_choice, 0);

@@ -24,6 +24,9 @@
 
 #include "riemann_acoustic.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace RiemannSPH {
 
 // CONTACT: (14) with U*; MEAN: (6) with the pair means; CONTACT_TRANSPORT: (14) for
@@ -94,6 +97,76 @@ inline GasPairTerms gas_pair_terms(const GasParticle &pi, const GasParticle &pj,
 inline ContactState mean_contact(const GasParticle &pi, const GasParticle &pj)
 {
   return {0.5 * (pi.velocity_r + pj.velocity_r), 0.5 * (pi.pressure + pj.pressure)};
+}
+
+/* ----------------------------------------------------------------------
+   Method muscl's pair work for fluids (pair_style ... work volume; our
+   extension, doc/theory.md section 15).  Its density is the number-density
+   sum rho_i = m_i sum_j W_ij, so a particle's volume V_i = m_i / rho_i
+   changes at the rate of the particles' own motion,
+     m_i d e_i/dt |reversible = P_i V_i^2 sum_j (U_i^R - U_j^R) (-W'/h),
+   and the momentum equation of that density (the Lagrangian one of
+   number-density SPH: Hopkins, MNRAS 428 (2013) 2840, his general form with
+   unit particle weights; Saitoh & Makino, ApJ 768 (2013) 44; with a Riemann
+   solver in it: Yuasa & Mori, arXiv:2312.03224) is
+     m_i d U_i/dt = sum_j (P_i V_i^2 + P_j V_j^2) W'/h e_R.
+   Here the pair pressure is the contact solution P*:
+     force_r = P* (V_i^2 + V_j^2) W'/h,
+   which on one lattice (V_i = V_j) is the paper's 2 m_i m_j P* / (rho_i
+   rho_j) W'/h of (15).  Its work on the pair's relative motion,
+   -force_r (U_i - U_j), is shared as
+     m_i d E_i/dt = -force_r (U_i - U_s),  m_j d E_j/dt = force_r (U_j - U_s)
+   (total energy conserved for any U_s), with U_s between
+     U_v = theta_j U_i + theta_i U_j,  theta_i = V_i^2 / (V_i^2 + V_j^2),
+   where each particle's energy changes by P* times its own volume change
+   (the share that follows the summed density), and the contact velocity
+   U* of the paper's (16), where each particle's energy changes by the
+   contact's energy flux P* U* (Godunov's flux, Inutsuka, J. Comput. Phys.
+   179 (2002) 238): U_s = U_v + phi (U* - U_v).  The flux part moves energy
+   between particles that have not moved yet (the two sides of a pressure
+   step at rest: F (U* - U_v)), which the summed volume cannot follow: at a
+   contact discontinuity it heats the light side and cools the dense one
+   by tens of per cent in entropy (doc/validation.md section 0).  But a
+   particle swept by a wave much stronger than its own stiffness (a blast's
+   first step, a shock into cold gas) gets its shock heating only through
+   that flux: its own volume share is P* dV with P* far above its pressure,
+   and in an expanding pair that would drain its energy below zero.  So
+     phi = (|P_i - P_j| / (|P_i - P_j| + min(rho_i C_i^2, rho_j C_j^2)))^2,
+   the strength of the pair's pressure step against the softer side's
+   stiffness, squared: 0 at a contact (equal pressures) and for the weak
+   waves of smooth flow (second order in the step), 1 where the step
+   dwarfs the stiffness (a cold gas: C = 0).
+------------------------------------------------------------------------- */
+
+// phi of the header: the share of the contact flux in a gas pair's work
+inline double contact_flux_weight(const GasParticle &pi, const GasParticle &pj)
+{
+  const double step = std::fabs(pi.pressure - pj.pressure);
+  const double stiffness = std::min(pi.impedance * pi.impedance / pi.rho,
+                                    pj.impedance * pj.impedance / pj.rho);    // rho C^2
+  const double sum = step + stiffness;
+  if (!(sum > 0.0)) return 0.0;
+  const double strength = step / sum;
+  return strength * strength;
+}
+
+// The pair terms of work volume (the header): force and energy shares as above, the
+// density rates those of gas_pair_terms<FORM> (method muscl sums its density instead)
+template <ContinuityForm FORM = ContinuityForm::MEAN>
+inline GasPairTerms volume_gas_pair_terms(const GasParticle &pi, const GasParticle &pj,
+                                          const ContactState &star, double h, double dw,
+                                          double continuity_factor = 2.0)
+{
+  GasPairTerms t = gas_pair_terms<FORM>(pi, pj, star, h, dw, continuity_factor);
+  const double vi = pi.mass / pi.rho, vj = pj.mass / pj.rho;
+  const double vi2 = vi * vi, vj2 = vj * vj;
+  t.force_r = star.pressure * (vi2 + vj2) * dw / h;
+  const double theta_i = vi2 / (vi2 + vj2);
+  const double u_volume = (1.0 - theta_i) * pi.velocity_r + theta_i * pj.velocity_r;
+  const double u_split = u_volume + contact_flux_weight(pi, pj) * (star.velocity - u_volume);
+  t.de_i = -t.force_r * (pi.velocity_r - u_split) / pi.mass;
+  t.de_j = t.force_r * (pj.velocity_r - u_split) / pj.mass;
+  return t;
 }
 
 }    // namespace RiemannSPH

@@ -146,13 +146,15 @@ def run_idealgas(out, lammps_source):
                     lammps_source)
 
 
-def run_riemann(out, lammps_source, method="muscl"):
+def run_riemann(out, lammps_source, method="muscl", extra=""):
     """examples/lammps-shock-tube/in.shock2d through tools/lmp (which builds the plugin first)
-    with pair method METHOD (the default muscl, or paper), its dump in OUT: (result dict,
-    (x, rho) at t = 20)."""
-    output = _run(runner.command(["-in", "examples/lammps-shock-tube/in.shock2d", "-log", "none",
-                                  "-nocite", "-var", "out", out, "-var", "method", method],
-                                 lmp=REPO / "tools/lmp"), REPO)
+    with pair method METHOD (the default muscl, or paper) and the pair keywords EXTRA, its
+    dump in OUT: (result dict, (x, rho) at t = 20)."""
+    args = ["-in", "examples/lammps-shock-tube/in.shock2d", "-log", "none", "-nocite",
+            "-var", "out", out, "-var", "method", method]
+    if extra:
+        args += ["-var", "extra", extra]
+    output = _run(runner.command(args, lmp=REPO / "tools/lmp"), REPO)
     _, _, cols = dumps.read_last_snapshot(out / "riemann.dump")
     return _measure(output, "sph/riemann", cols["x"], cols["c_state[1]"], lammps_source)
 

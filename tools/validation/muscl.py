@@ -25,8 +25,12 @@ def _run(example, variables, check=False):
 
 
 # Noh variants: the default, the default with the corrected pair direction that method
-# muscl used in 1D before (doc/theory.md section 15), the paper's scheme
-NOH_VARIANTS = [("muscl", ""), ("muscl", "correction gradient"), ("paper", "")]
+# muscl used in 1D before (doc/theory.md section 15), the default with the paper's energy
+# shares (16) (work contact, method muscl before 2026-12-21), the paper's scheme
+NOH_VARIANTS = [("muscl", ""), ("muscl", "correction gradient"), ("muscl", "work contact"),
+                ("paper", "")]
+# Sod's problems: the default, the paper's energy shares, the paper's scheme
+SOD_VARIANTS = [("muscl", ""), ("muscl", "work contact"), ("paper", "")]
 
 
 def noh(tmp):
@@ -52,12 +56,13 @@ def noh(tmp):
 def sod(tmp):
     rows = []
     for case in ("paper", "sod"):
-        for method in ("muscl", "paper"):
+        for method, extra in SOD_VARIANTS:
+            label = (method + " " + extra).strip()
             for n in SOD_NS:
-                out = tmp / ("sod_%s_%s_%d" % (case, method, n))
+                out = tmp / ("sod_%s_%s_%d" % (case, label.replace(" ", "_"), n))
                 done, loop = _run("sod/in.sod", [("N", n), ("method", method), ("case", case),
-                                                 ("out", out)])
-                row = {"case": case, "method": method, "n": n, "loop": loop}
+                                                 ("extra", extra), ("out", out)])
+                row = {"case": case, "method": label, "n": n, "loop": loop}
                 if done.returncode != 0:
                     row["error"] = lammps.error_line(done.stdout)
                 else:
@@ -75,11 +80,13 @@ def order(l1, ns):
 def blast(tmp):
     rows = []
     wave = exact_riemann.wave_pattern(BLAST_LEFT, BLAST_RIGHT)
-    for method, solver in (("muscl", "twoshock"), ("muscl", "exact"), ("paper", "exact")):
-        out = tmp / ("blast_%s_%s" % (method, solver))
+    for method, solver, extra in (("muscl", "twoshock", ""), ("muscl", "exact", ""),
+                                  ("muscl", "twoshock", "work contact"), ("paper", "exact", "")):
+        label = (method + " " + extra).strip()
+        out = tmp / ("blast_%s_%s" % (label.replace(" ", "_"), solver))
         done, loop = _run("blast/in.blast", [("N", 400), ("method", method), ("solver", solver),
-                                             ("out", out)])
-        row = {"method": method, "solver": solver, "loop": loop}
+                                             ("extra", extra), ("out", out)])
+        row = {"method": label, "solver": solver, "loop": loop}
         if done.returncode != 0:
             row["error"] = lammps.error_line(done.stdout)
         else:
@@ -100,9 +107,12 @@ def shock2d(tmp):
     out = tmp / "shock2d_muscl"
     ideal, _ = shock_tube.run_idealgas(out, source)
     muscl, _ = shock_tube.run_riemann(out, source, method="muscl")
+    contact, _ = shock_tube.run_riemann(tmp / "shock2d_work_contact", source, method="muscl",
+                                        extra="work contact")
     out2 = tmp / "shock2d_paper"
     paper, _ = shock_tube.run_riemann(out2, source, method="paper")
-    return {"sph/idealgas": ideal, "method muscl": muscl, "method paper": paper}
+    return {"sph/idealgas": ideal, "method muscl": muscl, "method muscl work contact": contact,
+            "method paper": paper}
 
 
 def gasbox_cost(tmp):
@@ -134,7 +144,7 @@ def section(tmp):
     l1 = {r["n"]: r["l1_rho"] for r in muscl_noh}
     orders = {}
     for case in ("paper", "sod"):
-        for method in ("muscl", "paper"):
+        for method in [(m + " " + e).strip() for m, e in SOD_VARIANTS]:
             pts = [(r["n"], r["rho"]) for r in sod_rows
                    if r["case"] == case and r["method"] == method and "rho" in r]
             orders[(case, method)] = order([p[1] for p in pts], [p[0] for p in pts]) \
@@ -155,13 +165,21 @@ def section(tmp):
               "| blast shell within 10 %% of %.2f at 400 particles (median) | %.4f | %s |" % (
                   rho_shell, muscl_blast["median"], "yes" if abs(muscl_blast["median"] / rho_shell - 1) <= 0.1 else "no"),
               "| shock2d L1(rho)/0.75 <= 0.008 at s = 1 | %.4f | %s |" % (s2d_l1, "yes" if s2d_l1 <= 0.008 else "no"),
-              "", "Why the misses: on shock2d the 2D lattice's free ends and the rarefaction "
-              "keep part of the paper scheme's plateau bias. The Noh rows `muscl correction "
+              "", "Why the misses: on shock2d the start-up error of the two particles at the "
+              "initial jump stays at the contact (a density spike and dip of one particle each, "
+              "of the same height at every s), and the contact, the shock and the rarefaction's "
+              "ends are spread over a few particles each. The rows `muscl work contact` show "
+              "method muscl with the paper's energy shares (16), its default before 2026-12-21: "
+              "each particle's energy changes at the contact velocity while its summed volume "
+              "follows its own, which moves energy across the contact discontinuity and widens "
+              "its entropy error (theory section 15: shock2d %.4f against %.4f with the "
+              "default). The Noh rows `muscl correction "
               "gradient` show the 1D scheme with the corrected pair direction (L_i + L_j) e / 2 "
               "that method muscl used before: it grows entropy waves of 5-8 spacings at rest "
               "(theory section 15, test_quiescent.py), which amplified the uneven entropy the "
               "wall heating leaves at the centre, and its L1 stops falling with N; the default "
-              "1D pair force uses the plain kernel gradient.", ""]
+              "1D pair force uses the plain kernel gradient." % (
+                  s2d["method muscl work contact"]["l1_rho"], s2d_l1), ""]
     lines += ["### Planar Noh (`examples/noh`, `tools/noh_report.py`)", "",
               "gamma 5/3, cold gas at u = +1 | -1, t = 0.6; L1 = integral over [0.5, 1.5] of "
               "|rho - rho_exact| dx (Spheral's measure: GSPH 0.0484, CRKSPH 0.0506, SPH 0.0538 at "

@@ -287,6 +287,16 @@ def test_artificial_stress_belongs_to_solids_under_method_muscl():
                      "artificial_stress 0.3 applies to method muscl")
 
 
+def test_work_belongs_to_fluids_under_method_muscl():
+    # work volume shares a pair's work by the summed density's volume changes: method paper
+    # integrates (14) instead, and solids take method muscl's solid path
+    expect_run_error("method paper work volume", "gas-gamma1.4", "",
+                     "work volume belongs to method muscl")
+    expect_run_error("work contact", "aluminium-elastic", "", "work contact applies to fluid")
+    expect_error(BOX + "pair_style sph/riemann work godunov",
+                 "work must be contact or volume, not 'godunov'")
+
+
 def test_yield_stress_without_shear_modulus(tmp_path):
     bad = tmp_path / "bad.materials"
     bad.write_text("# UNITS: si\nal linear rho0 2700 K 73e9 Y0 3e8\n")

@@ -49,11 +49,13 @@ X0 = 0.05
 
 
 def run_sod(tmp_path, n, continuity="contact", scheme="euler", transport="particle",
-            method="paper", case="paper"):
+            method="paper", case="paper", keywords=""):
     """Runs examples/sod; method paper (the default here: most tests below are about the
     paper's scheme) or muscl (then continuity and transport do not apply and the scheme is
-    the method's default, kdk)."""
+    the method's default, kdk); KEYWORDS: more pair_style keywords (-var extra)."""
     extra = ("N", n, "method", method, "case", case)
+    if keywords:
+        extra += ("extra", keywords)
     if method == "paper":
         extra += ("continuity", continuity, "scheme", scheme, "transport", transport)
     else:
@@ -186,3 +188,37 @@ def test_double_rarefaction_to_near_vacuum(tmp_path):
         np.testing.assert_allclose(1.0 - xs[::-1], xs, rtol=0, atol=2e-6)
         np.testing.assert_allclose(-us[::-1], us, rtol=0, atol=2e-5)
     assert l1[400] < 0.01 and l1[400] < l1[200], l1
+
+
+def entropy_errors(columns, n):
+    """|A / A_exact - 1| of the particles of Sod's (1978) star region at t = 0.2 (between the
+    rarefaction tail and the shock, 4 spacings clear of both), A = P / rho^gamma the specific
+    entropy: exact 1 for the left gas (ids 1..n: the example creates the high-pressure half
+    [-L/2, L/2] first) and p* / rho*_R^gamma for the shocked right gas."""
+    left, right = dict(rho=1.0, u=0.0, p=1.0, gamma=1.4), dict(rho=0.125, u=0.0, p=0.1, gamma=1.4)
+    waves = exact_riemann.wave_pattern(left, right)
+    x, rho, e = columns["x"], columns["c_state[1]"], columns["c_state[2]"]
+    entropy = 0.4 * rho * e / rho ** 1.4
+    exact = np.where(columns["id"] <= n, 1.0, waves["p_star"] / waves["rho_star_r"] ** 1.4)
+    dx, t = 1.0 / n, 0.2
+    star = (x > 0.5 + waves["left"][2] * t + 4 * dx) & (x < 0.5 + waves["right"][1] * t - 4 * dx)
+    return np.abs(entropy[star] / exact[star] - 1.0)
+
+
+def test_contact_keeps_each_gas_entropy(tmp_path):
+    """Sod (1978) at N = 400, method muscl: between the rarefaction and the shock every
+    particle keeps its own gas's specific entropy (both gases are isentropic there; the right
+    one was shocked once) within 10 %, but for the two particles of the initial jump, whose
+    start-up error (as Noh's wall heating, every scheme without initial smoothing has one)
+    stays with them. With `work contact` (the paper's energy shares (16) at the contact
+    velocity) the contact's energy flux moves energy across the contact discontinuity, which
+    the summed volumes cannot follow: the error spreads beyond those two particles (the light
+    gas's next particles end with tens of per cent too much entropy, doc/pair_sph_riemann.md)."""
+    for keywords, most in (("", 2), ("work contact", None)):
+        _, columns = run_sod(tmp_path / (keywords or "default").replace(" ", "_"), 400,
+                             method="muscl", case="sod", keywords=keywords)
+        off = int((entropy_errors(columns, 400) > 0.1).sum())
+        if most is not None:
+            assert off <= most, (keywords, off)
+        else:
+            assert off > 2, (keywords, off)
