@@ -139,6 +139,10 @@ def section(tmp):
     s2d = shock2d(tmp)
     cost = gasbox_cost(tmp)
     muscl_noh = [r for r in noh_rows if r["method"] == "muscl" and "l1_rho" in r]
+
+    def noh_l1(label, n):
+        return next((r["l1_rho"] for r in noh_rows
+                     if r["method"] == label and r["n"] == n and "l1_rho" in r), float("nan"))
     lines = ["## 0. Method muscl (the default for ideal gases) against the paper's scheme", ""]
     # summary against the targets of the issue
     l1 = {r["n"]: r["l1_rho"] for r in muscl_noh}
@@ -173,13 +177,18 @@ def section(tmp):
               "each particle's energy changes at the contact velocity while its summed volume "
               "follows its own, which moves energy across the contact discontinuity and widens "
               "its entropy error (theory section 15: shock2d %.4f against %.4f with the "
-              "default). The Noh rows `muscl correction "
-              "gradient` show the 1D scheme with the corrected pair direction (L_i + L_j) e / 2 "
-              "that method muscl used before: it grows entropy waves of 5-8 spacings at rest "
-              "(theory section 15, test_quiescent.py), which amplified the uneven entropy the "
-              "wall heating leaves at the centre, and its L1 stops falling with N; the default "
-              "1D pair force uses the plain kernel gradient." % (
-                  s2d["method muscl work contact"]["l1_rho"], s2d_l1), ""]
+              "default). On Noh (equal masses: no contact) the paper's shares are the more "
+              "accurate, L1 %.4g against %.4g at N = 400, with a shallower wall-heating dip. "
+              "The Noh rows `muscl correction gradient` show the 1D scheme with the corrected "
+              "pair direction (L_i + L_j) e / 2 that method muscl used before: with the paper's "
+              "energy shares it grew entropy waves of 5-8 spacings at rest (theory section 15, "
+              "test_quiescent.py), which amplified the uneven entropy the wall heating leaves at "
+              "the centre until its L1 stopped falling with N; with work volume it converges "
+              "(%.4g at N = 800, the plain gradient %.4g), and the 1D default keeps the plain "
+              "kernel gradient." % (
+                  s2d["method muscl work contact"]["l1_rho"], s2d_l1,
+                  noh_l1("muscl work contact", 400), noh_l1("muscl", 400),
+                  noh_l1("muscl correction gradient", 800), noh_l1("muscl", 800)), ""]
     lines += ["### Planar Noh (`examples/noh`, `tools/noh_report.py`)", "",
               "gamma 5/3, cold gas at u = +1 | -1, t = 0.6; L1 = integral over [0.5, 1.5] of "
               "|rho - rho_exact| dx (Spheral's measure: GSPH 0.0484, CRKSPH 0.0506, SPH 0.0538 at "
