@@ -25,6 +25,10 @@ BAR_CL = math.sqrt((BAR_K + 4.0 * BAR_G / 3.0) / BAR_RHO)
 BAR_STRESS = -BAR_RHO * BAR_CL * BAR_V          # the plateau sigma_xx behind the fronts
 BAR_STYLES = (("riemann", "sph/riemann", BAR_INPUT, "riemann_N%d.dump", "v_sigma"),
               ("ulsph", "smd/ulsph (LAMMPS)", BAR_ULSPH_INPUT, "ulsph_N%d.dump", "c_stress[1]"))
+# each style's kernel support in lattice spacings: sph/riemann 2 eta D with method muscl's
+# 3D smoothing for solids eta = 1.5 (SOLID_MUSCL_SMOOTHING of src/pair_sph_riemann_settings.cpp,
+# doc/pair_sph_riemann.md), D = dx on this lattice; smd/ulsph r_i + r_j = 2 dx
+BAR_SUPPORT = {"riemann": 3.0, "ulsph": 2.0}
 
 
 @dataclasses.dataclass
@@ -37,7 +41,8 @@ class BarPoint:
     plateau: float       # mean sigma_xx in the inner half of the plateau / exact - 1
     front: float         # mean distance of the two half-plateau crossings from the exact
                          # fronts, in lattice spacings (> 0: ahead)
-    neighbours: float    # particles within 2 dx, per particle (both of a pair count)
+    neighbours: float    # particles within the style's kernel support (BAR_SUPPORT), per
+                         # particle (both of a pair count)
     profile: tuple       # (x, sigma) sorted by x, for the figure
 
     @property
@@ -57,14 +62,14 @@ def bar_exact(x, t):
     return np.where(np.abs(x - 0.5 * BAR_L) < BAR_CL * t, BAR_STRESS, 0.0)
 
 
-def kernel_neighbours(x, y, z, dx, ly, lz):
-    """Mean number of other particles within 2 dx (periodic in y and z)."""
+def kernel_neighbours(x, y, z, support, ly, lz):
+    """Mean number of other particles within the distance SUPPORT (periodic in y and z)."""
     import numpy as np
     from scipy.spatial import cKDTree
     base = np.column_stack([x, y, z])
     images = [base + [0.0, a * ly, b * lz] for a in (-1, 0, 1) for b in (-1, 0, 1)]
     tree = cKDTree(np.vstack(images))
-    counts = tree.query_ball_point(base, r=2.0 * dx * (1.0 - 1e-9), return_length=True)
+    counts = tree.query_ball_point(base, r=support * (1.0 - 1e-9), return_length=True)
     return float(np.mean(counts) - 1.0)
 
 
@@ -128,8 +133,9 @@ def bench_bar(runner, mode):
         l1, plateau, front = bar_errors(cols["x"], cols[column], run.final_time, dx)
         order = cols["x"].argsort()
         points.append(BarPoint(style, n, run, run.final_time, l1, plateau, front,
-                               kernel_neighbours(cols["x"], cols["y"], cols["z"], dx,
-                                                 BAR_NY * dx, BAR_NY * dx),
+                               kernel_neighbours(cols["x"], cols["y"], cols["z"],
+                                                 BAR_SUPPORT[style] * dx, BAR_NY * dx,
+                                                 BAR_NY * dx),
                                (cols["x"][order], cols[column][order])))
     return points
 
@@ -218,15 +224,19 @@ def bar_section(points, figure, stamp_md, mode):
         "-rho C^l v = %.2f MPa at rest between them; both runs stop when the fronts have run "
         "L/4 (t = %.4g us), before they reach the free ends. Both styles run in the same "
         "LAMMPS binary on one rank with the same particles (simple cubic lattice of spacing "
-        "dx = L/N, N = %s along x) and the same kernel support 2 dx, so the same neighbours "
-        "within the kernel (the 'kernel neighbours' column, counted from the final positions "
-        "by tools/bench: other particles within 2 dx)."
+        "dx = L/N, N = %s along x), each with its default kernel: sph/riemann's support is "
+        "2 eta D = %g dx (method muscl's 3D smoothing eta = 1.5 for solids), smd/ulsph's "
+        "r_i + r_j = %g dx, so sph/riemann's kernel holds (%g/%g)^3 = %.1fx the neighbours "
+        "(the 'kernel neighbours' column, counted from the final positions by tools/bench: "
+        "other particles within the style's support)."
         % (BAR_L, BAR_RHO, BAR_K / 1e9, BAR_G / 1e9, BAR_V, BAR_NY, BAR_NY, BAR_CL,
-           BAR_STRESS / 1e6, 0.25 * BAR_L / BAR_CL * 1e6, ", ".join(str(n) for n in ns)))
+           BAR_STRESS / 1e6, 0.25 * BAR_L / BAR_CL * 1e6, ", ".join(str(n) for n in ns),
+           BAR_SUPPORT["riemann"], BAR_SUPPORT["ulsph"], BAR_SUPPORT["riemann"],
+           BAR_SUPPORT["ulsph"], (BAR_SUPPORT["riemann"] / BAR_SUPPORT["ulsph"]) ** 3))
     out.append("")
     out.append(
         "- sph/riemann: `examples/elastic-bar/in.bar -var N N -var ny %d -var out DIR`, "
-        "material aluminium-elastic, the contact-Riemann strength path, time step (B.17) with "
+        "material aluminium-elastic, the default method muscl for solids, time step (B.17) with "
         "beta 0.3, `neighbor 0.3dx`, newton on (half list), the pair cutoff leaves room for "
         "the particles to grow (growth 1.25)." % BAR_NY)
     out.append(

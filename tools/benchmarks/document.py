@@ -194,11 +194,13 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
         a = next((p for p in extra.bar if p.style == "riemann" and p.n == finest), None)
         b = next((p for p in extra.bar if p.style == "ulsph" and p.n == finest), None)
         if a and b:
-            summary.append("On an elastic bar (%d particles, the same kernel neighbours) "
+            summary.append("On an elastic bar (%d particles, each style's default kernel: "
+                           "sph/riemann's holds %.1fx smd/ulsph's neighbours) "
                            "sph/riemann runs at %.2fx the particle-steps/s of LAMMPS's "
                            "smd/ulsph, reaches the end time in %.2fx %s loop time, with %.2fx "
                            "the L1 stress error of smd/ulsph."
-                           % (a.run.atoms, a.run.particle_steps_per_s
+                           % (a.run.atoms, a.neighbours / b.neighbours,
+                              a.run.particle_steps_per_s
                               / b.run.particle_steps_per_s,
                               max(b.run.loop_time / a.run.loop_time,
                                   a.run.loop_time / b.run.loop_time),

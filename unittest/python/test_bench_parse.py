@@ -122,7 +122,7 @@ def test_bar_measures_on_the_exact_profile():
     l1, plateau, front = bench.bar_errors(x, bench.bar_exact(x, t), t, dx)
     assert l1 == 0.0 and abs(plateau) < 1e-12 and abs(front) <= 0.5
     # a perfect lattice: 26 neighbours within 2 dx inside, 17 in the two end columns
-    assert bench.kernel_neighbours(x, y, z, dx, ny * dx, ny * dx) == pytest.approx(
+    assert bench.kernel_neighbours(x, y, z, 2 * dx, ny * dx, ny * dx) == pytest.approx(
         (26 * (n - 2) + 17 * 2) / n)
 
 
