@@ -28,7 +28,7 @@ plots them and writes its part of the document):
 16. sedov: Sedov-Taylor blasts in 2D and 3D against the similarity solution.
 
 Run through tools/validate (which builds the plugin and sets the environment of
-tools/env.sh); `tools/validate --only NAME` (muscl, blast, heat, ..., sedov) runs one section and
+tools/env.sh); `tools/validate --only NAME` (muscl, stability, blast, heat, ..., sedov) runs one section and
 replaces it in the document, which then says so under its header.
 """
 
@@ -68,7 +68,8 @@ def header():
 
 # the sections that run alone: module name -> module (their section(tmp) writes the section)
 ONE_SECTION = {m.__name__.split(".")[-1]: m for m in (
-    muscl, blast, heat, fig4, rubber, sliding, plate, impact, solids, piston, vacuum, sedov)}
+    muscl, stability, blast, heat, fig4, rubber, sliding, plate, impact, solids, piston, vacuum,
+    sedov)}
 
 
 def splice_section(old, new, name, date):

@@ -104,7 +104,9 @@ def line_section():
     return lines
 
 
-def section():
+def section(tmp=None):
+    """Section 5 (its runs keep their own scratch folders: TMP, for tools/validate --only,
+    is not used)."""
     lines = ["## 5. Stability limit of the Courant factor beta (B.17)", "",
              "The paper found (B.17) stable for beta <= 0.8. Measured here: the 3D air box at rest on a "
              "perfect lattice (6^3 particles, speed 0, so any motion grows from round-off), 600 steps, "
