@@ -113,7 +113,7 @@ inline ContactState mean_contact(const GasParticle &pi, const GasParticle &pj)
    Here the pair pressure is the contact solution P*:
      force_r = P* (V_i^2 + V_j^2) W'/h,
    which on one lattice (V_i = V_j) is the paper's 2 m_i m_j P* / (rho_i
-   rho_j) W'/h of (15).  Its work on the pair's relative motion,
+   rho_j) W'/h = 2 P* V_i V_j W'/h of (15).  Its work on the pair's relative motion,
    -force_r (U_i - U_j), is shared as
      m_i d E_i/dt = -force_r (U_i - U_s),  m_j d E_j/dt = force_r (U_j - U_s)
    (total energy conserved for any U_s), with U_s between
@@ -135,7 +135,12 @@ inline ContactState mean_contact(const GasParticle &pi, const GasParticle &pj)
    the strength of the pair's pressure step against the softer side's
    stiffness, squared: 0 at a contact (equal pressures) and for the weak
    waves of smooth flow (second order in the step), 1 where the step
-   dwarfs the stiffness (a cold gas: C = 0).
+   dwarfs the stiffness (a cold gas: C = 0).  The force takes the same
+   weight, force_r = P* ((1 - phi) (V_i^2 + V_j^2) + phi 2 V_i V_j) W'/h, so
+   that a strong step gets the paper's pair terms (15)-(16) whole: across a
+   strong shock into cold gas (V_j = 4 V_i) the number-density force is 2x
+   the paper's and pushes the cold particles ahead of the shock (measured:
+   the Noh and Sedov fronts run ahead, doc/theory.md section 15).
 ------------------------------------------------------------------------- */
 
 // phi of the header: the share of the contact flux in a gas pair's work
@@ -160,10 +165,11 @@ inline GasPairTerms volume_gas_pair_terms(const GasParticle &pi, const GasPartic
   GasPairTerms t = gas_pair_terms<FORM>(pi, pj, star, h, dw, continuity_factor);
   const double vi = pi.mass / pi.rho, vj = pj.mass / pj.rho;
   const double vi2 = vi * vi, vj2 = vj * vj;
-  t.force_r = star.pressure * (vi2 + vj2) * dw / h;
+  const double phi = contact_flux_weight(pi, pj);
+  t.force_r = star.pressure * ((1.0 - phi) * (vi2 + vj2) + phi * 2.0 * vi * vj) * dw / h;
   const double theta_i = vi2 / (vi2 + vj2);
   const double u_volume = (1.0 - theta_i) * pi.velocity_r + theta_i * pj.velocity_r;
-  const double u_split = u_volume + contact_flux_weight(pi, pj) * (star.velocity - u_volume);
+  const double u_split = u_volume + phi * (star.velocity - u_volume);
   t.de_i = -t.force_r * (pi.velocity_r - u_split) / pi.mass;
   t.de_j = t.force_r * (pj.velocity_r - u_split) / pj.mass;
   return t;

@@ -132,8 +132,9 @@ TEST(VolumeGasPairTerms, ConserveEnergy)
   EXPECT_NEAR(i.mass * t.de_i + j.mass * t.de_j + power, 0.0, 1e-12 * std::fabs(power));
 }
 
-// The force is P* (V_i^2 + V_j^2) W'/h with V = m / rho; on one lattice (equal volumes) it is
-// the paper's 2 m_i m_j P* / (rho_i rho_j) W'/h, so a lattice at rest feels the same forces
+// At equal pressures the force is P* (V_i^2 + V_j^2) W'/h with V = m / rho; on one lattice
+// (equal volumes) it is the paper's 2 m_i m_j P* / (rho_i rho_j) W'/h at any pressures, so a
+// lattice at rest feels the same forces; a pressure step blends in the paper's 2 P* V_i V_j
 TEST(VolumeGasPairTerms, ForceOfTheNumberDensity)
 {
   const double h = 0.9, dw = -0.4;
@@ -144,9 +145,15 @@ TEST(VolumeGasPairTerms, ForceOfTheNumberDensity)
   const GasPairTerms p = gas_pair_terms(i, j, star, h, dw);
   EXPECT_NEAR(v.force_r, star.pressure * (0.25 + 0.25) * dw / h, 1e-15);
   EXPECT_NEAR(v.force_r, p.force_r, 1e-14 * std::fabs(p.force_r));
-  const GasParticle k = particle(0.5, 0.5, 1.0, 1.4, -0.1);    // V_k = 1
+  const GasParticle k = particle(0.5, 0.5, 2.0, 1.4, -0.1);    // V_k = 1, P_k = P_i
+  EXPECT_EQ(contact_flux_weight(i, k), 0.0);
   EXPECT_NEAR(volume_gas_pair_terms(i, k, star, h, dw).force_r,
               star.pressure * (0.25 + 1.0) * dw / h, 1e-15);
+  const GasParticle l = particle(0.5, 0.5, 1.0, 1.4, -0.1);    // V_l = 1, P_l < P_i
+  const double phi = contact_flux_weight(i, l);
+  EXPECT_GT(phi, 0.0);
+  EXPECT_NEAR(volume_gas_pair_terms(i, l, star, h, dw).force_r,
+              star.pressure * ((1.0 - phi) * 1.25 + phi * 2.0 * 0.5) * dw / h, 1e-15);
 }
 
 // At equal pressures the contact flux has no share: each particle's energy changes by P*
@@ -195,6 +202,13 @@ TEST(VolumeGasPairTerms, StrongStepTakesTheContactFlux)
   const GasParticle shocked = particle(1.0, 4.0, 4.0 / 3.0, std::sqrt(5.0 / 9.0), 0.0);
   EXPECT_EQ(contact_flux_weight(cold_gas, shocked), 1.0);
   EXPECT_EQ(contact_flux_weight(cold_gas, cold_gas), 0.0);
+  // and there, across a density step (V_cold = 4 V_shocked), the paper's pair terms whole
+  const ContactState s = acoustic_star(shocked, cold_gas);
+  const GasPairTerms vs = volume_gas_pair_terms(shocked, cold_gas, s, h, dw);
+  const GasPairTerms ps = gas_pair_terms(shocked, cold_gas, s, h, dw);
+  EXPECT_NEAR(vs.force_r, ps.force_r, 1e-14 * std::fabs(ps.force_r));
+  EXPECT_NEAR(vs.de_i, ps.de_i, 1e-14 * std::fabs(ps.de_i));
+  EXPECT_NEAR(vs.de_j, ps.de_j, 1e-14 * std::fabs(ps.de_j));
 }
 
 // phi is the square of the step's strength against the softer side's rho C^2: small steps
