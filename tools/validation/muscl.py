@@ -18,6 +18,11 @@ BLAST_LEFT = (1.0, 0.0, 3.0e10, 1.3)
 BLAST_RIGHT = (1.0, 0.0, 1.0e5, 1.4)
 
 
+def variant_label(method, extra):
+    """The row label of a variant: the method and its extra pair keywords."""
+    return (method + " " + extra).strip()
+
+
 def _run(example, variables, check=False):
     done = lammps.run_example(example, variables, check=check)
     loops = lammps.loops(done.stdout)
@@ -36,7 +41,7 @@ SOD_VARIANTS = [("muscl", ""), ("muscl", "work contact"), ("paper", "")]
 def noh(tmp):
     rows = []
     for method, extra in NOH_VARIANTS:
-        label = (method + " " + extra).strip()
+        label = variant_label(method, extra)
         for n in NOH_NS if method == "muscl" else (100, 400):
             out = tmp / ("noh_%s_%d" % (label.replace(" ", "_"), n))
             done, loop = _run("noh/in.noh", [("N", n), ("method", method), ("extra", extra),
@@ -57,7 +62,7 @@ def sod(tmp):
     rows = []
     for case in ("paper", "sod"):
         for method, extra in SOD_VARIANTS:
-            label = (method + " " + extra).strip()
+            label = variant_label(method, extra)
             for n in SOD_NS:
                 out = tmp / ("sod_%s_%s_%d" % (case, label.replace(" ", "_"), n))
                 done, loop = _run("sod/in.sod", [("N", n), ("method", method), ("case", case),
@@ -82,7 +87,7 @@ def blast(tmp):
     wave = exact_riemann.wave_pattern(BLAST_LEFT, BLAST_RIGHT)
     for method, solver, extra in (("muscl", "twoshock", ""), ("muscl", "exact", ""),
                                   ("muscl", "twoshock", "work contact"), ("paper", "exact", "")):
-        label = (method + " " + extra).strip()
+        label = variant_label(method, extra)
         out = tmp / ("blast_%s_%s" % (label.replace(" ", "_"), solver))
         done, loop = _run("blast/in.blast", [("N", 400), ("method", method), ("solver", solver),
                                              ("extra", extra), ("out", out)])
@@ -148,7 +153,7 @@ def section(tmp):
     l1 = {r["n"]: r["l1_rho"] for r in muscl_noh}
     orders = {}
     for case in ("paper", "sod"):
-        for method in [(m + " " + e).strip() for m, e in SOD_VARIANTS]:
+        for method in [variant_label(m, e) for m, e in SOD_VARIANTS]:
             pts = [(r["n"], r["rho"]) for r in sod_rows
                    if r["case"] == case and r["method"] == method and "rho" in r]
             orders[(case, method)] = order([p[1] for p in pts], [p[0] for p in pts]) \

@@ -214,11 +214,10 @@ def test_contact_keeps_each_gas_entropy(tmp_path):
     velocity) the contact's energy flux moves energy across the contact discontinuity, which
     the summed volumes cannot follow: the error spreads beyond those two particles (the light
     gas's next particles end with tens of per cent too much entropy, doc/pair_sph_riemann.md)."""
-    for keywords, most in (("", 2), ("work contact", None)):
+    off = {}
+    for keywords in ("", "work contact"):
         _, columns = run_sod(tmp_path / (keywords or "default").replace(" ", "_"), 400,
                              method="muscl", case="sod", keywords=keywords)
-        off = int((entropy_errors(columns, 400) > 0.1).sum())
-        if most is not None:
-            assert off <= most, (keywords, off)
-        else:
-            assert off > 2, (keywords, off)
+        off[keywords] = int((entropy_errors(columns, 400) > 0.1).sum())
+    assert off[""] <= 2, off
+    assert off["work contact"] > 2, off
