@@ -59,7 +59,8 @@ if(LAMMPS_SOURCE_DIR)
     src/fix_sph_riemann_storage.cpp
     src/fix_sph_riemann_timestep.cpp
     src/compute_sph_riemann_atom.cpp
-    src/sph_riemann_keywords.cpp)
+    src/sph_riemann_keywords.cpp
+    src/sph_riemann_particle_states.cpp)
   target_include_directories(riemannsphplugin PRIVATE ${LAMMPS_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(riemannsphplugin PRIVATE LAMMPS_${sizes})
   if(RIEMANN_SPH_PHYSICS STREQUAL "gas")

@@ -18,6 +18,7 @@
 #include "output.h"
 #include "pair.h"
 #include "pair_sph_riemann.h"
+#include "sph_riemann_particle_states.h"
 #include "update.h"
 
 #include "core/heat_exchange.h"
@@ -62,11 +63,18 @@ double FixSPHRiemann::local_stable_timestep()
   const bool mechanics = pair->mechanics();
   const bool heat_on = pair->heat_model() != RiemannSPH::HeatModel::NONE;
   const double eta = pair->smoothing_factor();
+  // the shared particle states of the group at the state this step ended with
+  SPHRiemannParticleStates &states = *pair->particle_states();
+  states.grow();
+  states.update_diameters(nlocal, mask, groupbit);
+  if (mechanics) states.update_eos(nlocal, "Fix sph/riemann", mask, groupbit);
+  const double *diameter = states.diameter;
+  const double *sound_speed = states.sound_speed;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double d = pair->particle_diameter(i);
+    const double d = diameter[i];
     if (mechanics) {
-      const double c = pair->sound_speed(i);
+      const double c = sound_speed[i];
       const double eps = atom->drho[i] / atom->rho[i];
       const double speed = std::sqrt(c * c + 16.0 * d * d * eps * eps);
       if (!std::isfinite(speed))

@@ -19,6 +19,7 @@
 #include "core/reconstruction.h"
 #include "core/riemann_exact.h"
 #include "core/strength.h"
+#include "sph_riemann_particle_states.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -49,8 +50,8 @@ static constexpr int DENSITY_SETUP_PASSES = 50;
 
 PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     Pair(lmp), fluid_gravity(nullptr), comm_payload(CommPayload::VISCOUS_PRESSURE),
-    gradient_columns(6), cut_global(0.0), nmax(0), pressure(nullptr), impedance(nullptr),
-    diameter(nullptr), strain_rate(nullptr), temperature_local(nullptr), impedance_t(nullptr),
+    gradient_columns(6), cut_global(0.0), nmax(0),
+    states(std::make_unique<SPHRiemannParticleStates>(lmp)), strain_rate(nullptr),
     stress_rates(nullptr), transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr),
     density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
 {
@@ -70,12 +71,7 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
 
 PairSPHRiemann::~PairSPHRiemann()
 {
-  memory->destroy(pressure);
-  memory->destroy(impedance);
-  memory->destroy(diameter);
   memory->destroy(strain_rate);
-  memory->destroy(temperature_local);
-  memory->destroy(impedance_t);
   memory->destroy(stress_rates);
   memory->destroy(transport_sums);
   memory->destroy(tensile_stress);
@@ -199,6 +195,16 @@ void PairSPHRiemann::init_style()
                    itype, material_of_type(itype).name);
   }
 
+  SPHRiemannParticleStates::Model model;
+  model.type_material.resize(atom->ntypes + 1);
+  for (int itype = 1; itype <= atom->ntypes; itype++)
+    model.type_material[itype] = material_of_type(itype);
+  model.kernel_dim = kernel_dim;
+  model.strength = strength_on;
+  model.plane_stress = plane_stress_on;
+  model.heat = heat != HeatModel::NONE;
+  states->configure(model);
+
   // free slip (55) per pair of atom types: the default for different materials,
   // then the interface/pair choices by material name
   const int ntypes = atom->ntypes;
@@ -287,23 +293,7 @@ double PairSPHRiemann::init_one(int i, int j)
 
 double PairSPHRiemann::particle_diameter(int i) const
 {
-  return RiemannSPH::particle_diameter(kernel_dim, atom->rmass[i], atom->rho[i]);
-}
-
-double PairSPHRiemann::sound_speed(int i) const
-{
-  const Material &mat = material_of_type(atom->type[i]);
-  const double c = eos_state(mat, atom->rho[i], atom->esph[i]).sound_speed;
-  // solids: the longitudinal wave speed limits the step
-  return mat.has_strength() ? longitudinal_wave_speed(c, mat.shear_modulus, atom->rho[i]) : c;
-}
-
-// C^l of (23)-(24), or the plate speed where plane stress holds sigma^zz = 0
-double PairSPHRiemann::longitudinal_wave_speed(double bulk_speed, double shear_modulus,
-                                               double rho) const
-{
-  return plane_stress_on ? plate_speed(bulk_speed, shear_modulus, rho)
-                         : longitudinal_speed(bulk_speed, shear_modulus, rho);
+  return states->diameter_of(i);
 }
 
 // transport contact: the kernel-weighted mean of the contact-velocity corrections
@@ -327,39 +317,23 @@ double PairSPHRiemann::particle_pressure(int i) const
 
 void PairSPHRiemann::compute_particle_states(int nall)
 {
+  states->update_eos(nall, "Pair style sph/riemann");
+  if (!tensile_stress) return;
+  // method muscl solids: the artificial stress against the tensile instability
+  const double *pressure = states->pressure;
   const double *rho = atom->rho;
-  const double *esph = atom->esph;
-  const int *type = atom->type;
   const double *const *sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
-  for (int i = 0; i < nall; i++) {
-    if (!(rho[i] > 0.0) || !std::isfinite(esph[i]))
-      error->one(FLERR, "Pair style sph/riemann: atom {} has density {} and energy {} at step {}",
-                 atom->tag[i], rho[i], esph[i], update->ntimestep);
-    const EosState s = eos_state(material_of_type(type[i]), rho[i], esph[i]);
-    pressure[i] = s.pressure;
-    if (strength_on) {    // longitudinal and transverse impedances of (23)-(28)
-      const double g = type_shear[type[i]];
-      if (plane_stress_on) pressure[i] = sdev[i][2];    // the thin plate: -P + S^zz = 0
-      impedance[i] = rho[i] * longitudinal_wave_speed(s.sound_speed, g, rho[i]);
-      impedance_t[i] = rho[i] * transverse_speed(g, rho[i]);
-      if (tensile_stress)    // method muscl: against the tensile instability
-        to_voigt(
-            artificial_stress(pressure[i], from_voigt(sdev[i]), rho[i], artificial_stress_epsilon),
-            tensile_stress[i]);
-    } else {
-      impedance[i] = rho[i] * s.sound_speed;
-    }
-    if (heat != HeatModel::NONE) temperature_local[i] = esph[i] / type_cv[type[i]];
-  }
+  for (int i = 0; i < nall; i++)
+    to_voigt(artificial_stress(pressure[i], from_voigt(sdev[i]), rho[i], artificial_stress_epsilon),
+             tensile_stress[i]);
 }
 
 template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
 {
-  const double *rmass = atom->rmass;
-  const double *rho = atom->rho;
+  states->update_diameters<DIM>(nall);
+  const double *diameter = states->diameter;
   const double dlimit = cut_global / (kernel_support * smoothing);
   for (int i = 0; i < nall; i++) {
-    diameter[i] = RiemannSPH::particle_diameter<DIM>(rmass[i], rho[i]);
     if (diameter[i] > dlimit)
       error->one(FLERR,
                  "Pair style sph/riemann: atom {} has diameter {} at step {}, more than the {} the "
@@ -410,12 +384,8 @@ void PairSPHRiemann::grow_per_atom_arrays()
     else if (grow || !array)
       memory->grow(array, nmax, name);
   };
-  vector(pressure, true, "pair:pressure");
-  vector(impedance, true, "pair:impedance");
-  vector(diameter, true, "pair:diameter");
+  states->grow();
   vector(strain_rate, mechanics_on && solver == MEAN, "pair:strain_rate");
-  vector(temperature_local, heat != HeatModel::NONE, "pair:temperature");
-  vector(impedance_t, strength_on, "pair:impedance_t");
   if (!strength_on)
     memory->destroy(stress_rates);
   else if (grow || !stress_rates)
@@ -447,11 +417,10 @@ void PairSPHRiemann::grow_per_atom_arrays()
 
 double PairSPHRiemann::memory_usage()
 {
-  double columns = 3.0 + (strain_rate ? 1 : 0) + (temperature_local ? 1 : 0) +
-      (impedance_t ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) + (transport_sums ? 4 : 0) +
-      (tensile_stress ? 6 : 0) + (gradients ? gradient_columns : 0) + (density_sums ? 1 : 0) +
-      (wall_sums ? WALL_COLUMNS : 0) + LIST_STATE_COLUMNS;
-  return Pair::memory_usage() + columns * nmax * sizeof(double);
+  double columns = (strain_rate ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) +
+      (transport_sums ? 4 : 0) + (tensile_stress ? 6 : 0) + (gradients ? gradient_columns : 0) +
+      (density_sums ? 1 : 0) + (wall_sums ? WALL_COLUMNS : 0) + LIST_STATE_COLUMNS;
+  return Pair::memory_usage() + columns * nmax * sizeof(double) + states->memory_usage();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -11,14 +11,17 @@
    (the summed density: _density, the correction matrices and gradients of
    the reconstruction: _gradients, the wall pressures: _walls, the viscous
    pressure of solver mean: _viscosity), the size-based list in _list, the
-   communication in _comm, the keywords in _settings, the physics (kernel,
-   solvers, limiters, pair terms) in src/core/.
+   communication in _comm, the keywords in _settings, the per-particle
+   state that the fix reads too (pressure, sound speed, impedances,
+   diameter) in sph_riemann_particle_states, the physics (kernel, solvers,
+   limiters, pair terms) in src/core/.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_SPH_RIEMANN_H
 #define LMP_PAIR_SPH_RIEMANN_H
 
 #include "pair.h"
+#include "sph_riemann_particle_states.h"
 
 #include "core/eos.h"
 #include "core/gas_pair_terms.h"
@@ -26,6 +29,7 @@
 #include "core/kernel.h"
 #include "core/reconstruction.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -58,10 +62,12 @@ class PairSPHRiemann : public Pair {
     return materials[type_material[itype]];
   }
   double particle_diameter(int i) const;
+  // the per-particle state (pressure, sound speed, impedances, diameter) that the pair
+  // fills at each force call and the fix reads (sph_riemann_particle_states.h)
+  SPHRiemannParticleStates *particle_states() { return states.get(); }
   // the size-based neighbour list (core/neighbour_reach.h)
   void set_list_radii(bool setup);
   bool list_rebuild_wanted(double dt) const;
-  double sound_speed(int i) const;
   double particle_pressure(int i) const;
   int plane_stress() const { return plane_stress_on; }
   // pair_style ... wall: the atom type's particles are walls (core/wall_pressure.h)
@@ -148,13 +154,12 @@ class PairSPHRiemann : public Pair {
   std::string materials_file;
 
   int nmax;
-  double *pressure, *impedance, *diameter;
-  double *strain_rate;          // solver mean: (1/rho) d rho/dt of (6), for the viscosity (53)
-  double *temperature_local;    // heat: T = E / Cv of owned and ghost particles
-  double *impedance_t;          // strength: rho C^t (impedance holds rho C^l)
-  double **stress_rates;        // strength: dS/dt (A.4) and omega (A.6), STRESS_RATE_COLUMNS
-  double **transport_sums;      // transport contact: sum w U* (3) and sum w (1)
-  double **tensile_stress;      // artificial stress R (6, Voigt) of core/artificial_stress.h
+  // pressure, impedances, temperature and diameter of owned and ghost particles
+  std::unique_ptr<SPHRiemannParticleStates> states;
+  double *strain_rate;        // solver mean: (1/rho) d rho/dt of (6), for the viscosity (53)
+  double **stress_rates;      // strength: dS/dt (A.4) and omega (A.6), STRESS_RATE_COLUMNS
+  double **transport_sums;    // transport contact: sum w U* (3) and sum w (1)
+  double **tensile_stress;    // artificial stress R (6, Voigt) of core/artificial_stress.h
   // correction gradient / method muscl: L of each particle (6, Voigt), then the corrected
   // gradients of rho (3, at 6), P (3, at 9) and the velocity (9, d v_a / d x_b at 12 + 3 a + b)
   static constexpr int GRADIENT_COLUMNS = 21;
@@ -181,7 +186,6 @@ class PairSPHRiemann : public Pair {
   void choose_skin(double dmax);
   void compute_particle_states(int nall);
   void apply_plane_stress();
-  double longitudinal_wave_speed(double bulk_speed, double shear_modulus, double rho) const;
   void grow_per_atom_arrays();
   template <int DIM, bool FIELDS> void compute_gradients();
   template <int DIM> double sum_density();

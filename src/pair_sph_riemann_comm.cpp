@@ -47,6 +47,7 @@ double **PairSPHRiemann::comm_array(int &columns) const
 int PairSPHRiemann::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
                                       int * /*pbc*/)
 {
+  double *pressure = states->pressure;
   if (comm_payload == CommPayload::VISCOUS_PRESSURE) {
     for (int k = 0; k < n; k++) buf[k] = strain_rate[list_[k]];
     return n;
@@ -73,6 +74,7 @@ int PairSPHRiemann::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_
 
 void PairSPHRiemann::unpack_forward_comm(int n, int first, double *buf)
 {
+  double *pressure = states->pressure;
   if (comm_payload == CommPayload::VISCOUS_PRESSURE) {
     for (int k = 0; k < n; k++) strain_rate[first + k] = buf[k];
     return;

@@ -38,6 +38,7 @@ using namespace RiemannSPH;
 // returns the largest relative change of an owned density (over all ranks)
 template <int DIM> double PairSPHRiemann::sum_density()
 {
+  const double *diameter = states->diameter;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton = force->newton_pair;

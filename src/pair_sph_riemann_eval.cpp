@@ -165,6 +165,11 @@ template <int DIM, int NEWTON_PAIR, ContinuityForm CONTINUITY, int SOLVER, HeatM
           bool RECONSTRUCT>
 void PairSPHRiemann::eval()
 {
+  const double *pressure = states->pressure;
+  const double *impedance = states->impedance;
+  [[maybe_unused]] const double *impedance_t = states->impedance_t;
+  [[maybe_unused]] const double *temperature = states->temperature;
+  const double *diameter = states->diameter;
   constexpr bool MECHANICS = SOLVER != NO_MECHANICS;
   constexpr bool TRANSPORT = CONTINUITY == ContinuityForm::CONTACT_TRANSPORT;
   auto avec = AtomVecSPHRiemann::instance(lmp);
@@ -224,7 +229,7 @@ void PairSPHRiemann::eval()
     [[maybe_unused]] const double gammai = type_gamma[itype];
     [[maybe_unused]] ThermalParticle ti{};
     if constexpr (HEAT != HeatModel::NONE)
-      ti = {rmass[i], rho[i], temperature_local[i], type_lambda[itype], type_cv[itype]};
+      ti = {rmass[i], rho[i], temperature[i], type_lambda[itype], type_cv[itype]};
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, desphi = 0.0;
     if constexpr (SOLVER == ELASTIC && RECONSTRUCT) {
       // method muscl, the particle's own terms from its corrected velocity gradient
@@ -450,7 +455,7 @@ void PairSPHRiemann::eval()
 
       if constexpr (HEAT != HeatModel::NONE) {
         const int jtype = type[j];
-        const ThermalParticle tj{rmass[j], rho[j], temperature_local[j], type_lambda[jtype],
+        const ThermalParticle tj{rmass[j], rho[j], temperature[j], type_lambda[jtype],
                                  type_cv[jtype]};
         const HeatPairTerms q = heat_pair_terms<HEAT>(ti, tj, h, dw, r);
         desphi += q.de_i;

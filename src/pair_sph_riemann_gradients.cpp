@@ -34,6 +34,8 @@ using namespace RiemannSPH;
 
 template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
 {
+  const double *diameter = states->diameter;
+  [[maybe_unused]] const double *pressure = states->pressure;
   constexpr int COLUMNS = FIELDS ? GRADIENT_COLUMNS : 6;
 
   comm_payload = CommPayload::GRADIENTS;

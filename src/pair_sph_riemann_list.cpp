@@ -44,6 +44,7 @@ void PairSPHRiemann::start_list_state()
 
 void PairSPHRiemann::finish_list_state()
 {
+  const double *diameter = states->diameter;
   for (int i = 0; i < atom->nlocal; i++) list_state[i][4] = half_support(smoothing, diameter[i]);
 }
 

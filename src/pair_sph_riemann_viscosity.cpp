@@ -30,6 +30,9 @@ using namespace RiemannSPH;
 
 template <int DIM> void PairSPHRiemann::add_artificial_viscosity()
 {
+  const double *diameter = states->diameter;
+  const double *impedance = states->impedance;
+  double *pressure = states->pressure;
   comm_payload = CommPayload::VISCOUS_PRESSURE;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -59,6 +62,7 @@ template <int DIM> void PairSPHRiemann::add_artificial_viscosity()
 
 template <int DIM, int NEWTON_PAIR> void PairSPHRiemann::strain_rate_pass()
 {
+  const double *diameter = states->diameter;
   const double *const *const x = atom->x;
   const double *const *const vest = atom->vest;
   const double *rmass = atom->rmass;

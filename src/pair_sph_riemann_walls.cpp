@@ -87,6 +87,8 @@ void PairSPHRiemann::resolve_walls()
 
 template <int DIM> void PairSPHRiemann::extrapolate_wall_pressures()
 {
+  const double *diameter = states->diameter;
+  double *pressure = states->pressure;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton = force->newton_pair;
