@@ -77,8 +77,7 @@ double SPHRiemannParticleStates::longitudinal_wave_speed(double bulk_speed, doub
                             : longitudinal_speed(bulk_speed, shear_modulus, rho);
 }
 
-void SPHRiemannParticleStates::update_eos(int n, const char *command, const int *mask,
-                                          int groupbit)
+void SPHRiemannParticleStates::update_eos(int n, const char *command, const int *mask, int groupbit)
 {
   const double *rho = atom->rho;
   const double *esph = atom->esph;

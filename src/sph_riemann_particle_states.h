@@ -51,12 +51,12 @@ class SPHRiemannParticleStates : protected Pointers {
   // D of particle i from its current mass and density, without storing it
   double diameter_of(int i) const;
 
-  double *pressure;        // (22), or S^zz in plane stress
-  double *sound_speed;     // the step's (B.17): C, or C^l of a material with strength
-  double *impedance;       // rho C (fluids) or rho C^l (a scene with strength)
-  double *impedance_t;     // strength: rho C^t
-  double *temperature;     // heat: E / Cv
-  double *diameter;        // D of (48)
+  double *pressure;       // (22), or S^zz in plane stress
+  double *sound_speed;    // the step's (B.17): C, or C^l of a material with strength
+  double *impedance;      // rho C (fluids) or rho C^l (a scene with strength)
+  double *impedance_t;    // strength: rho C^t
+  double *temperature;    // heat: E / Cv
+  double *diameter;       // D of (48)
   double memory_usage() const;
 
  private:

@@ -66,38 +66,41 @@ namespace detail {
 }    // namespace detail
 
 // U* solves P_i + Phi_i(U_i - U*) = P_j + Phi_j(U* - U_j) (both sides monotone in U*), by
-// Newton's iteration from the acoustic solution; quadratic convergence, two to four
-// iterations to round-off for strong shocks, one for weak waves.  Where neither side has
-// an impedance (cold gas at rest or separating) the pair means are returned.
+// Newton's iteration from the acoustic solution.  Each step linearises both sides' P about
+// the last U*; its root U* + dU carries the linearised pressure
+// (slope_j P_i' + slope_i P_j') / (slope_i + slope_j), equal on both sides there.  The
+// iteration converges quadratically (the error after a step is of order |dU|^2 / scale):
+// it stops at |dU| <= tolerance * scale, so the default 1e-8 leaves an error at round-off
+// (1e-16 of the scale); one to three steps for weak waves, up to five for strong shocks.
+// Where neither side has an impedance (cold gas at rest or separating) the pair means are
+// returned.
 inline ContactState two_shock_contact(const ShockSide &left, const ShockSide &right,
-                                      int max_iterations = 12, double tolerance = 1.0e-12)
+                                      int max_iterations = 12, double tolerance = 1.0e-8)
 {
   ContactState s =
       acoustic_contact({left.velocity, left.pressure, left.rho * left.sound_speed},
                        {right.velocity, right.pressure, right.rho * right.sound_speed});
   const double scale =
       std::fabs(left.velocity) + std::fabs(right.velocity) + left.sound_speed + right.sound_speed;
-  double u = s.velocity, pl = 0.0, pr = 0.0;
+  double u = s.velocity, pressure = s.pressure;
   bool solved = false;
-  for (int it = 0; it <= max_iterations; it++) {
+  for (int it = 0; it < max_iterations; it++) {
     double slope_l, slope_r;
-    pl = left.pressure + detail::wave_pressure_change(left, left.velocity - u, slope_l);
-    pr = right.pressure + detail::wave_pressure_change(right, u - right.velocity, slope_r);
+    const double pl =
+        left.pressure + detail::wave_pressure_change(left, left.velocity - u, slope_l);
+    const double pr =
+        right.pressure + detail::wave_pressure_change(right, u - right.velocity, slope_r);
     const double slope = slope_l + slope_r;
     if (!(slope > 0.0)) break;    // no impedance on either side
     solved = true;
     const double du = (pl - pr) / slope;
-    if (it == max_iterations) break;
     u += du;
-    if (std::fabs(du) <= tolerance * scale) {
-      pl = left.pressure + detail::wave_pressure_change(left, left.velocity - u, slope_l);
-      pr = right.pressure + detail::wave_pressure_change(right, u - right.velocity, slope_r);
-      break;
-    }
+    pressure = (slope_r * pl + slope_l * pr) / slope;
+    if (std::fabs(du) <= tolerance * scale) break;
   }
   if (solved) {
     s.velocity = u;
-    s.pressure = 0.5 * (pl + pr);
+    s.pressure = pressure;
   }
   s.pressure = std::max(s.pressure, std::max(left.pressure_floor, right.pressure_floor));
   return s;
