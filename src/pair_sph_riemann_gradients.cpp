@@ -49,8 +49,9 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
   const int ntypes = atom->ntypes;
   const bool bodies = solid_muscl();
   const double floor = bodies ? moment_determinant_floor_solid : moment_determinant_floor;
-  // solids use the velocity gradient only (their density and pressure are not reconstructed)
-  const int first_field = bodies ? 2 : 0;
+  // solids use the velocity gradient only (their density and pressure are not reconstructed);
+  // fluids reconstruct the density only for solver exact (its columns stay 0 otherwise)
+  const int first_field = bodies ? 2 : (solver == EXACT ? 0 : 1);
   const KernelShape shape = kernel_shape;
   // the array has COLUMNS columns (grow_per_atom_arrays allocates by the same rule)
   if (nall > 0) memset(&gradients[0][0], 0, sizeof(double) * COLUMNS * nall);
