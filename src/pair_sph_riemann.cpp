@@ -20,6 +20,7 @@
 #include "core/riemann_exact.h"
 #include "core/strength.h"
 #include "sph_riemann_particle_states.h"
+#include "sph_riemann_per_atom.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -376,43 +377,23 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
 
 void PairSPHRiemann::grow_per_atom_arrays()
 {
+  using RiemannSPHPerAtom::keep;
   const bool grow = atom->nmax > nmax;
   if (grow) nmax = atom->nmax;
-  auto vector = [&](double *&array, bool needed, const char *name) {
-    if (!needed)
-      memory->destroy(array);
-    else if (grow || !array)
-      memory->grow(array, nmax, name);
-  };
   states->grow();
-  vector(strain_rate, mechanics_on && solver == MEAN, "pair:strain_rate");
-  if (!strength_on)
-    memory->destroy(stress_rates);
-  else if (grow || !stress_rates)
-    memory->grow(stress_rates, nmax, STRESS_RATE_COLUMNS, "pair:stress_rates");
-  if (!transport_contact)
-    memory->destroy(transport_sums);
-  else if (grow || !transport_sums)
-    memory->grow(transport_sums, nmax, 4, "pair:transport_sums");
-  if (!artificial_stress_on())
-    memory->destroy(tensile_stress);
-  else if (grow || !tensile_stress)
-    memory->grow(tensile_stress, nmax, 6, "pair:tensile_stress");
+  keep(memory, strain_rate, mechanics_on && solver == MEAN, grow, nmax, "pair:strain_rate");
+  keep(memory, stress_rates, STRESS_RATE_COLUMNS, strength_on, grow, nmax, "pair:stress_rates");
+  keep(memory, transport_sums, 4, transport_contact, grow, nmax, "pair:transport_sums");
+  keep(memory, tensile_stress, 6, artificial_stress_on(), grow, nmax, "pair:tensile_stress");
   // the correction matrix alone (6) or with the gradients of the reconstruction
   const int columns = gradient_fields() ? GRADIENT_COLUMNS : 6;
-  if (!gradient_correction && !gradient_fields()) {
-    memory->destroy(gradients);
-  } else if (grow || !gradients || columns != gradient_columns) {
-    memory->destroy(gradients);
-    memory->create(gradients, nmax, columns, "pair:gradients");
-  }
+  if (columns != gradient_columns) memory->destroy(gradients);
+  keep(memory, gradients, columns, gradient_correction || gradient_fields(), grow, nmax,
+       "pair:gradients");
   gradient_columns = columns;
-  vector(density_sums, density_summation(), "pair:density_sums");
-  if (!walls_on())
-    memory->destroy(wall_sums);
-  else if (grow || !wall_sums)
-    memory->grow(wall_sums, nmax, WALL_COLUMNS, "pair:wall_sums");
-  if (grow || !list_state) memory->grow(list_state, nmax, LIST_STATE_COLUMNS, "pair:list_state");
+  keep(memory, density_sums, density_summation(), grow, nmax, "pair:density_sums");
+  keep(memory, wall_sums, WALL_COLUMNS, walls_on(), grow, nmax, "pair:wall_sums");
+  keep(memory, list_state, LIST_STATE_COLUMNS, true, grow, nmax, "pair:list_state");
 }
 
 double PairSPHRiemann::memory_usage()

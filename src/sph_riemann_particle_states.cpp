@@ -8,6 +8,8 @@
 
 #include "sph_riemann_particle_states.h"
 
+#include "sph_riemann_per_atom.h"
+
 #include "atom_vec_sph_riemann.h"
 #include "core/kernel.h"
 #include "core/strength.h"
@@ -47,20 +49,15 @@ void SPHRiemannParticleStates::configure(const Model &m)
 
 void SPHRiemannParticleStates::grow()
 {
+  using RiemannSPHPerAtom::keep;
   const bool grow = atom->nmax > nmax;
   if (grow) nmax = atom->nmax;
-  auto vector = [&](double *&array, bool needed, const char *name) {
-    if (!needed)
-      memory->destroy(array);
-    else if (grow || !array)
-      memory->grow(array, nmax, name);
-  };
-  vector(pressure, true, "sph/riemann:pressure");
-  vector(sound_speed, true, "sph/riemann:sound_speed");
-  vector(impedance, true, "sph/riemann:impedance");
-  vector(impedance_t, model.strength, "sph/riemann:impedance_t");
-  vector(temperature, model.heat, "sph/riemann:temperature");
-  vector(diameter, true, "sph/riemann:diameter");
+  keep(memory, pressure, true, grow, nmax, "sph/riemann:pressure");
+  keep(memory, sound_speed, true, grow, nmax, "sph/riemann:sound_speed");
+  keep(memory, impedance, true, grow, nmax, "sph/riemann:impedance");
+  keep(memory, impedance_t, model.strength, grow, nmax, "sph/riemann:impedance_t");
+  keep(memory, temperature, model.heat, grow, nmax, "sph/riemann:temperature");
+  keep(memory, diameter, true, grow, nmax, "sph/riemann:diameter");
 }
 
 double SPHRiemannParticleStates::memory_usage() const
