@@ -320,13 +320,16 @@ void PairSPHRiemann::compute_particle_states(int nall)
 {
   states->update_eos(nall, "Pair style sph/riemann");
   if (!tensile_stress) return;
-  // method muscl solids: the artificial stress against the tensile instability
+  // method muscl solids: the artificial stress against the tensile instability, of the
+  // owned particles (a principal-stress decomposition each) and copied to their ghosts
   const double *pressure = states->pressure;
   const double *rho = atom->rho;
   const double *const *sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
-  for (int i = 0; i < nall; i++)
+  for (int i = 0; i < atom->nlocal; i++)
     to_voigt(artificial_stress(pressure[i], from_voigt(sdev[i]), rho[i], artificial_stress_epsilon),
              tensile_stress[i]);
+  comm_payload = CommPayload::TENSILE_STRESS;
+  comm->forward_comm(this, 6);
 }
 
 template <int DIM> void PairSPHRiemann::compute_diameters(int nall)

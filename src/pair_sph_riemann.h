@@ -141,6 +141,7 @@ class PairSPHRiemann : public Pair {
     VISCOUS_PRESSURE,     // solver mean: strain rate (reverse), viscous pressure (forward), 1
     DEVIATORIC_STRESS,    // strength: S (forward, 6), its rate and the rotation rate (reverse, 9)
     TRANSPORT_SUMS,       // transport contact: the sums of the contact corrections (reverse, 4)
+    TENSILE_STRESS,       // method muscl solids: the artificial stress R (forward, 6)
     GRADIENTS,            // correction matrix and gradients (reverse sums, forward results)
     DENSITY,              // density summation: sum W (reverse, 1), rho (forward, 1)
     WALL_PRESSURE         // walls: the sums (reverse, 15), the pressure and normal (forward, 4)

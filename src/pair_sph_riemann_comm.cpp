@@ -29,6 +29,9 @@ double **PairSPHRiemann::comm_array(int &columns) const
     case CommPayload::TRANSPORT_SUMS:
       columns = 4;
       return transport_sums;
+    case CommPayload::TENSILE_STRESS:
+      columns = 6;
+      return tensile_stress;
     case CommPayload::GRADIENTS:
       columns = gradient_columns;
       return gradients;

@@ -52,9 +52,18 @@ namespace RiemannSPH {
 inline SymTensor artificial_stress(double pressure, const SymTensor &deviator, double rho,
                                    double epsilon)
 {
+  const double sxx = deviator.xx - pressure, syy = deviator.yy - pressure,
+               szz = deviator.zz - pressure;
+  const double axy = std::fabs(deviator.xy), axz = std::fabs(deviator.xz),
+               ayz = std::fabs(deviator.yz);
+  // no principal stress is tensile where each Gershgorin disc of sigma lies at or below 0
+  // (the largest eigenvalue is at most max_a sigma_aa + sum_b |sigma_ab|): most particles
+  // of a body under pressure, which need no decomposition
+  if (sxx + axy + axz <= 0.0 && syy + axy + ayz <= 0.0 && szz + axz + ayz <= 0.0)
+    return {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   Eigen::Matrix3d sigma;
-  sigma << deviator.xx - pressure, deviator.xy, deviator.xz, deviator.xy, deviator.yy - pressure,
-      deviator.yz, deviator.xz, deviator.yz, deviator.zz - pressure;
+  sigma << sxx, deviator.xy, deviator.xz, deviator.xy, syy, deviator.yz, deviator.xz, deviator.yz,
+      szz;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal;
   principal.computeDirect(sigma);
   const Eigen::Vector3d &values = principal.eigenvalues();    // ascending

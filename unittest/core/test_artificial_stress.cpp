@@ -67,6 +67,23 @@ TEST(ArtificialStress, NoneUnderCompression)
   expect_tensor_near(artificial_stress(p, dev, 1000.0, kEpsilon), zero, 0.0);
 }
 
+// Pressure with shear that keeps every principal stress compressive: the Gershgorin bound
+// (each diagonal stress plus its row's shears <= 0) decides without the decomposition, and
+// its answer is the decomposition's (largest principal stress < 0)
+TEST(ArtificialStress, NoneUnderPressureWithShear)
+{
+  const double p = 5.0e6;
+  const SymTensor dev{1.0e6, -0.4e6, -0.6e6, 1.5e6, 0.8e6, -1.2e6};
+  Eigen::Matrix3d sigma;
+  sigma << dev.xx - p, dev.xy, dev.xz, dev.xy, dev.yy - p, dev.yz, dev.xz, dev.yz, dev.zz - p;
+  ASSERT_LT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sigma).eigenvalues()(2), 0.0);
+  const SymTensor zero{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  expect_tensor_near(artificial_stress(p, dev, 1000.0, kEpsilon), zero, 0.0);
+  // the same shears under a lower pressure: one principal stress turns tensile
+  const SymTensor r = artificial_stress(0.5e6, dev, 1000.0, kEpsilon);
+  EXPECT_LT(r.xx + r.yy + r.zz, 0.0);    // R = -epsilon sigma_t / rho^2 n n^T
+}
+
 TEST(ArtificialStress, TensilePartOfAMixedState)
 {
   // principal stresses +2, -5, -1 (MPa) along axes turned by 30 degrees about z: only the
