@@ -18,6 +18,7 @@
 #include "update.h"
 
 #include <algorithm>
+#include <cmath>
 
 using namespace LAMMPS_NS;
 using namespace RiemannSPH;
@@ -67,16 +68,24 @@ void PairSPHRiemann::set_list_radii(bool setup)
 }
 
 // some owned particle may outgrow its listed radius within the next step of length dt: by
-// the growth its density rate predicts, or that of the last step (a summed density)
+// the growth its density rate predicts, or that of the last step (a summed density), past
+// the slack the skin leaves it at the next force call (its displacement since the build and
+// twice that of one more step: the rule of compute_diameters' check)
 bool PairSPHRiemann::list_rebuild_wanted(double dt) const
 {
   const double *radius = atom->radius;
+  const double *const *x = atom->x;
+  const double *const *v = atom->v;
   for (int i = 0; i < atom->nlocal; i++) {
     const double *state = list_state[i];
     const double observed = state[3] > 0.0 ? state[4] / state[3] - 1.0 : 0.0;
     const double growth =
         std::max(predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt), observed);
-    if (list_rebuild_needed(half_support(smoothing, particle_diameter(i)), radius[i], growth))
+    const double dx = x[i][0] - state[0], dy = x[i][1] - state[1], dz = x[i][2] - state[2];
+    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    const double moved = std::sqrt(dx * dx + dy * dy + dz * dz) + 2.0 * speed * dt;
+    if (list_rebuild_needed(half_support(smoothing, particle_diameter(i)), radius[i], growth,
+                            list_slack(neighbor->skin, moved)))
       return true;
   }
   return false;

@@ -16,8 +16,9 @@
    allowance, R = (1 + a) s, and a rebuild is asked for one step before a
    particle could outgrow it: when its half-support, grown by the larger of
    half the allowance and twice the growth its strain rate predicts for
-   the next step, would pass R (where the density is summed rather than
-   integrated, the growth of the last step predicts it as well).  A
+   the next step, would pass R and the slack the skin leaves it (where the
+   density is summed rather than integrated, the growth of the last step
+   predicts it as well).  A
    particle that outgrows R by more than the skin's slack stops the run.
 ------------------------------------------------------------------------- */
 
@@ -58,10 +59,13 @@ inline double predicted_growth(int dimension, double rho, double drho, double dt
 
 // the list should be rebuilt before the next step: the half-support, grown by the larger of
 // half the allowance and twice the predicted growth of one step, would pass the listed radius
-inline bool list_rebuild_needed(double half_support_now, double listed_radius, double growth)
+// and the slack the skin will leave the particle then (list_slack of its displacement at the
+// next force call; 0 where unknown)
+inline bool list_rebuild_needed(double half_support_now, double listed_radius, double growth,
+                                double slack = 0.0)
 {
   const double margin = std::max(0.5 * list_allowance, 2.0 * growth);
-  return half_support_now * (1.0 + margin) > listed_radius;
+  return half_support_now * (1.0 + margin) > listed_radius + std::max(0.0, slack);
 }
 
 // the list may miss pairs of this particle: it outgrew the radius it was listed with by more

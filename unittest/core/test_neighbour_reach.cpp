@@ -74,3 +74,31 @@ TEST(NeighbourReach, SkinSlackCoversWhatTheParticlesHaveNotMoved)
   const double si = ri + list_slack(skin, di), sj = rj + list_slack(skin, dj);
   EXPECT_LE(si + sj, r_now);
 }
+
+// The rebuild request uses the same slack as the check: a particle growing at g per step
+// whose slack the skin leaves (half the skin less its displacement, growing by u per step)
+// is asked to rebuild before any step at which the check would find it outgrown, and later
+// than without the slack
+TEST(NeighbourReach, RebuildRequestCountsTheSkinSlack)
+{
+  const double listed = list_radius(1.0), skin = 0.3;
+  for (double g : {0.001, 0.01, 0.03, 0.1}) {
+    for (double u : {0.0, 0.002, 0.02}) {
+      double s = 1.0, moved = 0.0;
+      int steps = 0, steps_without_slack = -1;
+      while (steps < 100000) {
+        if (steps_without_slack < 0 && list_rebuild_needed(s, listed, g))
+          steps_without_slack = steps;
+        // the request looks one step ahead: its displacement then, with twice the step's
+        if (list_rebuild_needed(s, listed, g, list_slack(skin, moved + 2.0 * u))) break;
+        s *= 1.0 + g;
+        moved += u;
+        steps++;
+        ASSERT_FALSE(list_outgrown(s, listed, list_slack(skin, moved)))
+            << "g " << g << " u " << u << " step " << steps;
+      }
+      EXPECT_LT(steps, 100000);
+      EXPECT_GE(steps, steps_without_slack);
+    }
+  }
+}
