@@ -463,9 +463,14 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
     // the density sums with the diameters of the last density, twice: once more with the
     // diameters they give, since a shock compresses the gas by more than the kernel's
     // lag within a step (measured on Noh, doc/validation.md)
-    // at a run's setup the sums are iterated to their fixed point (the density that the
-    // diameters it gives reproduce), so that a lattice at rest starts in equilibrium
-    const int passes = update->setupflag ? DENSITY_SETUP_PASSES : DENSITY_PASSES;
+    // at the setup of a simulation's start (timestep 0) the sums are iterated to their
+    // fixed point (the density that the diameters it gives reproduce), so that a lattice
+    // at rest starts in equilibrium; a run that continues one (timestep > 0: after an
+    // earlier run or read_restart) keeps the densities summed at its last step, those of
+    // these positions, so that run N then run M continues run N + M (chunked runs size
+    // the neighbour reach anew without perturbing the flow)
+    int passes = DENSITY_PASSES;
+    if (update->setupflag) passes = update->ntimestep == 0 ? DENSITY_SETUP_PASSES : 0;
     for (int pass = 0; pass < passes; pass++) {
       const double change = sum_density<DIM>();
       compute_diameters<DIM>(nall);

@@ -67,6 +67,7 @@ class PairSPHRiemann : public Pair {
   SPHRiemannParticleStates *particle_states() { return states.get(); }
   // the size-based neighbour list (core/neighbour_reach.h)
   void set_list_radii(bool setup);
+  bool setup_list_room() const;    // the setup's list has room for the setup's density sums
   bool list_rebuild_wanted(double dt) const;
   double particle_pressure(int i) const;
   int plane_stress() const { return plane_stress_on; }

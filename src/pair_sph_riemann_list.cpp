@@ -52,18 +52,25 @@ void PairSPHRiemann::finish_list_state()
 /* ----------------------------------------------------------------------
    the radius each owned particle is listed with (core/neighbour_reach.h),
    before a neighbour list build: its half-support and the allowance, or
-   at a run's setup twice its half-support (within the reach of the
-   cutoff), since the setup's density sums may still grow the particles
-   (at free surfaces and corners); the fix asks for a rebuild at the first
-   step
+   at the setup of a simulation's start twice its half-support (within the
+   reach of the cutoff), since the setup's density sums may still grow the
+   particles (at free surfaces and corners); the fix then asks for a
+   rebuild at the first step.  A run that continues a simulation keeps its
+   densities at setup (compute_passes): its own supports suffice.
 ------------------------------------------------------------------------- */
+
+bool PairSPHRiemann::setup_list_room() const
+{
+  return update->ntimestep == 0;
+}
 
 void PairSPHRiemann::set_list_radii(bool setup)
 {
   double *radius = atom->radius;
+  const bool room = setup && setup_list_room();
   for (int i = 0; i < atom->nlocal; i++) {
     const double s = half_support(smoothing, particle_diameter(i));
-    radius[i] = setup ? std::min(0.5 * cut_global, setup_list_factor * s) : list_radius(s);
+    radius[i] = room ? std::min(0.5 * cut_global, setup_list_factor * s) : list_radius(s);
   }
 }
 

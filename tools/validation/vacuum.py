@@ -1,6 +1,7 @@
 """Section 15: near vacuum and the size-based neighbour list: Toro's double rarefaction (the
 "123 problem", examples/sod -var case toro123) against the exact solution, with the default
-growth and with the growth it needs, and LAMMPS's shock2d, whose free ends outgrow the rest,
+growth in runs of 10 steps (the example's), in one run, and in one run with the growth it
+needs; the gas sphere expanding into vacuum; and LAMMPS's shock2d, whose free ends outgrow the rest,
 at s = 1 and 0.25: pairs per particle and particle-steps/s."""
 
 import json
@@ -25,21 +26,26 @@ SHOCK2D_SKIN = 0.3    # of the spacing (the input's neighbor command)
 ALLOWANCE = 0.1       # core/neighbour_reach.h
 
 
+# the variants of each N: the example's defaults (the pair's growth, runs of 10 steps each
+# sizing the reach anew), one run with the pair's growth (it stops), one run with room to grow
+TORO_VARIANTS = ((DEFAULT_GROWTH, None), (DEFAULT_GROWTH, 0), (100, 0))
+
+
 def toro(tmp):
     rows = []
     rho_star = exact_riemann.wave_pattern(TORO_LEFT, TORO_RIGHT)["rho_star_l"]
     for n in TORO_NS:
-        for growth in (DEFAULT_GROWTH, None):
-            out = tmp / ("toro_%d_%s" % (n, growth))
-            variables = [("case", "toro123"), ("N", n), ("out", out)]
-            if growth is not None:
-                variables.append(("growth", growth))
+        for growth, chunk in TORO_VARIANTS:
+            out = tmp / ("toro_%d_%s_%s" % (n, growth, chunk))
+            variables = [("case", "toro123"), ("N", n), ("out", out), ("growth", growth)]
+            if chunk is not None:
+                variables.append(("chunk", chunk))
             start = time.time()
             done = lammps.run_example("sod/in.sod", variables, check=False)
             wall = time.time() - start
             loops = lammps.loops(done.stdout)
-            row = {"n": n, "growth": growth or 100, "wall": wall,
-                   "steps": sum(l.steps for l in loops)}
+            row = {"n": n, "growth": growth, "runs": "one" if chunk == 0 else "of 10 steps",
+                   "example": chunk is None, "wall": wall, "steps": sum(l.steps for l in loops)}
             stem = out / ("toro123_N%d_default_muscl" % n)
             if done.returncode != 0 or not stem.with_suffix(".json").exists():
                 row["error"] = lammps.error_line(done.stdout)
@@ -49,8 +55,9 @@ def toro(tmp):
                 x, rho = np.asarray(c["x"]), np.asarray(c["c_state[1]"])
                 inside = (x >= 0.0) & (x <= 1.0)
                 row["rho_centre"] = float(rho[inside].min())
-                row["loop"] = loops[-1].time
-                row["pairs"] = float(re.findall(r"Ave neighs/atom = (\S+)", done.stdout)[-1])
+                row["loop"] = sum(l.time for l in loops)
+                row["pairs"] = float(re.findall(r"Ave neighs/atom = (\S+)", done.stdout)[-1]) \
+                    if re.findall(r"Ave neighs/atom", done.stdout) else None
             rows.append(row)
     return rows, rho_star
 
@@ -111,15 +118,17 @@ def section(tmp):
     lines = ["## 15. Near vacuum and the size-based neighbour list", ""]
     ok = {r["spacing"]: r for r in s2d if "pairs" in r}
     ratio = ok[0.25]["pairs"] / ok[1.0]["pairs"] if 0.25 in ok and 1.0 in ok else None
-    default_runs = [r for r in toro_rows if r["growth"] == DEFAULT_GROWTH]
+    default_runs = [r for r in toro_rows if r["example"]]
     lines += ["Targets (issue \"Vacuum, walls and moving boundaries\", section 1):", "",
               "| target | measured | met |", "|---|---|---|",
               "| shock2d pairs per atom at s = 0.25 within 20 %% of s = 1 | %s | %s |" % (
                   "%.3f x" % ratio if ratio else "-",
                   "yes" if ratio and abs(ratio - 1.0) <= 0.2 else "no"),
-              "| Toro's double rarefaction at 400 and 1600 particles with the defaults | %s | %s |"
+              "| Toro's double rarefaction at 400 and 1600 particles with the defaults (the "
+              "example's runs of 10 steps) | %s | %s |"
               % ("; ".join("N = %d: %s" % (r["n"], "stopped at the reach" if "error" in r
-                                           else "ran") for r in default_runs),
+                                           else "L1(rho) %.4g" % r["rho"])
+                           for r in default_runs),
                  "yes" if all("error" not in r for r in default_runs) else "no"),
               "| a 3D gas sphere expands freely to 10x its radius (defaults, limiter vanleer) "
               "| %s | %s |" % (
@@ -136,28 +145,41 @@ def section(tmp):
                   "rms radius / exact %.4f, velocity L1 %.4f" % (spheres[1]["rms_radius"],
                                                               spheres[1]["velocity_l1"]),
                   "no" if "error" in spheres[1] else "yes"), ""]
-    lines += ["Why: the list now follows each particle (pairs per atom are those of its own "
-              "support), but LAMMPS sizes the ghost shell and the neighbour bins once per run, "
-              "from the cutoff: `growth` bounds how far the largest particle may grow within a "
-              "run. The particles between the two fans grow %.0fx (the exact rho* = %.4f); with "
-              "`growth 100` they run. A larger growth costs bins and ghosts, not pairs (the "
-              "`Neigh` share below), so the default stays; `run N every M NULL` sizes the reach "
-              "anew every M steps instead." % (1.0 / rho_star, rho_star), ""]
+    def pick(n, growth, runs):
+        found = [r for r in toro_rows if r["n"] == n and r["growth"] == growth
+                 and r["runs"] == runs and "loop" in r]
+        return found[0] if found else None
+
+    parts, whole = pick(TORO_NS[-1], DEFAULT_GROWTH, "of 10 steps"), pick(TORO_NS[-1], 100, "one")
+    lines += ["Why it needs runs of 10 steps: the list follows each particle (pairs per atom are "
+              "those of its own support), but LAMMPS sizes the ghost shell and the neighbour bins "
+              "once per run, from the cutoff: `growth` bounds how far the largest particle may "
+              "grow within a run. The particles between the two fans grow %.0fx (the exact rho* "
+              "= %.4f), 1.5x within the first 15 steps. The example therefore runs this case in "
+              "runs of 10 steps, each sizing the reach anew (`run N every M NULL` does the "
+              "same); a run that continues a simulation keeps the densities summed at its last "
+              "step, so the runs in parts give the one run's result (the L1 below agree to the "
+              "digits shown). They cost a setup each (a list build with bins of the largest "
+              "particle): %s s of loop at N = %d against %s s for one run with `growth 100`, "
+              "whose larger bins and ghost shell are paid once." % (
+                  1.0 / rho_star, rho_star, fmt(parts["loop"] if parts else None, "%.3g"),
+                  TORO_NS[-1], fmt(whole["loop"] if whole else None, "%.3g")), ""]
     lines += ["### Toro's double rarefaction (`examples/sod -var case toro123`)", "",
               "rho 1, P 0.4, U -2 | +2, gamma 1.4, t = 0.15 (Toro 2009, test 2), method muscl; "
               "L1 over [0, 1] normalised by each field's range (`tools/sod_report.py`); lowest "
               "rho: the lowest density in [0, 1] (between the fans) against the exact rho* = "
-              "%.4f." % rho_star,
-              "", "| N | growth | L1 rho | L1 u | L1 p | L1 e | lowest rho | pairs/atom | steps | "
-              "loop s |", "|---|---|---|---|---|---|---|---|---|---|"]
+              "%.4f. Runs: the example's (10 steps each, `-var chunk 10`) or one (`-var chunk "
+              "0`); loop s: the sum over the runs." % rho_star,
+              "", "| N | growth | runs | L1 rho | L1 u | L1 p | L1 e | lowest rho | pairs/atom | "
+              "steps | loop s |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in toro_rows:
         if "error" in r:
-            lines.append("| %d | %g | stopped: %s | | | | | | %d | |" % (
-                r["n"], r["growth"], r["error"][:150], r["steps"]))
+            lines.append("| %d | %g | %s | stopped: %s | | | | | | %d | |" % (
+                r["n"], r["growth"], r["runs"], r["error"][:150], r["steps"]))
         else:
-            lines.append("| %d | %g | %.4g | %.4g | %.4g | %.4g | %s | %.2f | %d | %.3g |" % (
-                r["n"], r["growth"], r["rho"], r["u"], r["p"], r["e"],
-                fmt(r["rho_centre"]), r["pairs"], r["steps"], r["loop"]))
+            lines.append("| %d | %g | %s | %.4g | %.4g | %.4g | %.4g | %s | %s | %d | %.3g |" % (
+                r["n"], r["growth"], r["runs"], r["rho"], r["u"], r["p"], r["e"],
+                fmt(r["rho_centre"]), fmt(r["pairs"], "%.2f"), r["steps"], r["loop"]))
     lines += ["", "The energy error is the wall-heating of the centre (the few particles "
               "left between the fans carry the error of the first steps, where the velocity "
               "jump has no width).", ""]

@@ -77,6 +77,24 @@ def test_restart_continues_the_run(tmp_path, scheme):
     assert_same_state(uninterrupted, continued)
 
 
+@pytest.mark.parametrize("scheme", ["euler", "kdk"])
+def test_runs_in_parts_continue_one_run(scheme):
+    """run 100 then run 100 is run 200 (method muscl, the summed density): the second run's
+    setup keeps the densities summed at the last step (the setup of a simulation's start,
+    at timestep 0, iterates them to their fixed point instead), so chunked runs, the remedy
+    that sizes the neighbour reach anew, do not perturb the flow."""
+    whole = new_lammps()
+    commands(whole, gas_box_commands(scheme=scheme))
+    whole.command("run 200")
+    parts = new_lammps()
+    commands(parts, gas_box_commands(scheme=scheme))
+    parts.command("run 100")
+    parts.command("run 100")
+    assert_same_state(state(whole), state(parts))
+    whole.close()
+    parts.close()
+
+
 def test_write_data_read_data_round_trip(tmp_path):
     data = tmp_path / "state.data"
     a = new_lammps()
