@@ -51,6 +51,28 @@ struct GasPairTerms {
   ContactState contact;
 };
 
+// The density rates of a pair into T: (14) with the contact velocity U* (CONTACT), or (6)
+// with the pair means (MEAN); dw_h = W'/h.  The pair terms of both work forms use them.
+template <ContinuityForm FORM = ContinuityForm::CONTACT>
+inline void set_density_rates(const GasParticle &pi, const GasParticle &pj,
+                              const ContactState &star, double dw_h, double continuity_factor,
+                              GasPairTerms &t)
+{
+  const double inv_rho_i = 1.0 / pi.rho;
+  const double inv_rho_j = 1.0 / pj.rho;
+  if constexpr (FORM == ContinuityForm::MEAN) {
+    const double half_factor = 0.5 * continuity_factor;    // (6) is (14) with U* -> mean U
+    const double du = pi.velocity_r - pj.velocity_r;
+    t.drho_i = -half_factor * pj.mass * pi.rho * inv_rho_j * dw_h * du;
+    t.drho_j = -half_factor * pi.mass * pj.rho * inv_rho_i * dw_h * du;
+  } else {
+    t.drho_i =
+        -continuity_factor * pj.mass * pi.rho * inv_rho_j * dw_h * (pi.velocity_r - star.velocity);
+    t.drho_j =
+        continuity_factor * pi.mass * pj.rho * inv_rho_i * dw_h * (pj.velocity_r - star.velocity);
+  }
+}
+
 // Pair terms for a given contact state (U*, P*) along e_R.  dw = W'(r/h)
 // including the normalisation, h = pair smoothing length.  With the pair
 // means as contact state, (U*, P*) = ((U_i + U_j)/2, (P_i + P_j)/2), these
@@ -61,23 +83,15 @@ inline GasPairTerms gas_pair_terms(const GasParticle &pi, const GasParticle &pj,
                                    double continuity_factor = 2.0)
 {
   const double dw_h = dw / h;
-  const double inv_rho_i = 1.0 / pi.rho;
-  const double inv_rho_j = 1.0 / pj.rho;
   const double rel_i = pi.velocity_r - star.velocity;    // U_i^R - U*^R
   const double rel_j = pj.velocity_r - star.velocity;    // -(U_j^R' - U*^R') in j's frame
 
   GasPairTerms t;
   t.contact = star;
+  const double inv_rho_i = 1.0 / pi.rho;
+  const double inv_rho_j = 1.0 / pj.rho;
   t.force_r = 2.0 * pi.mass * pj.mass * star.pressure * inv_rho_i * inv_rho_j * dw_h;
-  if constexpr (FORM == ContinuityForm::MEAN) {
-    const double half_factor = 0.5 * continuity_factor;    // (6) is (14) with U* -> mean U
-    const double du = pi.velocity_r - pj.velocity_r;
-    t.drho_i = -half_factor * pj.mass * pi.rho * inv_rho_j * dw_h * du;
-    t.drho_j = -half_factor * pi.mass * pj.rho * inv_rho_i * dw_h * du;
-  } else {
-    t.drho_i = -continuity_factor * pj.mass * pi.rho * inv_rho_j * dw_h * rel_i;
-    t.drho_j = continuity_factor * pi.mass * pj.rho * inv_rho_i * dw_h * rel_j;
-  }
+  set_density_rates<FORM>(pi, pj, star, dw_h, continuity_factor, t);
   t.de_i = -t.force_r * rel_i / pi.mass;
   t.de_j = t.force_r * rel_j / pj.mass;
   return t;
@@ -156,13 +170,15 @@ inline double contact_flux_weight(const GasParticle &pi, const GasParticle &pj)
 }
 
 // The pair terms of work volume (the header): force and energy shares as above, the
-// density rates those of gas_pair_terms<FORM> (method muscl sums its density instead)
+// density rates of set_density_rates<FORM> (method muscl sums its density instead)
 template <ContinuityForm FORM = ContinuityForm::MEAN>
 inline GasPairTerms volume_gas_pair_terms(const GasParticle &pi, const GasParticle &pj,
                                           const ContactState &star, double h, double dw,
                                           double continuity_factor = 2.0)
 {
-  GasPairTerms t = gas_pair_terms<FORM>(pi, pj, star, h, dw, continuity_factor);
+  GasPairTerms t;
+  t.contact = star;
+  set_density_rates<FORM>(pi, pj, star, dw / h, continuity_factor, t);
   const double vi = pi.mass / pi.rho, vj = pj.mass / pj.rho;
   const double vi2 = vi * vi, vj2 = vj * vj;
   const double phi = contact_flux_weight(pi, pj);
