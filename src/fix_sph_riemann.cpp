@@ -328,7 +328,7 @@ void FixSPHRiemann::setup(int /*vflag*/)
 {
   // the setup's list had room for the setup's density sums (setup_pre_exchange): from the
   // first step on, each particle is listed by its own support and the allowance
-  if (pair->setup_list_room()) next_reneighbor = update->ntimestep + 1;
+  if (pair->setup_at_start()) next_reneighbor = update->ntimestep + 1;
   if (scheme == KDK) {
     if (have_prediction)
       swap_stored();    // actual rho, E back; prediction kept

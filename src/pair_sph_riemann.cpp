@@ -347,11 +347,8 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
                  atom->tag[i], diameter[i], update->ntimestep, dlimit, growth);
   }
   const double *radius = atom->radius;
-  const double *const *x = atom->x;
   for (int i = 0; i < atom->nlocal; i++) {
-    const double *at_build = list_state[i];
-    const double dx = x[i][0] - at_build[0], dy = x[i][1] - at_build[1], dz = x[i][2] - at_build[2];
-    const double moved = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double moved = moved_since_build(i);
     const double reach = half_support(smoothing, diameter[i]);
     if (list_outgrown(reach, radius[i], list_slack(neighbor->skin, moved)))
       error->one(FLERR,
@@ -470,7 +467,7 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
     // these positions, so that run N then run M continues run N + M (chunked runs size
     // the neighbour reach anew without perturbing the flow)
     int passes = DENSITY_PASSES;
-    if (update->setupflag) passes = update->ntimestep == 0 ? DENSITY_SETUP_PASSES : 0;
+    if (update->setupflag) passes = setup_at_start() ? DENSITY_SETUP_PASSES : 0;
     for (int pass = 0; pass < passes; pass++) {
       const double change = sum_density<DIM>();
       compute_diameters<DIM>(nall);

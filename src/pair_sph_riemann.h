@@ -67,7 +67,9 @@ class PairSPHRiemann : public Pair {
   SPHRiemannParticleStates *particle_states() { return states.get(); }
   // the size-based neighbour list (core/neighbour_reach.h)
   void set_list_radii(bool setup);
-  bool setup_list_room() const;    // the setup's list has room for the setup's density sums
+  // the setup of a simulation's start (timestep 0): the density sums are iterated to their
+  // fixed point and the setup's list has room for them; a continuing run keeps its state
+  bool setup_at_start() const;
   bool list_rebuild_wanted(double dt) const;
   double particle_pressure(int i) const;
   int plane_stress() const { return plane_stress_on; }
@@ -205,6 +207,7 @@ class PairSPHRiemann : public Pair {
   static constexpr int LIST_STATE_COLUMNS = 5;
   double **list_state;
   void start_list_state();
+  double moved_since_build(int i) const;
   void finish_list_state();
   template <int DIM> void compute_diameters(int nall);
   template <int DIM> void compute_passes(int nall, bool viscous);

@@ -59,15 +59,23 @@ void PairSPHRiemann::finish_list_state()
    densities at setup (compute_passes): its own supports suffice.
 ------------------------------------------------------------------------- */
 
-bool PairSPHRiemann::setup_list_room() const
+bool PairSPHRiemann::setup_at_start() const
 {
   return update->ntimestep == 0;
+}
+
+// how far owned particle i has moved since the last list build
+double PairSPHRiemann::moved_since_build(int i) const
+{
+  const double *x = atom->x[i], *at_build = list_state[i];
+  const double dx = x[0] - at_build[0], dy = x[1] - at_build[1], dz = x[2] - at_build[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
 void PairSPHRiemann::set_list_radii(bool setup)
 {
   double *radius = atom->radius;
-  const bool room = setup && setup_list_room();
+  const bool room = setup && setup_at_start();
   for (int i = 0; i < atom->nlocal; i++) {
     const double s = half_support(smoothing, particle_diameter(i));
     radius[i] = room ? std::min(0.5 * cut_global, setup_list_factor * s) : list_radius(s);
@@ -81,16 +89,14 @@ void PairSPHRiemann::set_list_radii(bool setup)
 bool PairSPHRiemann::list_rebuild_wanted(double dt) const
 {
   const double *radius = atom->radius;
-  const double *const *x = atom->x;
   const double *const *v = atom->v;
   for (int i = 0; i < atom->nlocal; i++) {
     const double *state = list_state[i];
     const double observed = state[3] > 0.0 ? state[4] / state[3] - 1.0 : 0.0;
     const double growth =
         std::max(predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt), observed);
-    const double dx = x[i][0] - state[0], dy = x[i][1] - state[1], dz = x[i][2] - state[2];
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    const double moved = std::sqrt(dx * dx + dy * dy + dz * dz) + 2.0 * speed * dt;
+    const double moved = moved_since_build(i) + 2.0 * speed * dt;
     if (list_rebuild_needed(half_support(smoothing, particle_diameter(i)), radius[i], growth,
                             list_slack(neighbor->skin, moved)))
       return true;
