@@ -26,8 +26,9 @@ SHOCK2D_SKIN = 0.3    # of the spacing (the input's neighbor command)
 ALLOWANCE = 0.1       # core/neighbour_reach.h
 
 
-# the variants of each N: the example's defaults (the pair's growth, runs of 10 steps each
-# sizing the reach anew), one run with the pair's growth (it stops), one run with room to grow
+# the variants of each N: the example's own settings (the pair's default growth, runs of 10
+# steps each sizing the reach anew; chunk None: nothing passed), one run with the pair's
+# growth (it stops), one run with room to grow
 TORO_VARIANTS = ((DEFAULT_GROWTH, None), (DEFAULT_GROWTH, 0), (100, 0))
 
 
@@ -37,9 +38,9 @@ def toro(tmp):
     for n in TORO_NS:
         for growth, chunk in TORO_VARIANTS:
             out = tmp / ("toro_%d_%s_%s" % (n, growth, chunk))
-            variables = [("case", "toro123"), ("N", n), ("out", out), ("growth", growth)]
-            if chunk is not None:
-                variables.append(("chunk", chunk))
+            variables = [("case", "toro123"), ("N", n), ("out", out)]
+            if chunk is not None:    # not the example's own settings
+                variables += [("growth", growth), ("chunk", chunk)]
             start = time.time()
             done = lammps.run_example("sod/in.sod", variables, check=False)
             wall = time.time() - start
@@ -56,8 +57,9 @@ def toro(tmp):
                 inside = (x >= 0.0) & (x <= 1.0)
                 row["rho_centre"] = float(rho[inside].min())
                 row["loop"] = sum(l.time for l in loops)
-                row["pairs"] = float(re.findall(r"Ave neighs/atom = (\S+)", done.stdout)[-1]) \
-                    if re.findall(r"Ave neighs/atom", done.stdout) else None
+                # runs in parts print no statistics (post no)
+                pairs = re.findall(r"Ave neighs/atom = (\S+)", done.stdout)
+                row["pairs"] = float(pairs[-1]) if pairs else None
             rows.append(row)
     return rows, rho_star
 
