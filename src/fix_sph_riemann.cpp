@@ -78,6 +78,13 @@ static constexpr double BETA_HEAT_CLEARY_DEFAULT = 0.15;
 // (core/courant_limit.h: gamma / 2 for an ideal gas) where that is lower
 static constexpr double BETA_EULER_1D = 0.8;
 static constexpr double BETA_LIMIT_MARGIN = 0.85;
+// kdk for method muscl in scenes of ideal gases, by kernel dimension: this margin of the
+// smallest limit of the von Neumann analysis of the linearised scheme on lattices at rest
+// (tools/courant_limit.py, doc/theory.md section 17: 0.366 on a line, 0.530 on the square
+// lattice, 0.643 on the simple cubic one, over gamma 1.1-3), rounded down to 0.05
+static constexpr double BETA_KDK_GAS[4] = {0.3, 0.3, 0.45, 0.5};
+// every other scene: the measured limits of doc/validation.md section 5
+static constexpr double BETA_DEFAULT = 0.3;
 
 static const char *const FIX = "Fix sph/riemann";
 // beta and beta_heat: Courant factors in (0, 1]
@@ -235,12 +242,18 @@ void FixSPHRiemann::init()
 
   // default Courant factor: for the euler scheme with the 1D kernel the paper's 0.8, or
   // below the von Neumann limit gamma / 2 of an ideal gas at rest where that is lower
-  // (core/courant_limit.h: 0.8 is unstable for gamma < 1.6); with 2D/3D kernels and for kdk
-  // the measured limit is lower (doc/fix_sph_riemann.md, doc/validation.md section 5)
+  // (core/courant_limit.h: 0.8 is unstable for gamma < 1.6); for kdk that of the analysis of
+  // the linearised scheme for gases (tools/courant_limit.py), with 2D/3D kernels otherwise the
+  // measured limit (doc/fix_sph_riemann.md, doc/validation.md section 5)
   if (!beta_given) {
     const int kdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
+    bool all_ideal_gases = true;
+    for (int itype = 1; itype <= atom->ntypes; itype++)
+      all_ideal_gases = all_ideal_gases && type_ideal_gas[itype];
     if (scheme == KDK) {
-      beta = 0.3;
+      beta = all_ideal_gases && pair->method_in_use() == PairSPHRiemann::METHOD_MUSCL
+          ? BETA_KDK_GAS[kdim]
+          : BETA_DEFAULT;
     } else if (kdim == 1) {
       beta = BETA_EULER_1D;
       for (int itype = 1; itype <= atom->ntypes; itype++)
@@ -250,7 +263,7 @@ void FixSPHRiemann::init()
               BETA_LIMIT_MARGIN *
                   RiemannSPH::paper_euler_courant_limit_1d(pair->material_of_type(itype).gamma));
     } else {
-      beta = 0.3;
+      beta = BETA_DEFAULT;
     }
   }
   if (!force->newton_pair && comm->me == 0)

@@ -1,12 +1,15 @@
 """Section 5: the stability limit of the Courant factor beta (B.17): measured on the 3D box,
-and in 1D derived by the von Neumann analysis of tools/stability_analysis.py and measured on a
-lattice at rest."""
+in 1D derived by the von Neumann analysis of tools/stability_analysis.py and measured on a
+lattice at rest, and for every kernel dimension and scheme by the analysis of the plugin's
+linearised rates (tools/courant_limit.py), measured on either side."""
 
 import pathlib
 import tempfile
 
 import numpy as np
 
+import courant_limit
+import lattice_stability
 import stability_analysis
 from riemann_sph_tools import dumps, runner as lammps
 from validation.conservation import box_run
@@ -126,12 +129,17 @@ def section(tmp=None):
             fmt = lambda r: f"{r['vmax']:.2g}" if r["ok"] else "run stopped (instability)"
             drift = f"{moving['volume_drift']:.4f}" if moving["ok"] else ""
             lines.append(f"| {scheme} | {beta} | {fmt(rest)} | {fmt(moving)} | {drift} |")
-    lines += ["", "Defaults chosen from this table: 0.3 with the 2D/3D kernels for euler and kdk "
-              "(with the 1D kernel, euler: the analysis below). With 2D/3D kernels a particle has ~10-50 neighbours "
-              "instead of 2, so the contact solver's damping of the fastest modes is stronger and the "
-              "explicit step must be shorter; beyond the limit a lattice-scale mode grows from round-off.",
-              ""]
+    lines += ["", "These runs are of the paper's scheme (method paper), whose default with the "
+              "2D/3D kernels, 0.3 for euler and kdk, was chosen from this table; at its h = D "
+              "the box at rest grows at every beta (a spatial instability, below), and a larger "
+              "beta covers more time in the same 600 steps, so the table mixes that growth with "
+              "the step's. The analysis at the end of this section separates the two: the "
+              "paper's step is stable up to 0.31-0.39 with kdk and, but on one lattice, 0.56-1.0 "
+              "with euler in 2D and 3D, and method muscl's defaults follow it. With 2D/3D kernels a "
+              "particle has ~10-50 neighbours instead of 2, so the contact solver's damping of "
+              "the fastest modes is stronger than in 1D.", ""]
     lines += line_section()
+    lines += analysis_section()
     return lines
 
 
@@ -202,3 +210,81 @@ run 900
     c = np.sqrt(1.4 * 1.0 / 1.4)
     rate = np.log(u[900] / u[300]) / (600 * beta)    # per step: dt = beta D / C
     return rate, (u[300] / c, u[900] / c)
+
+
+ANALYSIS_LATTICES = ((1, False, 32, "line"), (2, False, 16, "square"), (2, True, 16, "hexagonal"),
+                     (3, False, 8, "simple cubic"), (3, True, 4, "fcc"))
+ANALYSIS_GAMMAS = (1.1, 1.4, 5.0 / 3.0, 3.0)
+ANALYSIS_SCHEMES = (("muscl", "kdk"), ("muscl", "euler"), ("paper", "kdk"), ("paper", "euler"))
+
+
+def analysis_section():
+    """The von Neumann limits of tools/courant_limit.py for every lattice, gamma and scheme,
+    and LAMMPS runs of the default (van Leer) scheme on either side of the analysed limit."""
+    lines = ["### Every kernel dimension and both schemes: the von Neumann limit of the scheme "
+             "as coded", "",
+             "Analysis (doc/theory.md section 17, `tools/courant_limit.py`, test_courant_limit.py): "
+             "the pair's rates at a periodic lattice of ideal gas at rest, linearised by central "
+             "differences of the plugin's own force calls, one block per Fourier mode of the box; "
+             "fix sph/riemann's euler or kdk step applied to them; the largest beta whose step "
+             "grows no mode faster than the rates themselves. Method muscl is analysed with "
+             "`limiter none` (its first-order variant: the reconstruction must be linear); "
+             "spatial rate: the largest growth rate of the rates themselves, C/D (positive: a "
+             "lattice mode that grows at every step size, theory section 15); default: fix "
+             "sph/riemann's default beta for the scene (kdk for method muscl, euler for the "
+             "paper's).", "",
+             "| lattice | n | gamma | muscl kdk | muscl euler | paper kdk | paper euler | "
+             "spatial rate muscl | spatial rate paper | default muscl | default paper |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lowest = {}
+    for dim, hexagonal, n, name in ANALYSIS_LATTICES:
+        for gamma in ANALYSIS_GAMMAS:
+            cells, rates = [], {}
+            for method, scheme in ANALYSIS_SCHEMES:
+                pair = "limiter none" if method == "muscl" else ""
+                r = courant_limit.analyse(dim, n, hexagonal, method, scheme, pair, gamma)
+                cells.append("%.3f" % r["limit"])
+                rates[method] = r["spatial_rate"]
+                key = (dim, method, scheme)
+                lowest[key] = min(lowest.get(key, 9.0), r["limit"])
+            defaults = [courant_limit.default_beta(dim, hexagonal, gamma, m)
+                        for m in ("muscl", "paper")]
+            lines.append("| %s | %d | %.4g | %s | %s | %.2f | %.2f |" % (
+                name, n, gamma, " | ".join(cells),
+                " | ".join("%+.1e" % max(rates[m], 0.0) if rates[m] > 1e-5 else "0"
+                           for m in ("muscl", "paper")), defaults[0], defaults[1]))
+    lines += ["", "Lowest limit over lattices and gamma, by kernel dimension: " + "; ".join(
+        "%dD %s" % (dim, ", ".join("%s %s %.3f" % (m, s, lowest[(dim, m, s)])
+                                   for m, s in ANALYSIS_SCHEMES)) for dim in (1, 2, 3)) + ".", ""]
+    lines += ["Measured with the defaults (method muscl, van Leer limiter, kdk) on either side "
+              "of the analysed limit of the first-order variant at gamma 1.4 (the limiter is "
+              "nonlinear and outside the analysis): velocities seeded at 1e-8 C on a periodic "
+              "lattice at rest (`tools/lattice_stability.py`), the growth rate of the largest "
+              "speed fitted between 1e-12 and 1e-5 C, per unit time D / C; a run stops once the "
+              "speed passes 1e-5 C.", "",
+              "| lattice | analysed limit | beta | growth rate C/D | steps | largest U/C at the end |",
+              "|---|---|---|---|---|---|"]
+    for dim, n, steps in ((2, 16, 4000), (3, 8, 2000)):
+        found = courant_limit.analyse(dim, 16 if dim == 2 else 8, pair="limiter none")["limit"]
+        for factor in (0.5, 0.9, 1.1):
+            beta = round(factor * found, 3)
+            rows, _ = lattice_stability.run(dim, n, "cubic", 1.2 if dim == 2 else 1.3, steps,
+                                            1e-8, 100, fix="beta %g" % beta)
+            halted = rows[-1][0] < steps    # the speed passed 1e-5 C
+            rate = "grew past 1e-5 C" if halted else "%+.2e" % lattice_stability.fit(rows)[0]
+            lines.append("| %s %d^%d | %.3f | %g | %s | %d | %.1e |" % (
+                "square" if dim == 2 else "simple cubic", n, dim, found, beta, rate,
+                rows[-1][0], rows[-1][2]))
+    lines += ["", "Below the analysed limit the 2D lattice stays below its seed and the 3D one "
+              "grows only at the spatial rate of the table above, the same at half the limit "
+              "(the lattice mode of theory section 15, not the step); above it the step's own "
+              "mode passes 1e-5 C within a hundred steps. The defaults for method muscl in "
+              "scenes of ideal gases are 0.85 of the lowest limit of their kernel dimension "
+              "rounded down to 0.05 (1D 0.3, 2D 0.45, 3D 0.5). Every other scene keeps 0.3: "
+              "below every kdk limit of the paper's scheme (the tightest 0.313, hexagonal at "
+              "gamma 1.1) and its euler limits but one, the hexagonal lattice at gamma 1.1 "
+              "(0.044): there a mode has no damping, and forward Euler amplifies an undamped "
+              "oscillation of frequency omega by about (omega dt)^2 / 2 per step, 1e-3 per step "
+              "at 0.3 (the paper's scheme is kept to reproduce the paper; method muscl's kdk has "
+              "no such mode). 0.3 is measured for liquids and solids (sections 13-14).", ""]
+    return lines

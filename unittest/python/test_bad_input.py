@@ -250,7 +250,7 @@ pair_coeff * * {materials} conductive-gas
 fix integrate all sph/riemann beta_heat 1
 run 20""", "atom 22 of ideal gas 'conductive-gas' has internal energy E = ", "< 0 at step 1",
                  "its pressure (gamma - 1) rho E = ", "would be negative",
-                 "lower beta, now 0.3, or beta_heat, now 1")
+                 "lower beta, now 0.5, or beta_heat, now 1")    # the 3D gas default
 
 
 def test_standard_sph_negative_energy_is_a_warning(tmp_path):
