@@ -271,7 +271,8 @@ def analysis_section():
             rows, _ = lattice_stability.run(dim, n, "cubic", 1.2 if dim == 2 else 1.3, steps,
                                             1e-8, 100, fix="beta %g" % beta)
             halted = rows[-1][0] < steps    # the speed passed 1e-5 C
-            rate = "grew past 1e-5 C" if halted else "%+.2e" % lattice_stability.fit(rows)[0]
+            rate = "%+.2e" % lattice_stability.fit(rows)[0] if len(rows) >= 5 else ""
+            if halted: rate += " (passed 1e-5 C: stopped)"
             lines.append("| %s %d^%d | %.3f | %g | %s | %d | %.1e |" % (
                 "square" if dim == 2 else "simple cubic", n, dim, found, beta, rate,
                 rows[-1][0], rows[-1][2]))

@@ -189,8 +189,8 @@ def section(tmp):
               "gamma 5/3, at rest with rho = (1 - r^2)^(3/2), P = rho^(5/3), R0 = 1, 3544 particles "
               "(dx = 0.1), method muscl, to t = sqrt(99/5) where the exact homologous solution "
               "has R = 10 R0 (R^2 = R0^2 + 5 t^2, `tools/vacuum_sphere_report.py`). Every "
-              "particle grows 10x: the input runs 10 steps at a time, each run sizing ghosts and "
-              "bins anew. Errors: the mass-weighted rms radius over sqrt(3/8) R; the radial "
+              "particle grows 10x: the input runs 7 steps at a time (at the 3D default beta 0.5), "
+              "each run sizing ghosts and bins anew. Errors: the mass-weighted rms radius over sqrt(3/8) R; the radial "
               "velocity L1 over dR/dt; the density L1 inside 0.8 R; the innermost particle's "
               "density over the exact central one.", "",
               "| limiter | runs | steps | R / R0 | rms radius | velocity L1 | density L1 (r < 0.8 R) "
