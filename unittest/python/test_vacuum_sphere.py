@@ -1,5 +1,5 @@
 """A gas sphere (gamma 5/3) expanding freely into vacuum to 10 times its radius
-(examples/vacuum-sphere: 3544 particles, dx = R0/10, run 10 steps at a time so that LAMMPS
+(examples/vacuum-sphere: 3544 particles, dx = R0/10, run 7 steps at a time so that LAMMPS
 sizes ghosts and bins anew as every particle grows 10x) against the exact homologous
 solution R^2 = R0^2 + 5 t^2: the mass-weighted rms radius within 1 % of sqrt(3/8) R (the
 homologous flow carries every particle with R), the radial velocity within 2 % of r dR/dt / R
