@@ -80,9 +80,16 @@ static constexpr double BETA_EULER_1D = 0.8;
 static constexpr double BETA_LIMIT_MARGIN = 0.85;
 // kdk for method muscl in scenes of ideal gases, by kernel dimension: this margin of the
 // smallest limit of the von Neumann analysis of the linearised scheme on lattices at rest
-// (tools/courant_limit.py, doc/theory.md section 17: 0.366 on a line, 0.530 on the square
+// (tools/courant_limit.py, doc/theory.md section 17: 0.372 on a line, 0.530 on the square
 // lattice, 0.643 on the simple cubic one, over gamma 1.1-3), rounded down to 0.05
 static constexpr double BETA_KDK_GAS[4] = {0.3, 0.3, 0.45, 0.5};
+// kdk for method muscl in scenes of solids (every material with a shear modulus): half the
+// lowest limit of the analysis at rest over the square and hexagonal or simple cubic and fcc
+// lattices (0.973 in 2D, 1.085 in 3D, the same for every solid of potentials/), rounded down:
+// a stressed solid needs the room (the rotating disc of examples/disc, under hoop tension with
+// the artificial stress, tears at its rim at 0.8 and keeps L_z at 0.6); with the 1D kernel
+// not analysed: 0.3
+static constexpr double BETA_KDK_SOLID[4] = {0.3, 0.3, 0.5, 0.5};
 // every other scene: the measured limits of doc/validation.md section 5
 static constexpr double BETA_DEFAULT = 0.3;
 
@@ -247,13 +254,16 @@ void FixSPHRiemann::init()
   // measured limit (doc/fix_sph_riemann.md, doc/validation.md section 5)
   if (!beta_given) {
     const int kdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
-    bool all_ideal_gases = true;
-    for (int itype = 1; itype <= atom->ntypes; itype++)
+    bool all_ideal_gases = true, all_solids = true;
+    for (int itype = 1; itype <= atom->ntypes; itype++) {
       all_ideal_gases = all_ideal_gases && type_ideal_gas[itype];
+      all_solids = all_solids && pair->material_of_type(itype).has_strength();
+    }
+    const bool muscl = pair->method_in_use() == PairSPHRiemann::METHOD_MUSCL;
     if (scheme == KDK) {
-      beta = all_ideal_gases && pair->method_in_use() == PairSPHRiemann::METHOD_MUSCL
-          ? BETA_KDK_GAS[kdim]
-          : BETA_DEFAULT;
+      beta = BETA_DEFAULT;
+      if (muscl && all_ideal_gases) beta = BETA_KDK_GAS[kdim];
+      if (muscl && all_solids && pair->mechanics()) beta = BETA_KDK_SOLID[kdim];
     } else if (kdim == 1) {
       beta = BETA_EULER_1D;
       for (int itype = 1; itype <= atom->ntypes; itype++)

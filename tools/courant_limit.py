@@ -1,31 +1,37 @@
 #!/usr/bin/python3
 """The stable Courant factor of fix sph/riemann's time step (B.17), by a von Neumann analysis of
-the scheme as the plugin computes it, linearised about a periodic lattice of gas at rest
-(doc/theory.md section 17; issue "Vacuum, walls and moving boundaries", section 3).
+the scheme as the plugin computes it, linearised about a periodic lattice at rest (doc/theory.md
+section 17; issue "Vacuum, walls and moving boundaries", section 3).
 
-The pair's rates (acceleration, energy rate and, for method paper, density rate) are taken
-from the plugin itself: LAMMPS's Python module evaluates them (`run 0`) with each degree of
-freedom of each particle (position, velocity, internal energy, density) displaced in turn by
-+-1e-6 of its scale, and central differences give the Jacobian of the rates at rest, every
-particle and every pair of the periodic box at once, with whatever the pair does (kernel and
-smoothing, corrected gradients, summed density, contact solver).  The time integrator of fix
-sph/riemann (euler, (B.11)-(B.16); kdk, with its predicted velocity, energy and density of
-the force call) is then applied to that linear system exactly, giving the amplification
-matrix of one step, whose spectral radius is 1 at most for a stable step.  The largest beta
-with dt = beta D / C that keeps it so is found by bisection.  The modes of a periodic box of n
-particles per side are the Fourier modes of phase 2 pi k / n per spacing, so the analysis
-holds the lattice modes that box has; the zig-zag (phase pi) is one of them for even n.
+The pair's rates (acceleration, energy rate and, where the density is integrated, density
+rate; the deviatoric stress rate of a solid) are taken from the plugin itself: LAMMPS's Python
+module evaluates them with each degree of freedom of one particle (position, velocity,
+internal energy, density, stress) displaced in turn by +-1e-6 of its scale; central
+differences give its column of the Jacobian of the rates at rest, with whatever the pair does
+(kernel and smoothing, corrected gradients, summed density, contact solver), and the
+translation invariance of the periodic lattice turns it into one small block per Fourier mode
+of the box.  The time integrator of fix sph/riemann (euler, (B.11)-(B.16); kdk, with its
+predicted velocity, energy, density and stress at the force call) is then applied to that
+linear system exactly, giving the amplification matrix of one step for every mode.  The
+largest beta (dt = beta D / C, D / C the fix's own step at beta 1) whose step grows no mode
+faster than the rates themselves is found by bisection.  A periodic box of n particles per
+side holds the Fourier modes of phase 2 pi k / n per spacing; the zig-zag (phase pi) is one
+of them for even n.
 
 The analysis is linear, so the reconstruction must be too: `limiter none` (the first-order
 variant of method muscl, the largest contact dissipation) is analysed; a limited
 reconstruction (van Leer) is not linear even for small perturbations (its slope is a ratio of
 two differences) and is measured instead (tools/lattice_stability.py with --fix beta).
+Likewise solids are analysed with `artificial_stress 0` (its repulsion acts on the tensile
+part of the stress only).
 
     tools/courant_limit.py [--dim 1 2 3] [--n N] [--hex] [--method muscl paper]
-                           [--scheme kdk euler] [--pair 'limiter none'] [--gamma G]
+                           [--scheme kdk euler] [--pair 'limiter none'] [--gamma G ...]
+                           [--material FILE NAME (a solid or liquid of potentials/)]
 
-Printed per case: the limit, the growth per step just above it, and the growth rate of the
-semi-discrete rates (positive: the spatial scheme itself grows, at every step size).
+Printed per case: the limit, the excess growth per step just above it, the growth rate of the
+semi-discrete rates (positive: the spatial scheme itself grows, at every step size) and fix
+sph/riemann's default beta for the scene.
 """
 
 import argparse
@@ -37,19 +43,21 @@ import tempfile
 
 import numpy as np
 
-DX = 0.01                  # lattice spacing (m); sound speed 1 m/s, so the time unit D/C = DX
+DX = 0.01                  # lattice spacing (m)
 NEUTRAL = 1e-5             # |lambda| - 1 below this counts as neutral (see resolved_growth)
 EPSILON = 1e-6             # relative displacement of each degree of freedom
 
 
-def lattice_commands(dim, n, hexagonal, gamma, pair, method, materials,
+GAS = ("", "gas")          # (materials file, material): "" is an ideal gas of --gamma
+
+
+def lattice_commands(dim, n, hexagonal, gamma, pair, method, materials, material, state,
                      fix="sph/riemann scheme euler adapt no"):
     """A periodic lattice of n per side (2D hex: n x n/2 cells of two particles; 3D fcc: n^3
-    cells of four), spacing DX (the particle diameter (m/rho)^(1/d)), an ideal gas of GAMMA
-    (file MATERIALS, material 'gas') at rho = 1.4 and P = rho / gamma: sound speed C = 1."""
-    rho = 1.4
-    pressure = rho / gamma
-    e = pressure / ((gamma - 1.0) * rho)
+    cells of four), spacing DX (the particle diameter (m/rho)^(1/d)) of MATERIAL from the
+    file MATERIALS at STATE = (rho, E): for the ideal gas of GAMMA rho = 1.4 and P = rho /
+    gamma, sound speed 1 m/s; for a solid or liquid its rho0 at E = 0 (P = 0)."""
+    rho, e = state
     kernel = f"kernel {dim}d"
     length = ylength = n * DX
     zlo, zhi = -0.5 * DX, 0.5 * DX
@@ -84,83 +92,141 @@ set group all sph/rho {rho}
 set group all mass {rho * DX ** dim}
 set group all sph/e {e}
 pair_style sph/riemann {kernel} method {method} {pair}
-pair_coeff * * {materials} gas
+pair_coeff * * {materials} {material}
 neighbor {0.3 * DX} bin
 timestep 1e-9
 fix integrate all {fix}
 run 0""".splitlines()
 
 
-def lattice(dim, n, hexagonal, gamma, pair, method, fix="sph/riemann scheme euler adapt no"):
+def lattice(dim, n, hexagonal, gamma, pair, method, material=GAS,
+            fix="sph/riemann scheme euler adapt no"):
     """A LAMMPS instance (Python module) holding the lattice after `run 0`."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     with tempfile.TemporaryDirectory() as tmp:
-        materials = os.path.join(tmp, "gas.materials")
-        with open(materials, "w") as f:
-            f.write(f"gas ideal_gas gamma {gamma!r}\n")
-        for line in lattice_commands(dim, n, hexagonal, gamma, pair, method, materials, fix):
+        if material[0]:
+            materials, name = material
+            state = (material_fields(material)["rho0"], 0.0)
+        else:
+            materials, name = os.path.join(tmp, "gas.materials"), "gas"
+            with open(materials, "w") as f:
+                f.write(f"gas ideal_gas gamma {gamma!r}\n")
+            state = (1.4, 1.0 / (gamma * (gamma - 1.0)))    # P = rho / gamma: C = 1
+        for line in lattice_commands(dim, n, hexagonal, gamma, pair, method, materials, name,
+                                     state, fix):
             lmp.command(line)
     return lmp
 
 
-def default_beta(dim, hexagonal=False, gamma=1.4, method="muscl"):
-    """fix sph/riemann's default Courant factor for the lattice at rest: its step dt C / D."""
-    lmp = lattice(dim, 4, hexagonal, gamma, "", method, fix="sph/riemann")
-    beta = lmp.extract_global("dt") / DX
-    lmp.close()
-    return beta
+def material_fields(material):
+    """The fields of a named material of a potentials/ file: {'rho0': ..., 'G': ...}."""
+    path = material[0]
+    if not os.path.isabs(path):
+        path = os.path.join(os.environ.get("LAMMPS_POTENTIALS", "potentials"), path)
+    with open(path) as f:
+        for line in f:
+            words = line.split("#")[0].split()
+            if words and words[0] == material[1]:
+                return {k: float(v) for k, v in zip(words[2::2], words[3::2])}
+    raise ValueError(f"no material {material[1]} in {path}")
+
+
+def default_beta(dim, hexagonal=False, gamma=1.4, method="muscl", material=GAS):
+    """fix sph/riemann's default Courant factor for the lattice at rest: its step over that
+    of beta 1, D / C."""
+    steps = []
+    for fix in ("sph/riemann", "sph/riemann beta 1"):
+        lmp = lattice(dim, 4, hexagonal, gamma, "", method, material, fix=fix)
+        steps.append(lmp.extract_global("dt"))
+        lmp.close()
+    return steps[0] / steps[1]
 
 
 class Rates:
     """The pair's rates of a lattice state, evaluated by the plugin (`run 0` of a fix with
     scheme euler at step 0: the force call sees each particle's own velocity, a summed density
-    is iterated to its fixed point at the given positions)."""
+    is iterated to its fixed point at the given positions).  The fields the fix integrates
+    besides position and velocity ('integrated fields' q): E; rho where it is not summed
+    (method paper, solids); the deviatoric stress S (six components) of a material with a
+    shear modulus, whose rate the pair keeps to itself: it is read as the change of S over one
+    euler step of 1 % of D / C (exact for the linear rate: the rotation term and the return to
+    the yield surface are of second order at S = 0)."""
 
-    def __init__(self, dim, n, hexagonal=False, gamma=1.4, pair="", method="muscl"):
+    def __init__(self, dim, n, hexagonal=False, gamma=1.4, pair="", method="muscl",
+                 material=GAS):
         self.dim, self.method = dim, method
-        self.lmp = lattice(dim, n, hexagonal, gamma, pair, method)
+        self.lmp = lattice(dim, n, hexagonal, gamma, pair, method, material)
         self.nlocal = self.lmp.extract_global("nlocal")
-        self.summed = method == "muscl"
-        box = [self.lmp.extract_box()[1][a] - self.lmp.extract_box()[0][a] for a in range(dim)]
-        self.lengths = box
-        self.base = self.state()
+        self.strength = bool(material[0]) and material_fields(material).get("G", 0.0) > 0.0
+        self.summed = method == "muscl" and not self.strength
+        lo, hi = self.lmp.extract_box()[:2]
+        self.lengths = [hi[a] - lo[a] for a in range(dim)]
+        self.tau = self.time_unit()
+        self.base = self.fields()
+        e0, rho0, c = float(self.base[2][0, 0]), float(self.lmp.numpy.extract_atom("rho")[0]), \
+            DX / self.tau
+        # scales of the integrated fields: E (a gas: its own; else C^2), rho, S (rho C^2)
+        self.scales = [e0 if e0 > 0.0 else c * c]
+        if not self.summed: self.scales.append(rho0)
+        if self.strength: self.scales += [rho0 * c * c] * 6
 
-    def state(self):
-        """(x, v, e, rho) of the atoms, copies."""
-        a, nl, d = self.lmp.numpy.extract_atom, self.nlocal, self.dim
-        return [a("x")[:nl, :d].copy(), a("v")[:nl, :d].copy(), a("esph")[:nl].copy(),
-                a("rho")[:nl].copy()]
+    def time_unit(self):
+        """D / C of the lattice: fix sph/riemann's step at beta 1 ((B.17) at rest)."""
+        self.lmp.command("unfix integrate")
+        self.lmp.command("fix integrate all sph/riemann beta 1")
+        self.lmp.command("run 0")
+        tau = self.lmp.extract_global("dt")
+        self.lmp.command("unfix integrate")
+        self.lmp.command("fix integrate all sph/riemann scheme euler adapt no")
+        self.lmp.command(f"timestep {0.01 * tau!r}")
+        self.lmp.command("run 0")
+        return tau
 
-    def __call__(self, x, v, e, rho):
+    def fields(self):
+        """[x, v, q] of the atoms (copies; q: particles x integrated fields)."""
         a, nl, d = self.lmp.numpy.extract_atom, self.nlocal, self.dim
-        a("x")[:nl, :d], a("v")[:nl, :d], a("esph")[:nl], a("rho")[:nl] = x, v, e, rho
+        q = [a("esph")[:nl, None]]
+        if not self.summed: q.append(a("rho")[:nl, None])
+        if self.strength: q.append(a("d2_sdev")[:nl, :6])
+        return [a("x")[:nl, :d].copy(), a("v")[:nl, :d].copy(),
+                np.concatenate(q, axis=1).copy()]
+
+    def set_fields(self, x, v, q):
+        a, nl, d = self.lmp.numpy.extract_atom, self.nlocal, self.dim
+        a("x")[:nl, :d], a("v")[:nl, :d], a("esph")[:nl] = x, v, q[:, 0]
+        if not self.summed: a("rho")[:nl] = q[:, 1]
+        if self.strength: a("d2_sdev")[:nl, :6] = q[:, -6:]
+
+    def __call__(self, x, v, q):
+        """(particles, rates): the acceleration (d), dE/dt, drho/dt (not summed), dS/dt."""
+        a, nl, d = self.lmp.numpy.extract_atom, self.nlocal, self.dim
+        self.set_fields(x, v, q)
         self.lmp.command("run 0")
         out = [a("f")[:nl, :d] / a("rmass")[:nl, None], a("desph")[:nl, None].copy()]
         if not self.summed: out.append(a("drho")[:nl, None].copy())
-        return np.concatenate(out, axis=1)    # (particles, rates)
+        if self.strength:
+            self.lmp.command("run 1")    # one euler step of dt = 0.01 D / C
+            out.append((a("d2_sdev")[:nl, :6] - q[:, -6:]) / self.lmp.extract_global("dt"))
+            self.lmp.command("reset_timestep 0")
+        return np.concatenate(out, axis=1)
 
     def response(self):
         """The Jacobian's columns of one particle (number 0): d(rates of every particle)/d(each
         degree of freedom of particle 0), central differences, SI units; shape (columns,
-        particles, rates) with columns x (d), v (d), e and, for method paper, rho, and rates
-        the acceleration (d), dE/dt and, for method paper, drho/dt."""
-        x0, v0, e0, rho0 = self.base
-        blocks = [(0, DX, self.dim), (1, 1.0, self.dim), (2, float(e0[0]), 1)]
-        if not self.summed: blocks.append((3, float(rho0[0]), 1))
+        particles, rates), columns x (d), v (d), q."""
+        c = DX / self.tau
+        blocks = [(0, k, DX) for k in range(self.dim)] + [(1, k, c) for k in range(self.dim)]
+        blocks += [(2, k, scale) for k, scale in enumerate(self.scales)]
         columns = []
-        for which, scale, components in blocks:
-            for c in range(components):
-                step = EPSILON * scale
-                pair = []
-                for sign in (1.0, -1.0):
-                    state = [f.copy() for f in self.base]
-                    if components > 1:
-                        state[which][0, c] += sign * step
-                    else:
-                        state[which][0] += sign * step
-                    pair.append(self(*state))
-                columns.append((pair[0] - pair[1]) / (2.0 * step))
+        for which, k, scale in blocks:
+            step = EPSILON * scale
+            pair = []
+            for sign in (1.0, -1.0):
+                state = [f.copy() for f in self.base]
+                state[which][0, k] += sign * step
+                pair.append(self(*state))
+            columns.append((pair[0] - pair[1]) / (2.0 * step))
         return np.array(columns)
 
     def blocks(self):
@@ -170,7 +236,7 @@ class Rates:
         (modes, rates, columns).  The wave vectors are 2 pi m / L per periodic side, m up to
         twice the particles per side (repeats are harmless)."""
         resp = self.response()
-        x = self.lmp.numpy.extract_atom("x")[:self.nlocal, :self.dim]
+        x = self.base[0]
         dr = x - x[0]
         for a in range(self.dim):    # minimum image
             dr[:, a] -= self.lengths[a] * np.round(dr[:, a] / self.lengths[a])
@@ -184,79 +250,66 @@ class Rates:
 class LinearScheme:
     """One step of fix sph/riemann applied to the linearised rates of each Fourier mode (the
     integrator of src/fix_sph_riemann.cpp, each line linear about rest: the work correction
-    fsph . (vest - mean velocity) is of second order there).  The blocks J have shape (modes,
-    rates, columns); a state is an array (modes, degrees of freedom, basis vectors), so a
-    step applied to the identity is the amplification matrix of every mode at once."""
+    fsph . (vest - mean velocity) and the stress rotation are of second order there).  The
+    blocks J have shape (modes, rates, columns) for the state (x, v, q) of d + d + m
+    components; a state is an array (modes, components, basis vectors), so a step applied to
+    the identity is the amplification matrix of every mode at once.  Time in units of
+    D / C: dt = beta."""
 
-    def __init__(self, blocks, dim, summed):
-        self.j, self.d, self.summed = blocks, dim, summed
+    def __init__(self, blocks, dim, tau, scales):
+        self.d, self.m = dim, blocks.shape[1] - dim
+        c = DX / tau
+        rows = np.array([c] * dim + list(scales))
+        columns = np.array([DX] * dim + [c] * dim + list(scales))
+        self.j = blocks * tau * columns[None, None, :] / rows[None, :, None]
 
-    def rates(self, x, vest, e, rho):
-        parts = [x, vest, e] + ([] if self.summed else [rho])
-        r = self.j @ np.concatenate(parts, axis=1)
-        d = self.d
-        return r[:, :d], r[:, d:d + 1], (None if self.summed else r[:, d + 1:])
+    def rates(self, x, vest, q):
+        r = self.j @ np.concatenate([x, vest, q], axis=1)
+        return r[:, :self.d], r[:, self.d:]
 
-    def size(self, name):
-        return self.d if name in ("x", "v", "vest") else 1
-
-    def fields(self, s, names):
+    def split(self, s, names):
+        sizes = {"x": self.d, "v": self.d, "vest": self.d, "q": self.m, "qp": self.m}
         out, k = {}, 0
         for name in names:
-            out[name] = s[:, k:k + self.size(name)]
-            k += self.size(name)
+            out[name] = s[:, k:k + sizes[name]]
+            k += sizes[name]
         return out
 
-    def euler_names(self):
-        return ["x", "v", "e"] + ([] if self.summed else ["rho"])
-
-    def kdk_names(self):
-        extra = [] if self.summed else ["rho", "rhop"]
-        return ["x", "v", "e", "vest", "ep"] + extra
-
     def euler_step(self, s, dt):
-        """(B.11)-(B.16): the force call at the step's start with vest = U^n."""
-        f = self.fields(s, self.euler_names())
-        a, de, drho = self.rates(f["x"], f["v"], f["e"], f.get("rho"))
+        """(B.11)-(B.16): the force call at the step's start with vest = U^n; rho by the
+        linearised (B.12), S by (B.11)."""
+        f = self.split(s, ("x", "v", "q"))
+        a, r = self.rates(f["x"], f["v"], f["q"])
         v1 = f["v"] + dt * a
-        out = [f["x"] + 0.5 * dt * (f["v"] + v1), v1, f["e"] + dt * de]
-        if not self.summed: out.append(f["rho"] + dt * drho)    # linearised (B.12)
-        return np.concatenate(out, axis=1)
+        return np.concatenate([f["x"] + 0.5 * dt * (f["v"] + v1), v1, f["q"] + dt * r], axis=1)
 
     def kdk_step(self, s, dt):
-        """Half kick with the last force call (made at the predicted state vest, ep, rhop),
-        drift, prediction of U, E, rho at n+1, the force call there, half kick."""
-        f = self.fields(s, self.kdk_names())
+        """Half kick with the last force call (made at the predicted state vest, qp), drift,
+        prediction of U and q at n+1, the force call there, half kick."""
+        f = self.split(s, ("x", "v", "q", "vest", "qp"))
         h = 0.5 * dt
-        a, de, drho = self.rates(f["x"], f["vest"], f["ep"], f.get("rhop"))
-        vh, eh = f["v"] + h * a, f["e"] + h * de
+        a, r = self.rates(f["x"], f["vest"], f["qp"])
+        vh, qh = f["v"] + h * a, f["q"] + h * r
         x1 = f["x"] + dt * vh
-        vest1, ep1 = vh + h * a, eh + h * de
-        rhoh = rhop1 = None
-        if not self.summed:
-            rhoh = f["rho"] + h * drho
-            rhop1 = rhoh + h * drho
-        a1, de1, drho1 = self.rates(x1, vest1, ep1, rhop1)
-        out = [x1, vh + h * a1, eh + h * de1, vest1, ep1]
-        if not self.summed: out += [rhoh + h * drho1, rhop1]
-        return np.concatenate(out, axis=1)
+        vest1, qp1 = vh + h * a, qh + h * r
+        a1, r1 = self.rates(x1, vest1, qp1)
+        return np.concatenate([x1, vh + h * a1, qh + h * r1, vest1, qp1], axis=1)
 
-    def matrix(self, scheme, dt):
-        names = self.kdk_names() if scheme == "kdk" else self.euler_names()
+    def matrix(self, scheme, beta):
+        size = (3 * self.d + 2 * self.m) if scheme == "kdk" else (2 * self.d + self.m)
         step = self.kdk_step if scheme == "kdk" else self.euler_step
-        size = sum(self.size(name) for name in names)
         identity = np.broadcast_to(np.eye(size, dtype=complex), (len(self.j), size, size))
-        return step(identity, dt)    # the step is linear: applied to every basis vector
+        return step(identity, beta)    # the step is linear: applied to every basis vector
 
     def semi_discrete_rate(self):
-        """The largest real part of the eigenvalues of the rates as an ODE of (x, v, e[, rho])
-        with vest = v, in C/D: positive where the spatial scheme grows at every step size."""
+        """The largest real part of the eigenvalues of the rates as an ODE of (x, v, q) with
+        vest = v, in C/D: positive where the spatial scheme grows at every step size."""
         d = self.d
-        size = 2 * d + 1 + (0 if self.summed else 1)
+        size = 2 * d + self.m
         a = np.zeros((len(self.j), size, size), complex)
         a[:, :d, d:2 * d] = np.eye(d)
         a[:, d:, :] = self.j
-        return np.linalg.eigvals(a).real.max() * DX
+        return np.linalg.eigvals(a).real.max()
 
 
 def excess_growth(m, beta, spatial_rate):
@@ -279,7 +332,7 @@ def limit(model, scheme, lo=0.0, hi=1.5, tol=2e-3):
     sigma = model.semi_discrete_rate()
 
     def excess(beta):
-        return excess_growth(model.matrix(scheme, beta * DX), beta, sigma)
+        return excess_growth(model.matrix(scheme, beta), beta, sigma)
 
     if excess(hi) == 0.0: return hi, 0.0
     while hi - lo > tol:
@@ -291,20 +344,21 @@ def limit(model, scheme, lo=0.0, hi=1.5, tol=2e-3):
     return lo, excess(1.05 * lo)
 
 
-def analyse(dim, n, hexagonal=False, method="muscl", scheme="kdk", pair="", gamma=1.4):
-    rates = Rates(dim, n, hexagonal, gamma, pair, method)
-    model = LinearScheme(rates.blocks(), dim, rates.summed)
+def analyse(dim, n, hexagonal=False, method="muscl", scheme="kdk", pair="", gamma=1.4,
+            material=GAS):
+    rates = Rates(dim, n, hexagonal, gamma, pair, method, material)
+    model = LinearScheme(rates.blocks(), dim, rates.tau, rates.scales)
     beta, above = limit(model, scheme)
     rates.lmp.close()
     return dict(dim=dim, n=n, hex=hexagonal, method=method, scheme=scheme, pair=pair,
-                gamma=gamma, limit=beta, growth_above=above,
+                gamma=gamma, material=material, limit=beta, growth_above=above,
                 spatial_rate=model.semi_discrete_rate())
 
 
-def default_text(dim, hexagonal, gamma, method, scheme):
+def default_text(dim, hexagonal, gamma, method, scheme, material=GAS):
     """fix sph/riemann's default beta where SCHEME is the method's default scheme."""
     if scheme != ("kdk" if method == "muscl" else "euler"): return "-"
-    return f"{default_beta(dim, hexagonal, gamma, method):.3f}"
+    return f"{default_beta(dim, hexagonal, gamma, method, material):.3f}"
 
 
 def main(argv=None):
@@ -316,18 +370,22 @@ def main(argv=None):
     ap.add_argument("--scheme", nargs="+", default=["kdk"])
     ap.add_argument("--pair", default="limiter none")
     ap.add_argument("--gamma", type=float, nargs="+", default=[1.4])
+    ap.add_argument("--material", nargs=2, metavar=("FILE", "NAME"),
+                    help="a solid or liquid of a potentials/ file instead of the ideal gas")
     a = ap.parse_args(argv)
+    material = tuple(a.material) if a.material else GAS
     print("dim lattice n gamma method scheme pair | beta limit | excess growth/step at 1.05 "
           "limit | spatial rate C/D | default beta")
     for dim in a.dim:
         n = a.n or {1: 32, 2: 16, 3: 8}[dim]
         for method, scheme, gamma in itertools.product(a.method, a.scheme, a.gamma):
             pair = a.pair if method == "muscl" else ""
-            r = analyse(dim, n, a.hex, method, scheme, pair, gamma)
+            r = analyse(dim, n, a.hex, method, scheme, pair, gamma, material)
             name = {1: "line", 2: "hex" if a.hex else "square", 3: "fcc" if a.hex else "cubic"}
-            print(f"{dim}D {name[dim]} {n} gamma {gamma:.4g} {method} {scheme} '{pair}' | "
+            what = material[1] if material[0] else "gamma %.4g" % gamma
+            print(f"{dim}D {name[dim]} {n} {what} {method} {scheme} '{pair}' | "
                   f"{r['limit']:.3f} | {r['growth_above']:.2e} | {r['spatial_rate']:+.2e} | "
-                  f"{default_text(dim, a.hex, gamma, method, scheme)}",
+                  f"{default_text(dim, a.hex, gamma, method, scheme, material)}",
                   flush=True)
     return 0
 

@@ -256,6 +256,7 @@ def analysis_section():
     lines += ["", "Lowest limit over lattices and gamma, by kernel dimension: " + "; ".join(
         "%dD %s" % (dim, ", ".join("%s %s %.3f" % (m, s, lowest[(dim, m, s)])
                                    for m, s in ANALYSIS_SCHEMES)) for dim in (1, 2, 3)) + ".", ""]
+    lines += solid_analysis_lines()
     lines += ["Measured with the defaults (method muscl, van Leer limiter, kdk) on either side "
               "of the analysed limit of the first-order variant at gamma 1.4 (the limiter is "
               "nonlinear and outside the analysis): velocities seeded at 1e-8 C on a periodic "
@@ -281,11 +282,53 @@ def analysis_section():
               "(the lattice mode of theory section 15, not the step); above it the step's own "
               "mode passes 1e-5 C within a hundred steps. The defaults for method muscl in "
               "scenes of ideal gases are 0.85 of the lowest limit of their kernel dimension "
-              "rounded down to 0.05 (1D 0.3, 2D 0.45, 3D 0.5). Every other scene keeps 0.3: "
+              "rounded down to 0.05 (1D 0.3, 2D 0.45, 3D 0.5), and in scenes of solids (every "
+              "material with a shear modulus) 0.5 in 2D and 3D, about half their limit at rest: "
+              "a stressed solid needs the room (the rotating disc, in hoop tension, tears at "
+              "its rim at 0.8 and holds at 0.6; the solid cases of section 13 run at 0.5). "
+              "Every other scene keeps 0.3: "
               "below every kdk limit of the paper's scheme (the tightest 0.313, hexagonal at "
               "gamma 1.1) and its euler limits but one, the hexagonal lattice at gamma 1.1 "
               "(0.044): there a mode has no damping, and forward Euler amplifies an undamped "
               "oscillation of frequency omega by about (omega dt)^2 / 2 per step, 1e-3 per step "
               "at 0.3 (the paper's scheme is kept to reproduce the paper; method muscl's kdk has "
-              "no such mode). 0.3 is measured for liquids and solids (sections 13-14).", ""]
+              "no such mode). 0.3 is measured for liquids (section 14) and is kept for solids "
+              "with the 1D kernel (not analysed) and for scenes that mix kinds of material.", ""]
+    return lines
+
+
+SOLIDS = (("parshikov-medin.materials", "aluminium-elastic"), ("parshikov-medin.materials",
+          "steel-cube"), ("parshikov-medin.materials", "rubber-monaghan2000"),
+          ("elastic-benchmarks.materials", "beam-gray2001"))
+
+
+def solid_analysis_lines():
+    """The same analysis for solids at rest (P = 0, S = 0), 2D plane strain and 3D."""
+    lines = ["Solids at rest (P = 0, S = 0; the rates of the deviatoric stress are part of the "
+             "analysis), method muscl analysed with `limiter none artificial_stress 0` and the "
+             "paper's scheme; 2D plane strain. Default: fix sph/riemann's for the scene (kdk for "
+             "method muscl, euler for the paper's).", "",
+             "| material | lattice | muscl kdk | paper euler | paper kdk | spatial rate muscl | "
+             "default muscl | default paper |", "|---|---|---|---|---|---|---|---|"]
+    lowest = {}
+    for material in SOLIDS:
+        for dim, hexagonal, n, name in ANALYSIS_LATTICES[1:]:
+            cells, rate = [], 0.0
+            for method, scheme in (("muscl", "kdk"), ("paper", "euler"), ("paper", "kdk")):
+                pair = "limiter none artificial_stress 0" if method == "muscl" else ""
+                r = courant_limit.analyse(dim, min(n, 8), hexagonal, method, scheme, pair,
+                                          material=material)
+                cells.append("%.3f" % r["limit"])
+                if method == "muscl":
+                    rate = r["spatial_rate"]
+                    lowest[dim] = min(lowest.get(dim, 9.0), r["limit"])
+            defaults = [courant_limit.default_beta(dim, hexagonal, method=m, material=material)
+                        for m in ("muscl", "paper")]
+            lines.append("| %s | %s | %s | %s | %.2f | %.2f |" % (
+                material[1], name, " | ".join(cells),
+                "%+.1e" % rate if rate > 1e-5 else "0", defaults[0], defaults[1]))
+    lines += ["", "Lowest limit of method muscl with kdk for solids: 2D %.3f, 3D %.3f, the same "
+              "for every material (the contact dissipation along each pair, with the "
+              "longitudinal impedance, sets it, not the elastic frequencies)." % (
+                  lowest[2], lowest[3]), ""]
     return lines

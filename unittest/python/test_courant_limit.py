@@ -56,3 +56,16 @@ def test_lattice_at_rest_grows_where_the_analysis_says(factor, grows):
         assert rows[-1][0] < 2000 or largest > 1e-5    # halted at 1e-5 C, 1000 x the seed
     else:
         assert largest <= 2e-8 and rows[-1][0] == 2000
+
+
+@pytest.mark.parametrize("dim,hexagonal,n", [(2, False, 8), (2, True, 8), (3, False, 4)])
+def test_default_courant_factor_of_solids_is_below_the_analysed_limit(dim, hexagonal, n):
+    """Solids at rest (method muscl, kdk, the deviatoric stress rate in the analysis): the
+    limit is set by the contact dissipation, near 1 in 2D and 3D; the default keeps about
+    half of it (a stressed solid needs the room: doc/theory.md section 17)."""
+    material = ("parshikov-medin.materials", "aluminium-elastic")
+    r = courant_limit.analyse(dim, n, hexagonal, "muscl", "kdk",
+                              "limiter none artificial_stress 0", material=material)
+    assert r["limit"] > 0.9
+    beta = courant_limit.default_beta(dim, hexagonal, method="muscl", material=material)
+    assert beta <= 0.6 * r["limit"], (beta, r["limit"])

@@ -188,30 +188,37 @@ def test_prestressed_body_rotates_its_stress_rigidly(tmp_path):
     (7.5 mm away, 6.2 mm/us) arrive, the deviator has turned with the body:
     S_xy = (S_xx - S_yy) theta, theta = Omega t, to 5 % (method muscl's corrected
     gradient gives the rotation rate Omega exactly, the paper's (A.6) on h = D gives
-    1.02 Omega on this lattice; the centrifugal stress rho Omega^2 r^2 is
-    below 1e-3 of S), and S:S is unchanged to 1e-3 (the first-order rotation
-    (B.14) changes it by n theta_step^2 ~ 1e-6; the rest allows the smeared
-    precursor of the unloading waves)."""
-    out = tmp_path / "block.dump"
-    text = ROTATING_BLOCK + f"""
+    1.02 Omega on this lattice), and S:S is that of the same block at rest to 1e-3: the
+    centrifugal stress rho Omega^2 r^2 is below 4e-4 of |S| at r = 2.5 mm (twice that in
+    S:S), the first-order rotation (B.14) changes S:S by n theta_step^2 ~ 1e-6.  (Against the
+    initial S:S both blocks are off by the smeared precursor of the unloading waves, 5e-4 to
+    1.3e-3 at beta 0.15-0.5: the block at rest takes that out.)"""
+    invariants = []
+    for omega in (5000.0, 0.0):
+        out = tmp_path / f"block_{omega:g}.dump"
+        text = ROTATING_BLOCK.replace("variable omega equal 5000.0",
+                                      f"variable omega equal {omega}").replace(
+            "sph/riemann stress", "sph/riemann tstop 5.0e-7 stress") + f"""
 run 0
-fix stop all halt 1 v_t >= 5.0e-7 error continue
+fix stop all halt 1 v_t >= $(5.0e-7*(1.0-1.0e-12)) error continue
 run 10000
-write_dump all custom {out} id x y z c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6] modify format float %.17g
+write_dump all custom {out} id x y z c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6] modify sort id format float %.17g
 print "final time $(v_t:%.17g)"
 """
-    stdout = run_lmp(text, tmp_path)
-    t = float([line for line in stdout.splitlines() if line.startswith("final time")][0].split()[2])
-    _, _, c = sod_report.read_last_snapshot(out)
-    r = np.sqrt(c["x"] ** 2 + c["y"] ** 2 + c["z"] ** 2)
-    centre = r < 0.0025
-    theta = 5000.0 * t
-    sxy = c["c_s[4]"][centre]
-    np.testing.assert_allclose(sxy, (1.0e9 - -0.6e9) * theta, rtol=0.05)
-    invariant = (c["c_s[1]"] ** 2 + c["c_s[2]"] ** 2 + c["c_s[3]"] ** 2
-                 + 2 * (c["c_s[4]"] ** 2 + c["c_s[5]"] ** 2 + c["c_s[6]"] ** 2))[centre]
-    initial = 1.0e18 + 0.36e18 + 0.16e18
-    np.testing.assert_allclose(invariant, initial, rtol=1e-3)
+        stdout = run_lmp(text, tmp_path)
+        t = float([line for line in stdout.splitlines() if line.startswith("final time")][0].split()[2])
+        assert abs(t - 5.0e-7) <= 1e-12
+        _, _, c = sod_report.read_last_snapshot(out)
+        r = np.sqrt(c["x"] ** 2 + c["y"] ** 2 + c["z"] ** 2)
+        centre = r < 0.0025
+        if omega > 0.0:
+            sxy = c["c_s[4]"][centre]
+            np.testing.assert_allclose(sxy, (1.0e9 - -0.6e9) * omega * t, rtol=0.05)
+            spinning_centre = centre
+        invariants.append((c["c_s[1]"] ** 2 + c["c_s[2]"] ** 2 + c["c_s[3]"] ** 2
+                           + 2 * (c["c_s[4]"] ** 2 + c["c_s[5]"] ** 2 + c["c_s[6]"] ** 2)))
+    np.testing.assert_allclose(invariants[0][spinning_centre], invariants[1][spinning_centre],
+                               rtol=1e-3)
 
 
 @pytest.mark.parametrize("scheme", ["kdk", "euler"])
