@@ -133,9 +133,8 @@ def section(tmp=None):
               "2D/3D kernels, 0.3 for euler and kdk, was chosen from this table; at its h = D "
               "the box at rest grows at every beta (a spatial instability, below), and a larger "
               "beta covers more time in the same 600 steps, so the table mixes that growth with "
-              "the step's. The analysis at the end of this section separates the two: the "
-              "paper's step is stable up to 0.31-0.39 with kdk and, but on one lattice, 0.56-1.0 "
-              "with euler in 2D and 3D, and method muscl's defaults follow it. With 2D/3D kernels a "
+              "the step's. The analysis at the end of this section separates the two and "
+              "tables the limits of the paper's step; method muscl's defaults follow it. With 2D/3D kernels a "
               "particle has ~10-50 neighbours instead of 2, so the contact solver's damping of "
               "the fastest modes is stronger than in 1D.", ""]
     lines += line_section()
@@ -277,23 +276,28 @@ def analysis_section():
             lines.append("| %s %d^%d | %.3f | %g | %s | %d | %.1e |" % (
                 "square" if dim == 2 else "simple cubic", n, dim, found, beta, rate,
                 rows[-1][0], rows[-1][2]))
+    defaults = {dim: courant_limit.default_beta(dim) for dim in (1, 2, 3)}
+    solid = ("parshikov-medin.materials", "aluminium-elastic")
+    solid_defaults = {dim: courant_limit.default_beta(dim, material=solid) for dim in (2, 3)}
+    paper_kdk = min(lowest[(dim, "paper", "kdk")] for dim in (2, 3))
     lines += ["", "Below the analysed limit the 2D lattice stays below its seed and the 3D one "
               "grows only at the spatial rate of the table above, the same at half the limit "
               "(the lattice mode of theory section 15, not the step); above it the step's own "
               "mode passes 1e-5 C within a hundred steps. The defaults for method muscl in "
               "scenes of ideal gases are 0.85 of the lowest limit of their kernel dimension "
-              "rounded down to 0.05 (1D 0.3, 2D 0.45, 3D 0.5), and in scenes of solids (every "
-              "material with a shear modulus) 0.5 in 2D and 3D, about half their limit at rest: "
-              "a stressed solid needs the room (the rotating disc, in hoop tension, tears at "
-              "its rim at 0.8 and holds at 0.6; the solid cases of section 13 run at 0.5). "
-              "Every other scene keeps 0.3: "
-              "below every kdk limit of the paper's scheme (the tightest 0.313, hexagonal at "
-              "gamma 1.1) and its euler limits but one, the hexagonal lattice at gamma 1.1 "
-              "(0.044): there a mode has no damping, and forward Euler amplifies an undamped "
-              "oscillation of frequency omega by about (omega dt)^2 / 2 per step, 1e-3 per step "
-              "at 0.3 (the paper's scheme is kept to reproduce the paper; method muscl's kdk has "
-              "no such mode). 0.3 is measured for liquids (section 14) and is kept for solids "
-              "with the 1D kernel (not analysed) and for scenes that mix kinds of material.", ""]
+              "rounded down to 0.05 (1D %.2f, 2D %.2f, 3D %.2f), and in scenes of solids "
+              "(every material with a shear modulus) about half their limit at rest (2D %.2f, "
+              "3D %.2f: a stressed solid needs the room, theory section 17; the solid cases of "
+              "section 13 run at these). Every other scene keeps 0.3: below every kdk limit "
+              "of the paper's scheme in 2D and 3D (the tightest %.3f) and its euler limits but "
+              "one, the hexagonal lattice at gamma 1.1 (%.3f): there a mode has no damping, "
+              "and forward Euler amplifies an undamped oscillation of frequency omega by about "
+              "(omega dt)^2 / 2 per step at every step size (the paper's scheme is kept to "
+              "reproduce the paper; method muscl's kdk has no such mode). 0.3 is measured for "
+              "liquids (section 14) and is kept for solids with the 1D kernel (not analysed) "
+              "and for scenes that mix kinds of material." % (
+                  defaults[1], defaults[2], defaults[3], solid_defaults[2], solid_defaults[3],
+                  paper_kdk, lowest[(2, "paper", "euler")]), ""]
     return lines
 
 
