@@ -44,28 +44,25 @@ import tempfile
 import numpy as np
 
 DX = 0.01                  # lattice spacing (m)
-NEUTRAL = 1e-5             # |lambda| - 1 below this counts as neutral (see resolved_growth)
+NEUTRAL = 1e-5             # |lambda| - 1 below this counts as neutral (see excess_growth)
 EPSILON = 1e-6             # relative displacement of each degree of freedom
 
 
 GAS = ("", "gas")          # (materials file, material): "" is an ideal gas of --gamma
 
 
-def lattice_commands(dim, n, hexagonal, gamma, pair, method, materials, material, state,
+def lattice_commands(dim, n, hexagonal, pair, method, materials, material, state,
                      fix="sph/riemann scheme euler adapt no"):
     """A periodic lattice of n per side (2D hex: n x n/2 cells of two particles; 3D fcc: n^3
     cells of four), spacing DX (the particle diameter (m/rho)^(1/d)) of MATERIAL from the
-    file MATERIALS at STATE = (rho, E): for the ideal gas of GAMMA rho = 1.4 and P = rho /
-    gamma, sound speed 1 m/s; for a solid or liquid its rho0 at E = 0 (P = 0)."""
+    file MATERIALS at STATE = (rho, E) (lattice() chooses it)."""
     rho, e = state
     kernel = f"kernel {dim}d"
     length = ylength = n * DX
     zlo, zhi = -0.5 * DX, 0.5 * DX
     boundary, lattice, origin = "p p p", f"sq {DX}", "0.5 0.5 0.0"
     if dim == 1:
-        boundary, ylength = "p f f", DX
-        zlo, zhi = -0.5 * DX, 0.5 * DX
-        lattice, origin = f"sc {DX}", "0.5 0.5 0.5"
+        boundary, lattice, origin = "p f f", f"sc {DX}", "0.5 0.5 0.5"
     elif dim == 2 and hexagonal:
         a = DX * math.sqrt(2.0 / math.sqrt(3.0))
         length, ylength = n * a, 0.5 * n * math.sqrt(3.0) * a
@@ -101,7 +98,9 @@ run 0""".splitlines()
 
 def lattice(dim, n, hexagonal, gamma, pair, method, material=GAS,
             fix="sph/riemann scheme euler adapt no"):
-    """A LAMMPS instance (Python module) holding the lattice after `run 0`."""
+    """A LAMMPS instance (Python module) holding the lattice after `run 0`: of the ideal gas of
+    GAMMA at rho = 1.4 and P = rho / gamma (sound speed 1 m/s), or of a solid or liquid
+    MATERIAL at its rho0 and E = 0 (P = 0)."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     with tempfile.TemporaryDirectory() as tmp:
@@ -113,8 +112,8 @@ def lattice(dim, n, hexagonal, gamma, pair, method, material=GAS,
             with open(materials, "w") as f:
                 f.write(f"gas ideal_gas gamma {gamma!r}\n")
             state = (1.4, 1.0 / (gamma * (gamma - 1.0)))    # P = rho / gamma: C = 1
-        for line in lattice_commands(dim, n, hexagonal, gamma, pair, method, materials, name,
-                                     state, fix):
+        for line in lattice_commands(dim, n, hexagonal, pair, method, materials, name, state,
+                                     fix):
             lmp.command(line)
     return lmp
 
@@ -132,15 +131,25 @@ def material_fields(material):
     raise ValueError(f"no material {material[1]} in {path}")
 
 
+def step_at_beta_one(lmp, then_fix):
+    """D / C of the lattice in LMP: fix sph/riemann's step at beta 1 ((B.17) at rest); the fix
+    THEN_FIX replaces it afterwards."""
+    lmp.command("unfix integrate")
+    lmp.command("fix integrate all sph/riemann beta 1")
+    lmp.command("run 0")
+    tau = lmp.extract_global("dt")
+    lmp.command("unfix integrate")
+    lmp.command("fix integrate all " + then_fix)
+    return tau
+
+
 def default_beta(dim, hexagonal=False, gamma=1.4, method="muscl", material=GAS):
     """fix sph/riemann's default Courant factor for the lattice at rest: its step over that
     of beta 1, D / C."""
-    steps = []
-    for fix in ("sph/riemann", "sph/riemann beta 1"):
-        lmp = lattice(dim, 4, hexagonal, gamma, "", method, material, fix=fix)
-        steps.append(lmp.extract_global("dt"))
-        lmp.close()
-    return steps[0] / steps[1]
+    lmp = lattice(dim, 4, hexagonal, gamma, "", method, material, fix="sph/riemann")
+    beta = lmp.extract_global("dt") / step_at_beta_one(lmp, "sph/riemann")
+    lmp.close()
+    return beta
 
 
 class Rates:
@@ -155,7 +164,7 @@ class Rates:
 
     def __init__(self, dim, n, hexagonal=False, gamma=1.4, pair="", method="muscl",
                  material=GAS):
-        self.dim, self.method = dim, method
+        self.dim = dim
         self.lmp = lattice(dim, n, hexagonal, gamma, pair, method, material)
         self.nlocal = self.lmp.extract_global("nlocal")
         self.strength = bool(material[0]) and material_fields(material).get("G", 0.0) > 0.0
@@ -172,13 +181,8 @@ class Rates:
         if self.strength: self.scales += [rho0 * c * c] * 6
 
     def time_unit(self):
-        """D / C of the lattice: fix sph/riemann's step at beta 1 ((B.17) at rest)."""
-        self.lmp.command("unfix integrate")
-        self.lmp.command("fix integrate all sph/riemann beta 1")
-        self.lmp.command("run 0")
-        tau = self.lmp.extract_global("dt")
-        self.lmp.command("unfix integrate")
-        self.lmp.command("fix integrate all sph/riemann scheme euler adapt no")
+        """D / C of the lattice, and the rates' fix back with a step of 0.01 D / C."""
+        tau = step_at_beta_one(self.lmp, "sph/riemann scheme euler adapt no")
         self.lmp.command(f"timestep {0.01 * tau!r}")
         self.lmp.command("run 0")
         return tau
@@ -216,10 +220,10 @@ class Rates:
         degree of freedom of particle 0), central differences, SI units; shape (columns,
         particles, rates), columns x (d), v (d), q."""
         c = DX / self.tau
-        blocks = [(0, k, DX) for k in range(self.dim)] + [(1, k, c) for k in range(self.dim)]
-        blocks += [(2, k, scale) for k, scale in enumerate(self.scales)]
+        dofs = [(0, k, DX) for k in range(self.dim)] + [(1, k, c) for k in range(self.dim)]
+        dofs += [(2, k, scale) for k, scale in enumerate(self.scales)]
         columns = []
-        for which, k, scale in blocks:
+        for which, k, scale in dofs:
             step = EPSILON * scale
             pair = []
             for sign in (1.0, -1.0):

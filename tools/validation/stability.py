@@ -235,7 +235,7 @@ def analysis_section():
              "| lattice | n | gamma | muscl kdk | muscl euler | paper kdk | paper euler | "
              "spatial rate muscl | spatial rate paper | default muscl | default paper |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
-    lowest = {}
+    lowest, limits, muscl_defaults = {}, {}, {}
     for dim, hexagonal, n, name in ANALYSIS_LATTICES:
         for gamma in ANALYSIS_GAMMAS:
             cells, rates = [], {}
@@ -246,8 +246,10 @@ def analysis_section():
                 rates[method] = r["spatial_rate"]
                 key = (dim, method, scheme)
                 lowest[key] = min(lowest.get(key, 9.0), r["limit"])
+                limits[(dim, hexagonal, gamma, method, scheme)] = r["limit"]
             defaults = [courant_limit.default_beta(dim, hexagonal, gamma, m)
                         for m in ("muscl", "paper")]
+            muscl_defaults[(dim, hexagonal, gamma)] = defaults[0]
             lines.append("| %s | %d | %.4g | %s | %s | %.2f | %.2f |" % (
                 name, n, gamma, " | ".join(cells),
                 " | ".join("%+.1e" % max(rates[m], 0.0) if rates[m] > 1e-5 else "0"
@@ -255,7 +257,8 @@ def analysis_section():
     lines += ["", "Lowest limit over lattices and gamma, by kernel dimension: " + "; ".join(
         "%dD %s" % (dim, ", ".join("%s %s %.3f" % (m, s, lowest[(dim, m, s)])
                                    for m, s in ANALYSIS_SCHEMES)) for dim in (1, 2, 3)) + ".", ""]
-    lines += solid_analysis_lines()
+    solid_lines, solid_defaults = solid_analysis_lines()
+    lines += solid_lines
     lines += ["Measured with the defaults (method muscl, van Leer limiter, kdk) on either side "
               "of the analysed limit of the first-order variant at gamma 1.4 (the limiter is "
               "nonlinear and outside the analysis): velocities seeded at 1e-8 C on a periodic "
@@ -265,7 +268,7 @@ def analysis_section():
               "| lattice | analysed limit | beta | growth rate C/D | steps | largest U/C at the end |",
               "|---|---|---|---|---|---|"]
     for dim, n, steps in ((2, 16, 4000), (3, 8, 2000)):
-        found = courant_limit.analyse(dim, 16 if dim == 2 else 8, pair="limiter none")["limit"]
+        found = limits[(dim, False, 1.4, "muscl", "kdk")]    # the table's n, as these runs
         for factor in (0.5, 0.9, 1.1):
             beta = round(factor * found, 3)
             rows, _ = lattice_stability.run(dim, n, "cubic", 1.2 if dim == 2 else 1.3, steps,
@@ -276,9 +279,7 @@ def analysis_section():
             lines.append("| %s %d^%d | %.3f | %g | %s | %d | %.1e |" % (
                 "square" if dim == 2 else "simple cubic", n, dim, found, beta, rate,
                 rows[-1][0], rows[-1][2]))
-    defaults = {dim: courant_limit.default_beta(dim) for dim in (1, 2, 3)}
-    solid = ("parshikov-medin.materials", "aluminium-elastic")
-    solid_defaults = {dim: courant_limit.default_beta(dim, material=solid) for dim in (2, 3)}
+    defaults = {dim: muscl_defaults[(dim, False, 1.4)] for dim in (1, 2, 3)}
     paper_kdk = min(lowest[(dim, "paper", "kdk")] for dim in (2, 3))
     lines += ["", "Below the analysed limit the 2D lattice stays below its seed and the 3D one "
               "grows only at the spatial rate of the table above, the same at half the limit "
@@ -296,7 +297,8 @@ def analysis_section():
               "reproduce the paper; method muscl's kdk has no such mode). 0.3 is measured for "
               "liquids (section 14) and is kept for solids with the 1D kernel (not analysed) "
               "and for scenes that mix kinds of material." % (
-                  defaults[1], defaults[2], defaults[3], solid_defaults[2], solid_defaults[3],
+                  defaults[1], defaults[2], defaults[3], solid_defaults[(2, SOLIDS[0])],
+                  solid_defaults[(3, SOLIDS[0])],
                   paper_kdk, lowest[(2, "paper", "euler")]), ""]
     return lines
 
@@ -307,14 +309,15 @@ SOLIDS = (("parshikov-medin.materials", "aluminium-elastic"), ("parshikov-medin.
 
 
 def solid_analysis_lines():
-    """The same analysis for solids at rest (P = 0, S = 0), 2D plane strain and 3D."""
+    """The same analysis for solids at rest (P = 0, S = 0), 2D plane strain and 3D; and the
+    default method muscl beta of each (simple cubic or square lattice, material)."""
     lines = ["Solids at rest (P = 0, S = 0; the rates of the deviatoric stress are part of the "
              "analysis), method muscl analysed with `limiter none artificial_stress 0` and the "
              "paper's scheme; 2D plane strain. Default: fix sph/riemann's for the scene (kdk for "
              "method muscl, euler for the paper's).", "",
              "| material | lattice | muscl kdk | paper euler | paper kdk | spatial rate muscl | "
              "default muscl | default paper |", "|---|---|---|---|---|---|---|---|"]
-    lowest = {}
+    lowest, muscl_defaults = {}, {}
     for material in SOLIDS:
         for dim, hexagonal, n, name in ANALYSIS_LATTICES[1:]:
             cells, rate = [], 0.0
@@ -328,6 +331,7 @@ def solid_analysis_lines():
                     lowest[dim] = min(lowest.get(dim, 9.0), r["limit"])
             defaults = [courant_limit.default_beta(dim, hexagonal, method=m, material=material)
                         for m in ("muscl", "paper")]
+            if not hexagonal: muscl_defaults[(dim, material)] = defaults[0]
             lines.append("| %s | %s | %s | %s | %.2f | %.2f |" % (
                 material[1], name, " | ".join(cells),
                 "%+.1e" % rate if rate > 1e-5 else "0", defaults[0], defaults[1]))
@@ -335,4 +339,4 @@ def solid_analysis_lines():
               "for every material (the contact dissipation along each pair, with the "
               "longitudinal impedance, sets it, not the elastic frequencies)." % (
                   lowest[2], lowest[3]), ""]
-    return lines
+    return lines, muscl_defaults
