@@ -108,7 +108,7 @@ class PairSPHRiemann : public Pair {
   // the keywords as given (NOT_GIVEN: the default of the method, resolved in init_style)
   static constexpr int NOT_GIVEN = -1;
   int method_choice, solver_choice, continuity_choice, correction_choice, limiter_choice,
-      work_choice;
+      work_choice, kernel_shape_choice;
   double smoothing_choice, growth_choice, artificial_stress_choice;
   // in effect for this run
   int method;                    // METHOD_PAPER or METHOD_MUSCL

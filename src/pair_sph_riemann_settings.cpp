@@ -36,6 +36,14 @@ using namespace RiemannSPH;
 // the simple cubic one nowhere, on fcc at 1.1 only; 1.3 in 3D is the measured compromise
 static constexpr double MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.2, 1.3};
 
+// method muscl for fluids in 3D: the Wendland C2 kernel at eta = 1.4, the one setting of the
+// von Neumann analysis (tools/courant_limit.py, doc/theory.md section 15) where round-off on a
+// lattice at rest grows slowly on both 3D lattices: simple cubic 6.6e-5 C/D (measured: it
+// decays), fcc 5.7e-3 C/D (measured 5.4e-3), where kernel (47) at 1.3 grows at 1.6e-2 and
+// 0.14 C/D (a seed of 1e-8 C reaches 3e-4 C within 200 steps on fcc); no eta of either
+// kernel holds both lattices exactly (the analysis scanned 1.2-2.0)
+static constexpr double MUSCL_WENDLAND_SMOOTHING_3D = 1.4;
+
 // method muscl for solids: the collocated velocity gradient cannot see particle-scale modes,
 // which only the limited contact dissipation holds; with eta = 1.25 they grew into a hinge
 // at the root of the 2D cantilever (12 rows, doc/validation.md section 13), with 1.5 they do
@@ -62,7 +70,8 @@ void PairSPHRiemann::set_defaults()
   method = METHOD_PAPER;
   limiter = static_cast<int>(Limiter::NONE);
   kernel_dim = 0;
-  kernel_shape = KernelShape::CUBIC;
+  kernel_shape = KernelShape::CUBIC;    // resolve_method sets the one in use
+  kernel_shape_choice = NOT_GIVEN;
   growth_choice = 0.0;    // not given
   smoothing = 1.0;
   continuity_factor = 2.0;
@@ -117,8 +126,7 @@ void PairSPHRiemann::settings(int narg, char **arg)
       kernel_dim = 1 + keyword_choice(lmp, key, value, {"1d", "2d", "3d"});
     } else if (key == "kernel_shape") {
       // the order of enum RiemannSPH::KernelShape
-      kernel_shape =
-          static_cast<KernelShape>(keyword_choice(lmp, key, value, {"cubic", "wendland"}));
+      kernel_shape_choice = keyword_choice(lmp, key, value, {"cubic", "wendland"});
     } else if (key == "method") {
       method_choice = keyword_choice(lmp, key, value, {"paper", "muscl"});    // enum Method
     } else if (key == "limiter") {
@@ -339,9 +347,18 @@ void PairSPHRiemann::resolve_method()
     // section 15).  In 2D and 3D L corrects the anisotropic compression of a lattice;
     // solids take their corrected velocity gradient regardless
     gradient_correction = given_or(correction_choice, strength_on || dim > 1 ? 1 : 0);
+    // fluids in 3D: the Wendland C2 kernel (MUSCL_WENDLAND_SMOOTHING_3D); solids and 1D / 2D
+    // fluids: kernel (47)
+    const bool wendland_3d = !strength_on && dim == 3;
+    kernel_shape = static_cast<KernelShape>(
+        given_or(kernel_shape_choice,
+                 static_cast<int>(wendland_3d ? KernelShape::WENDLAND : KernelShape::CUBIC)));
+    const double fluid_smoothing = (dim == 3 && kernel_shape == KernelShape::WENDLAND)
+        ? MUSCL_WENDLAND_SMOOTHING_3D
+        : MUSCL_SMOOTHING[dim];
     smoothing = smoothing_choice > 0.0
         ? smoothing_choice
-        : (strength_on ? SOLID_MUSCL_SMOOTHING[dim] : MUSCL_SMOOTHING[dim]);
+        : (strength_on ? SOLID_MUSCL_SMOOTHING[dim] : fluid_smoothing);
   } else {
     if (limiter_choice != NOT_GIVEN && limiter_choice != static_cast<int>(Limiter::NONE))
       error->all(FLERR,
@@ -362,6 +379,8 @@ void PairSPHRiemann::resolve_method()
     continuity_mean = given_or(continuity_choice, 0);
     gradient_correction = given_or(correction_choice, 0);
     limiter = static_cast<int>(Limiter::NONE);
+    kernel_shape = static_cast<KernelShape>(
+        given_or(kernel_shape_choice, static_cast<int>(KernelShape::CUBIC)));
     smoothing = smoothing_choice > 0.0 ? smoothing_choice : 1.0;
   }
 }

@@ -41,6 +41,8 @@ def lattice_input(dim, n, shape, eta, steps, seed, every, hexagonal=False, pair=
         length, ylength = n * a, 0.5 * n * math.sqrt(3.0) * a
         lattice, origin = f"hex {a}", "0.25 0.25 0.0"
     vz = "v_vz" if dim == 3 else "NULL"
+    # shape "default": the pair style's own kernel and smoothing (method muscl's for gases)
+    kernel = "" if shape == "default" else f"kernel_shape {shape} smoothing {eta}"
     return f"""
 units si
 atom_style sph/riemann
@@ -58,7 +60,7 @@ variable vx atom {seed}*sin(1e5*(12.9898*x+78.233*y+37.719*z))
 variable vy atom {seed}*sin(1e5*(39.346*x+11.135*y+83.155*z))
 variable vz atom {seed}*sin(1e5*(73.156*x+52.235*y+9.151*z))
 velocity all set v_vx v_vy {vz}
-pair_style sph/riemann kernel_shape {shape} smoothing {eta} {pair}
+pair_style sph/riemann {kernel} {pair}
 pair_coeff * * gas-dynamics.materials diatomic-gas
 neighbor {0.3 * DX} bin
 fix integrate all sph/riemann {fix}

@@ -28,3 +28,16 @@ def test_the_analysis_predicts_the_lattices_that_stay_at_rest(kind, eta):
 def test_a_line_is_stable_at_every_smoothing():
     for eta in (1.0, 1.25, 1.5, 2.0):
         assert lattice_dispersion.growth_rate("line", eta)[0] < 1e-6
+
+
+@pytest.mark.parametrize("hexagonal", [False, True], ids=["simple-cubic", "fcc"])
+def test_3d_gas_default_keeps_a_lattice_at_rest_close_to_rest(hexagonal):
+    """Method muscl's 3D gas default (Wendland C2 at eta 1.4, doc/theory.md section 15) on a
+    periodic lattice at rest seeded with 1e-8 C: the analysis gives no growth on the simple
+    cubic lattice and 5.7e-3 C/D on fcc, i.e. at most e^2.9 = 18x in 1000 steps of 0.5 D/C;
+    the bound 1e-6 C leaves 5x more.  Kernel (47) at 1.3, the default before, grows at 0.14
+    C/D on fcc (the seed reaches 7e-5 C within 200 steps on this box) and 1.6e-2 C/D on the
+    simple cubic one (doc/validation.md section 5)."""
+    rows, _ = lattice_stability.run(3, 6, "default", None, 1000, 1e-8, 100, hexagonal)
+    assert rows[-1][0] == 1000
+    assert max(r[2] for r in rows) < 1e-6
