@@ -12,21 +12,25 @@ from validation.common import run_loops, save_figure
 # (dim, n, lattice, method): the resolution studies with the defaults, then the comparisons
 CASES_2D = [(2, 51, "hex", "default"), (2, 101, "hex", "default"), (2, 201, "hex", "default"),
             (2, 101, "sq", "default"), (2, 101, "hex", "paper")]
+# the last 3D case: kernel (47) at eta 1.3, method muscl's 3D gas default before the Wendland
+# C2 kernel at 1.4 (doc/theory.md section 15: its lattice modes at rest grow 26x slower on fcc)
 CASES_3D = [(3, 21, "fcc", "default"), (3, 31, "fcc", "default"), (3, 41, "fcc", "default"),
-            (3, 31, "sc", "default")]
+            (3, 31, "sc", "default"), (3, 41, "fcc", "default", "kernel_shape cubic")]
 TARGET = 0.02    # issue "Shocks that converge": shock radius within 2 %
 GAMMA = 5.0 / 3.0
 T_END = {2: 0.08, 3: 0.05}
 
 
-def run(tmp, dim, n, lattice, method):
-    out = tmp / ("sedov_%dd_%d_%s_%s" % (dim, n, lattice, method))
+def run(tmp, dim, n, lattice, method, extra=""):
+    out = tmp / ("sedov_%dd_%d_%s_%s%s" % (dim, n, lattice, method, extra.replace(" ", "_")))
     variables = dict(dim=dim, n=n, lattice=lattice, method=method, out=out)
+    if extra:
+        variables["extra"] = extra
     if method == "paper":
         variables["chunk"] = 3    # its diameters grow by (14), faster than summed ones
     done, loop, steps = run_loops("sedov/in.sedov", timeout=3000, **variables)
-    row = {"dim": dim, "n": n, "lattice": lattice, "method": method, "steps": steps,
-           "loop": loop}
+    row = {"dim": dim, "n": n, "lattice": lattice, "method": (method + " " + extra).strip(),
+           "steps": steps, "loop": loop}
     stem = out / ("sedov_%dd_n%d_%s_%s" % (dim, n, lattice, method))
     path = stem.with_suffix(".json")
     if done.returncode != 0 or not path.exists():
@@ -104,8 +108,12 @@ def section(tmp):
               "the origin, spacing dx = 1/n (dx^d the volume per particle), E = 1 spread over "
               "the particles by a Gaussian of width dx; t = %g (2D) and %g (3D), where the "
               "exact shock radius is R = %.4f and %.4f (xi0 = %.4f and %.4f, "
-              "`tools/sedov.py`), exact peak density 4. The input runs 8 (2D) or 10 (3D) steps "
-              "at a time so that LAMMPS sizes ghosts and bins anew as the centre empties. "
+              "`tools/sedov.py`), exact peak density 4. The input runs 5 steps at a time so that "
+              "LAMMPS sizes ghosts and bins anew as the centre empties. In 3D the default "
+              "kernel is Wendland C2 at eta = 1.4 (method muscl for fluids: its lattice modes "
+              "at rest grow far slower than those of kernel (47), doc/theory.md section 15); "
+              "the row `default kernel_shape cubic` runs kernel (47) at eta = 1.3, the 3D "
+              "default before. "
               "Measures (`tools/sedov_report.py`): the front radius where the mean density of "
               "shells dx wide falls, outward of its peak, half-way to rho0 (a captured shock "
               "is spread over a few particles; the peak lies behind the jump); the shell and "

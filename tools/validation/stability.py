@@ -3,6 +3,7 @@ in 1D derived by the von Neumann analysis of tools/stability_analysis.py and mea
 lattice at rest, and for every kernel dimension and scheme by the analysis of the plugin's
 linearised rates (tools/courant_limit.py), measured on either side."""
 
+import math
 import pathlib
 import tempfile
 
@@ -271,8 +272,8 @@ def analysis_section():
         found = limits[(dim, False, 1.4, "muscl", "kdk")]    # the table's n, as these runs
         for factor in (0.5, 0.9, 1.1):
             beta = round(factor * found, 3)
-            rows, _ = lattice_stability.run(dim, n, "cubic", 1.2 if dim == 2 else 1.3, steps,
-                                            1e-8, 100, fix="beta %g" % beta)
+            rows, _ = lattice_stability.run(dim, n, "default", None, steps, 1e-8, 100,
+                                            fix="beta %g" % beta)
             halted = rows[-1][0] < steps    # the speed passed 1e-5 C
             rate = "%+.2e" % lattice_stability.fit(rows)[0] if len(rows) >= 5 else ""
             if halted: rate += " (passed 1e-5 C: stopped)"
@@ -281,12 +282,16 @@ def analysis_section():
                 rows[-1][0], rows[-1][2]))
     defaults = {dim: muscl_defaults[(dim, False, 1.4)] for dim in (1, 2, 3)}
     paper_kdk = min(lowest[(dim, "paper", "kdk")] for dim in (2, 3))
-    lines += ["", "Below the analysed limit the 2D lattice stays below its seed and the 3D one "
-              "grows only at the spatial rate of the table above, the same at half the limit "
+    rule = {dim: math.floor(20.0 * 0.85 * min(
+        lowest[(dim, m, s)] for m, s in ANALYSIS_SCHEMES if m == "muscl" and s == "kdk")
+        + 1e-9) / 20.0 for dim in (1, 2, 3)}
+    kept = [dim for dim in (1, 2, 3) if abs(rule[dim] - defaults[dim]) > 1e-9]
+    lines += ["", "Below the analysed limit the lattices stay below their seed or grow only at "
+              "the spatial rate of the table above, the same at half the limit "
               "(the lattice mode of theory section 15, not the step); above it the step's own "
               "mode passes 1e-5 C within a hundred steps. The defaults for method muscl in "
               "scenes of ideal gases are 0.85 of the lowest limit of their kernel dimension "
-              "rounded down to 0.05 (1D %.2f, 2D %.2f, 3D %.2f), and in scenes of solids "
+              "rounded down to 0.05%s (1D %.2f, 2D %.2f, 3D %.2f), and in scenes of solids "
               "(every material with a shear modulus) about half their limit at rest (2D %.2f, "
               "3D %.2f: a stressed solid needs the room, theory section 17; the solid cases of "
               "section 13 run at these). Every other scene keeps 0.3: below every kdk limit "
@@ -297,6 +302,12 @@ def analysis_section():
               "reproduce the paper; method muscl's kdk has no such mode). 0.3 is measured for "
               "liquids (section 14) and is kept for solids with the 1D kernel (not analysed) "
               "and for scenes that mix kinds of material." % (
+                  "" if not kept else " where that gives them (%s: %s, set from the "
+                  "kernel (47) that was the 3D default before Wendland C2, whose lowest limit "
+                  "gave it; the rule would give %s now)" % (
+                      ", ".join("%dD" % d for d in kept),
+                      ", ".join("%.2f" % defaults[d] for d in kept),
+                      ", ".join("%.2f" % rule[d] for d in kept)),
                   defaults[1], defaults[2], defaults[3], solid_defaults[(2, SOLIDS[0])],
                   solid_defaults[(3, SOLIDS[0])],
                   paper_kdk, lowest[(2, "paper", "euler")]), ""]

@@ -89,14 +89,17 @@ def shock2d(tmp):
 
 def sphere(tmp):
     rows = []
-    for limiter in ("vanleer", "minmod"):
-        out = tmp / ("sphere_%s" % limiter)
+    # the last: kernel (47) at eta 1.3, method muscl's 3D gas default before Wendland C2 at 1.4
+    for limiter, extra in (("vanleer", ""), ("minmod", ""), ("vanleer", "kernel_shape cubic")):
+        out = tmp / ("sphere_%s%s" % (limiter, extra.replace(" ", "_")))
         start = time.time()
         done = lammps.run_example("vacuum-sphere/in.vacuum-sphere",
-                                  [("limiter", limiter), ("out", out)], check=False)
+                                  [("limiter", limiter), ("extra", extra), ("out", out)],
+                                  check=False)
         wall = time.time() - start
         loops = lammps.loops(done.stdout)
-        row = {"limiter": limiter, "wall": wall, "steps": sum(l.steps for l in loops),
+        row = {"limiter": (limiter + " " + extra).strip(), "wall": wall,
+               "steps": sum(l.steps for l in loops),
                "runs": len(loops)}
         path = out / ("vacuum_sphere_dx0.1_%s.json" % limiter)
         if done.returncode != 0 or not path.exists():
