@@ -174,10 +174,13 @@ def section(tmp):
               "| blast shell within 10 %% of %.2f at 400 particles (median) | %.4f | %s |" % (
                   rho_shell, muscl_blast["median"], "yes" if abs(muscl_blast["median"] / rho_shell - 1) <= 0.1 else "no"),
               "| shock2d L1(rho)/0.75 <= 0.008 at s = 1 | %.4f | %s |" % (s2d_l1, "yes" if s2d_l1 <= 0.008 else "no"),
-              "", "Why the misses: on shock2d the start-up error of the two particles at the "
-              "initial jump stays at the contact (a density spike and dip of one particle each, "
-              "of the same height at every s), and the contact, the shock and the rarefaction's "
-              "ends are spread over a few particles each. The rows `muscl work contact` show "
+              "", "Why the misses: on shock2d the two particles at the contact keep a density "
+              "spike and dip of one particle each, of the same height at every s (about a fifth "
+              "of the L1 at s = 1, theory section 15): the number-density sum of each takes in "
+              "the other side's spacing, and the light one keeps the entropy the start-up gave "
+              "it (theory section 15, where volumes weighted by pressure are tried); the "
+              "contact, the shock and the rarefaction's ends are spread over a few particles "
+              "each. The rows `muscl work contact` show "
               "method muscl with the paper's energy shares (16), its default before 2026-12-21: "
               "each particle's energy changes at the contact velocity while its summed volume "
               "follows its own, which moves energy across the contact discontinuity and widens "
@@ -241,7 +244,8 @@ def section(tmp):
     for method, t in cost.items():
         lines.append("| %s | %.3g | %.3g |" % (method, t, 8000 * 100 / t))
     lines += ["", "method muscl costs %.1fx the paper's scheme per step here (three neighbour "
-              "passes more: two density sums and the gradients, and smoothing 1.3 in 3D: %s)."
+              "passes more: two density sums and the gradients, and the Wendland C2 kernel at "
+              "smoothing 1.4 in 3D: %s)."
               % (cost["muscl"] / cost["paper"], "more neighbours"), "",
               "Quiescent states (a uniform gas at rest and a stationary contact 1.4 | 1 on one "
               "lattice) stay at rest to round-off for 10^4 steps in 1D, 2D and 3D: "

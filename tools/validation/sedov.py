@@ -137,6 +137,17 @@ def section(tmp):
             ", ".join("%.2f" % (4.0 * r["peak_density"]) for r in runs)
     front2, peak2 = trend(rows2, "hex")
     front3, peak3 = trend(rows3, "fcc")
+    cubic = [r for r in rows3 if r["method"] == "default kernel_shape cubic" and "error" not in r]
+    kernels = ""
+    if cubic and "error" not in finest[3] and cubic[0]["n"] == finest[3]["n"]:
+        c, w = cubic[0], finest[3]
+        kernels = (" At n = %d the 3D default (Wendland C2 at eta 1.4) against kernel (47) at "
+                   "1.3 (the last row): front %.4f R against %.4f R, density L1 %.3f against "
+                   "%.3f, loop time %.3g s against %.3g s (%.2fx), for lattice modes at rest "
+                   "that grow far slower on fcc and not on the simple cubic lattice (the "
+                   "spatial rates of section 5)." % (
+                       w["n"], w["shock_radius"], c["shock_radius"], w["density_l1"],
+                       c["density_l1"], w["loop"], c["loop"], w["loop"] / c["loop"]))
     lines += ["", "Front radius error against resolution: 2D hex %s, 3D fcc %s; the shell peak "
               "(exact 4): 2D %s, 3D %s. A captured shock is a few particles wide, so at the "
               "3D resolutions a laptop runs the peak is spread to half its height. The "
@@ -145,5 +156,5 @@ def section(tmp):
               "spikes larger: hence the hex and fcc defaults of the example). The paper's "
               "scheme (`method paper`, continuity (14)) lets the central particles' density, "
               "and so their diameters, run away until LAMMPS can no longer build the neighbour "
-              "list (the error in the table)." % (front2, front3, peak2, peak3), ""]
+              "list (the error in the table).%s" % (front2, front3, peak2, peak3, kernels), ""]
     return lines
