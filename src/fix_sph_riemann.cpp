@@ -81,7 +81,9 @@ static constexpr double BETA_LIMIT_MARGIN = 0.85;
 // kdk for method muscl in scenes of ideal gases, by kernel dimension: this margin of the
 // smallest limit of the von Neumann analysis of the linearised scheme on lattices at rest
 // (tools/courant_limit.py, doc/theory.md section 17: 0.372 on a line, 0.530 on the square
-// lattice, 0.643 on the simple cubic one, over gamma 1.1-3), rounded down to 0.05
+// lattice, 0.643 on the simple cubic one with kernel (47) at 1.3, over gamma 1.1-3), rounded
+// down to 0.05; 3D keeps 0.5 with the Wendland C2 kernel at 1.4 that is now its default (its
+// lowest limit 0.652: 0.77 of it)
 static constexpr double BETA_KDK_GAS[4] = {0.3, 0.3, 0.45, 0.5};
 // kdk for method muscl in scenes of solids (every material with a shear modulus): half the
 // lowest limit of the analysis at rest over the square and hexagonal or simple cubic and fcc

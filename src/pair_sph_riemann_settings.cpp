@@ -34,6 +34,7 @@ using namespace RiemannSPH;
 // eta, on the square lattice at 1.20-1.22, on the hexagonal one up to 1.19 (1.2: the weakest
 // growth, 3.7e-3 C/D measured; 1.25: 0.05-0.1 C/D, 1e-15 to 1e-5 C in 2000-3000 steps), on
 // the simple cubic one nowhere, on fcc at 1.1 only; 1.3 in 3D is the measured compromise
+// (with kernel_shape cubic given: the 3D default is the Wendland kernel below)
 static constexpr double MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.2, 1.3};
 
 // method muscl for fluids in 3D: the Wendland C2 kernel at eta = 1.4, the one setting of the
