@@ -5,8 +5,9 @@ boxes, two contacts).  Both hold exactly in the continuum; in method muscl the s
 density of particles on one lattice keeps its step exactly, every pair sees the same
 pressure on both sides (no gradient, no reconstruction, P* = P), and the forces cancel by
 the lattice's symmetry, so only round-off remains: velocities below 1e-9 of the sound
-speed, densities unchanged to 1e-12.  This needs the default smoothing of each dimension
-(1, 1.2, 1.3): at others the uniform lattice is unstable (round-off grows to 1e-4 of the
+speed, densities unchanged to 1e-12.  This needs the default kernel of each dimension
+(kernel (47) at 1 and 1.2 in 1D and 2D, Wendland C2 at 1.4 in 3D): at others the uniform
+lattice is unstable (round-off grows to 1e-4 of the
 sound speed within 10^3 steps at eta = 1 in 2D and 3D, doc/pair_sph_riemann.md).  The paper's method fails the contact (its continuity
 equation (14) moves the interface: density errors of tens of per cent, doc/validation.md).
 """
