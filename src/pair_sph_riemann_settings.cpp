@@ -300,6 +300,13 @@ void PairSPHRiemann::resolve_method()
   method = given_or(method_choice,
                     mechanics_on && !paper_keywords && (all_gases || strength_on) ? METHOD_MUSCL
                                                                                   : METHOD_PAPER);
+  const int dim = kernel_dim ? kernel_dim : domain->dimension;
+  // the kernel of every pass: Wendland C2 for method muscl's fluids in 3D (at
+  // MUSCL_WENDLAND_SMOOTHING_3D), kernel (47) for everything else
+  const bool wendland_default = method == METHOD_MUSCL && !strength_on && dim == 3;
+  kernel_shape = static_cast<KernelShape>(
+      given_or(kernel_shape_choice,
+               static_cast<int>(wendland_default ? KernelShape::WENDLAND : KernelShape::CUBIC)));
   if (method == METHOD_MUSCL) {
     if (!mechanics_on)
       error->all(FLERR, "Pair style sph/riemann: method muscl needs mechanics yes");
@@ -340,7 +347,6 @@ void PairSPHRiemann::resolve_method()
     artificial_stress_epsilon = !strength_on ? 0.0
         : artificial_stress_choice >= 0.0    ? artificial_stress_choice
                                              : SOLID_ARTIFICIAL_STRESS;
-    const int dim = kernel_dim ? kernel_dim : domain->dimension;
     // a gas in 1D: the plain kernel gradient in the pair force, at the rate of which the
     // summed density changes.  L is 1 on any evenly spaced line there (h scales with D) and
     // acts only where the spacing is irregular, where it makes the work of (16) depart from
@@ -348,12 +354,6 @@ void PairSPHRiemann::resolve_method()
     // section 15).  In 2D and 3D L corrects the anisotropic compression of a lattice;
     // solids take their corrected velocity gradient regardless
     gradient_correction = given_or(correction_choice, strength_on || dim > 1 ? 1 : 0);
-    // fluids in 3D: the Wendland C2 kernel (MUSCL_WENDLAND_SMOOTHING_3D); solids and 1D / 2D
-    // fluids: kernel (47)
-    const bool wendland_3d = !strength_on && dim == 3;
-    kernel_shape = static_cast<KernelShape>(
-        given_or(kernel_shape_choice,
-                 static_cast<int>(wendland_3d ? KernelShape::WENDLAND : KernelShape::CUBIC)));
     const double fluid_smoothing = (dim == 3 && kernel_shape == KernelShape::WENDLAND)
         ? MUSCL_WENDLAND_SMOOTHING_3D
         : MUSCL_SMOOTHING[dim];
@@ -380,8 +380,6 @@ void PairSPHRiemann::resolve_method()
     continuity_mean = given_or(continuity_choice, 0);
     gradient_correction = given_or(correction_choice, 0);
     limiter = static_cast<int>(Limiter::NONE);
-    kernel_shape = static_cast<KernelShape>(
-        given_or(kernel_shape_choice, static_cast<int>(KernelShape::CUBIC)));
     smoothing = smoothing_choice > 0.0 ? smoothing_choice : 1.0;
   }
 }

@@ -6,6 +6,11 @@ from riemann_sph_tools import REPO, runner as lammps
 FIGURES = REPO / "doc/figures"
 
 
+def variant_label(name, extra):
+    """The row label of a variant: its name (method, limiter) and its extra pair keywords."""
+    return (name + " " + extra).strip()
+
+
 def run_example(example, **variables):
     """Runs examples/EXAMPLE from the repository root with -var NAME VALUE for each keyword;
     returns its screen output, or raises with the output's tail if it fails."""

@@ -10,17 +10,12 @@ import numpy as np
 
 import exact_riemann
 from riemann_sph_tools import dumps, runner as lammps, shock_tube
-from validation.common import FIGURES
+from validation.common import FIGURES, variant_label
 
 NOH_NS = (100, 200, 400, 800)
 SOD_NS = (100, 200, 400, 800)
 BLAST_LEFT = (1.0, 0.0, 3.0e10, 1.3)
 BLAST_RIGHT = (1.0, 0.0, 1.0e5, 1.4)
-
-
-def variant_label(method, extra):
-    """The row label of a variant: the method and its extra pair keywords."""
-    return (method + " " + extra).strip()
 
 
 def _run(example, variables, check=False):

@@ -7,15 +7,16 @@ import numpy as np
 
 import sedov
 from riemann_sph_tools import dumps, runner as lammps
-from validation.common import run_loops, save_figure
+from validation.common import run_loops, save_figure, variant_label
 
 # (dim, n, lattice, method): the resolution studies with the defaults, then the comparisons
 CASES_2D = [(2, 51, "hex", "default"), (2, 101, "hex", "default"), (2, 201, "hex", "default"),
             (2, 101, "sq", "default"), (2, 101, "hex", "paper")]
 # the last 3D case: kernel (47) at eta 1.3, method muscl's 3D gas default before the Wendland
 # C2 kernel at 1.4 (doc/theory.md section 15: its lattice modes at rest grow 26x slower on fcc)
+CUBIC_3D = "kernel_shape cubic"
 CASES_3D = [(3, 21, "fcc", "default"), (3, 31, "fcc", "default"), (3, 41, "fcc", "default"),
-            (3, 31, "sc", "default"), (3, 41, "fcc", "default", "kernel_shape cubic")]
+            (3, 31, "sc", "default"), (3, 41, "fcc", "default", CUBIC_3D)]
 TARGET = 0.02    # issue "Shocks that converge": shock radius within 2 %
 GAMMA = 5.0 / 3.0
 T_END = {2: 0.08, 3: 0.05}
@@ -29,7 +30,7 @@ def run(tmp, dim, n, lattice, method, extra=""):
     if method == "paper":
         variables["chunk"] = 3    # its diameters grow by (14), faster than summed ones
     done, loop, steps = run_loops("sedov/in.sedov", timeout=3000, **variables)
-    row = {"dim": dim, "n": n, "lattice": lattice, "method": (method + " " + extra).strip(),
+    row = {"dim": dim, "n": n, "lattice": lattice, "method": variant_label(method, extra),
            "steps": steps, "loop": loop}
     stem = out / ("sedov_%dd_n%d_%s_%s" % (dim, n, lattice, method))
     path = stem.with_suffix(".json")
@@ -137,7 +138,7 @@ def section(tmp):
             ", ".join("%.2f" % (4.0 * r["peak_density"]) for r in runs)
     front2, peak2 = trend(rows2, "hex")
     front3, peak3 = trend(rows3, "fcc")
-    cubic = [r for r in rows3 if r["method"] == "default kernel_shape cubic" and "error" not in r]
+    cubic = [r for r in rows3 if r["method"] == variant_label("default", CUBIC_3D) and "error" not in r]
     kernels = ""
     if cubic and "error" not in finest[3] and cubic[0]["n"] == finest[3]["n"]:
         c, w = cubic[0], finest[3]

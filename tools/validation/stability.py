@@ -282,9 +282,9 @@ def analysis_section():
                 rows[-1][0], rows[-1][2]))
     defaults = {dim: muscl_defaults[(dim, False, 1.4)] for dim in (1, 2, 3)}
     paper_kdk = min(lowest[(dim, "paper", "kdk")] for dim in (2, 3))
-    rule = {dim: math.floor(20.0 * 0.85 * min(
-        lowest[(dim, m, s)] for m, s in ANALYSIS_SCHEMES if m == "muscl" and s == "kdk")
-        + 1e-9) / 20.0 for dim in (1, 2, 3)}
+    # the rule of the gas defaults: 0.85 of the lowest kdk limit, rounded down to 0.05
+    rule = {dim: math.floor(20.0 * 0.85 * lowest[(dim, "muscl", "kdk")] + 1e-9) / 20.0
+            for dim in (1, 2, 3)}
     kept = [dim for dim in (1, 2, 3) if abs(rule[dim] - defaults[dim]) > 1e-9]
     lines += ["", "Below the analysed limit the lattices stay below their seed or grow only at "
               "the spatial rate of the table above, the same at half the limit "

@@ -12,6 +12,7 @@ import numpy as np
 
 import exact_riemann
 from riemann_sph_tools import dumps, runner as lammps
+from validation.common import variant_label
 
 TORO_NS = (400, 1600)
 TORO_LEFT = (1.0, -2.0, 0.4, 1.4)
@@ -98,7 +99,7 @@ def sphere(tmp):
                                   check=False)
         wall = time.time() - start
         loops = lammps.loops(done.stdout)
-        row = {"limiter": (limiter + " " + extra).strip(), "wall": wall,
+        row = {"limiter": variant_label(limiter, extra), "wall": wall,
                "steps": sum(l.steps for l in loops),
                "runs": len(loops)}
         path = out / ("vacuum_sphere_dx0.1_%s.json" % limiter)
