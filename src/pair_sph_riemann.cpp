@@ -476,10 +476,12 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
   }
   compute_particle_states(nall);    // pressure, impedance (and T) of the density in use
   if (walls_on()) extrapolate_wall_pressures<DIM>();
+  // the in-plane pass where the kernel is 2d in a 2d simulation (its z components are 0)
+  const bool planar = DIM == 2 && domain->dimension == 2;
   if (gradient_fields())
-    compute_gradients<DIM, true>();
+    planar ? compute_gradients<DIM, true, DIM == 2>() : compute_gradients<DIM, true, false>();
   else if (gradient_correction)
-    compute_gradients<DIM, false>();
+    planar ? compute_gradients<DIM, false, DIM == 2>() : compute_gradients<DIM, false, false>();
   if (viscous) add_artificial_viscosity<DIM>();
   eval_dispatch<DIM>();
 }

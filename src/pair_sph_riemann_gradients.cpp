@@ -32,11 +32,15 @@
 using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
-template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
+// PLANAR: a 2d simulation, a plane at z = 0 (LAMMPS's 2d model has no z motion): the pass
+// sums the in-plane entries only, x and y of the separations and velocities; the z entries
+// stay 0 (callgrind, shock2d: the full 3-axis sums cost this pass half its instructions)
+template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradients()
 {
   const double *diameter = states->diameter;
   [[maybe_unused]] const double *pressure = states->pressure;
   constexpr int COLUMNS = FIELDS ? GRADIENT_COLUMNS : 6;
+  constexpr int AXES = PLANAR ? 2 : 3;    // separation components that can be nonzero
 
   comm_payload = CommPayload::GRADIENTS;
   const int nlocal = atom->nlocal;
@@ -63,7 +67,7 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (bodies && type_pair_slip[type[i] * (ntypes + 1) + type[j]]) continue;
-      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], PLANAR ? 0.0 : x[j][2] - x[i][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
       if (rsq >= kernel_support * kernel_support * h * h || rsq <= 0.0) continue;
@@ -74,19 +78,26 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
       double *gj = gradients[j];
       double m[6];
       outer_self(d, m);
-      for (int k = 0; k < 6; k++) gi[k] += wi * m[k];
+      // the moment entries xx, yy, zz, xy, xz, yz; in a plane xx, yy and xy
+      constexpr int MOMENT_ENTRIES[6] = {0, 1, 3, 2, 4, 5};
+      constexpr int NMOMENTS = PLANAR ? 3 : 6;
+      for (int n = 0; n < NMOMENTS; n++) gi[MOMENT_ENTRIES[n]] += wi * m[MOMENT_ENTRIES[n]];
       if (j_owned_here)
-        for (int k = 0; k < 6; k++) gj[k] += wj * m[k];
+        for (int n = 0; n < NMOMENTS; n++) gj[MOMENT_ENTRIES[n]] += wj * m[MOMENT_ENTRIES[n]];
       if constexpr (FIELDS) {
         // (q_j - q_i)(r_j - r_i) is the same seen from j: both sums take it with + sign
-        const double dq[5] = {rho[j] - rho[i], pressure[j] - pressure[i], vest[j][0] - vest[i][0],
-                              vest[j][1] - vest[i][1], vest[j][2] - vest[i][2]};
-        for (int q = first_field; q < 5; q++)
-          for (int b = 0; b < 3; b++) {
-            const double s = dq[q] * d[b];
+        auto add_field = [&](int q, double dq) {
+          for (int b = 0; b < AXES; b++) {
+            const double s = dq * d[b];
             gi[6 + 3 * q + b] += wi * s;
             if (j_owned_here) gj[6 + 3 * q + b] += wj * s;
           }
+        };
+        if (first_field == 0) add_field(0, rho[j] - rho[i]);
+        if (first_field <= 1) add_field(1, pressure[j] - pressure[i]);
+        add_field(2, vest[j][0] - vest[i][0]);
+        add_field(3, vest[j][1] - vest[i][1]);
+        if constexpr (!PLANAR) add_field(4, vest[j][2] - vest[i][2]);
       }
     }
   }
@@ -104,10 +115,11 @@ template <int DIM, bool FIELDS> void PairSPHRiemann::compute_gradients()
   }
   comm->forward_comm(this, COLUMNS);
 }
-
-template void PairSPHRiemann::compute_gradients<1, false>();
-template void PairSPHRiemann::compute_gradients<2, false>();
-template void PairSPHRiemann::compute_gradients<3, false>();
-template void PairSPHRiemann::compute_gradients<1, true>();
-template void PairSPHRiemann::compute_gradients<2, true>();
-template void PairSPHRiemann::compute_gradients<3, true>();
+template void PairSPHRiemann::compute_gradients<1, false, false>();
+template void PairSPHRiemann::compute_gradients<1, true, false>();
+template void PairSPHRiemann::compute_gradients<2, false, false>();
+template void PairSPHRiemann::compute_gradients<2, false, true>();
+template void PairSPHRiemann::compute_gradients<2, true, false>();
+template void PairSPHRiemann::compute_gradients<2, true, true>();
+template void PairSPHRiemann::compute_gradients<3, false, false>();
+template void PairSPHRiemann::compute_gradients<3, true, false>();

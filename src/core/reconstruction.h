@@ -58,7 +58,7 @@ enum class Limiter { NONE, MINMOD, VAN_LEER, MC, UNLIMITED };
 
 // psi(r) of the limiter for the ratio r of the gradient-projected difference
 // to the pair difference
-inline double limiter_function(Limiter limiter, double r)
+[[gnu::always_inline]] inline double limiter_function(Limiter limiter, double r)
 {
   switch (limiter) {
     case Limiter::NONE:
@@ -79,7 +79,8 @@ inline double limiter_function(Limiter limiter, double r)
 // contact point, r = (2 delta - Delta) / Delta, in a form without a division by Delta
 // (Delta = 0: no change).  delta = grad q . dr of that particle, Delta = q_j - q_i with
 // the same orientation.
-inline double limited_half_slope(Limiter limiter, double delta, double pair_difference)
+[[gnu::always_inline]] inline double limited_half_slope(Limiter limiter, double delta,
+                                                        double pair_difference)
 {
   if (limiter == Limiter::UNLIMITED) return 0.5 * delta;
   const double backward = 2.0 * delta - pair_difference;
@@ -104,7 +105,7 @@ inline PairStates reconstruct_pair(Limiter limiter, double qi, double qj, double
 // The half-step change s of a particle clamped to |s| <= q - floor (0 where q is at or
 // below the floor): the linear profile stays above the floor at the contact point and at
 // its mirror image through the particle (see the header)
-inline double positivity_bounded(double half_step, double q, double floor)
+[[gnu::always_inline]] inline double positivity_bounded(double half_step, double q, double floor)
 {
   const double room = q - floor;
   if (!(room > 0.0)) return 0.0;
@@ -114,8 +115,9 @@ inline double positivity_bounded(double half_step, double q, double floor)
 // q_i^R and q_j^L of a pair for a field bounded below by floor_i and floor_j (density:
 // 0; pressure: the equation of state's floor), the TVD states of reconstruct_pair within
 // the positivity bound of the header
-inline PairStates positive_pair_states(Limiter limiter, double qi, double qj, double delta_i,
-                                       double delta_j, double floor_i, double floor_j)
+[[gnu::always_inline]] inline PairStates positive_pair_states(Limiter limiter, double qi, double qj,
+                                                              double delta_i, double delta_j,
+                                                              double floor_i, double floor_j)
 {
   const double difference = qj - qi;
   return {qi + positivity_bounded(limited_half_slope(limiter, delta_i, difference), qi, floor_i),
