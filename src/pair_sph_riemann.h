@@ -212,10 +212,10 @@ class PairSPHRiemann : public Pair {
   template <int DIM> void compute_diameters(int nall);
   template <int DIM> void compute_passes(int nall, bool viscous);
   template <int DIM, int NEWTON_PAIR, RiemannSPH::ContinuityForm CONTINUITY, int SOLVER,
-            RiemannSPH::HeatModel HEAT, bool RECONSTRUCT>
+            RiemannSPH::HeatModel HEAT, bool RECONSTRUCT, bool PLANAR = false>
   void eval();
   template <int DIM, int NEWTON_PAIR, RiemannSPH::ContinuityForm CONTINUITY, int SOLVER,
-            bool RECONSTRUCT>
+            bool RECONSTRUCT, bool PLANAR = false>
   void eval_heat_dispatch();
   template <int DIM> void eval_dispatch();
   template <int DIM, int SOLVER> void eval_continuity_dispatch(int newton);

@@ -26,6 +26,7 @@
 #include "core/wall_pressure.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "neigh_list.h"
@@ -82,8 +83,13 @@ template <int DIM> void PairSPHRiemann::eval_dispatch()
 template <int DIM, int SOLVER> void PairSPHRiemann::eval_continuity_dispatch(int newton)
 {
   if (reconstruct()) {
-    newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, SOLVER, true>()
-           : eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, SOLVER, true>();
+    // method muscl in a 2d simulation: the in-plane loop (PLANAR in eval)
+    if (DIM == 2 && domain->dimension == 2)
+      newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, SOLVER, true, DIM == 2>()
+             : eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, SOLVER, true, DIM == 2>();
+    else
+      newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, SOLVER, true>()
+             : eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, SOLVER, true>();
     return;
   }
   const ContinuityForm mode = transport_contact
@@ -106,12 +112,13 @@ template <int DIM, int SOLVER> void PairSPHRiemann::eval_continuity_dispatch(int
   }
 }
 
-template <int DIM, int NEWTON_PAIR, ContinuityForm CONTINUITY, int SOLVER, bool RECONSTRUCT>
+template <int DIM, int NEWTON_PAIR, ContinuityForm CONTINUITY, int SOLVER, bool RECONSTRUCT,
+          bool PLANAR>
 void PairSPHRiemann::eval_heat_dispatch()
 {
   if constexpr (!STRENGTH_AND_HEAT_COMPILED) {
     // init_style refuses heat models in this build
-    eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::NONE, RECONSTRUCT>();
+    eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::NONE, RECONSTRUCT, PLANAR>();
   } else if constexpr (SOLVER == NO_MECHANICS) {
     // init_style refuses mechanics no without a heat model
     heat == HeatModel::CLEARY
@@ -120,13 +127,13 @@ void PairSPHRiemann::eval_heat_dispatch()
   } else {
     switch (heat) {
       case HeatModel::CLEARY:
-        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::CLEARY, RECONSTRUCT>();
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::CLEARY, RECONSTRUCT, PLANAR>();
         break;
       case HeatModel::CONTACT:
-        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::CONTACT, RECONSTRUCT>();
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::CONTACT, RECONSTRUCT, PLANAR>();
         break;
       default:
-        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::NONE, RECONSTRUCT>();
+        eval<DIM, NEWTON_PAIR, CONTINUITY, SOLVER, HeatModel::NONE, RECONSTRUCT, PLANAR>();
     }
   }
 }
@@ -150,19 +157,26 @@ static inline void add_stress_rates(double *rates, double two_g, double coeffici
   rates[8] += w.z;
 }
 
-// a pair force into LAMMPS's f and into fsph, the pair style's own share of it
+// a pair force into LAMMPS's f and into fsph, the pair style's own share of it (AXES 2: in
+// the plane z = 0, fz = 0)
+template <int AXES = 3>
 static inline void add_pair_force(double *f, double *fsph, double fx, double fy, double fz)
 {
   f[0] += fx;
   f[1] += fy;
-  f[2] += fz;
   fsph[0] += fx;
   fsph[1] += fy;
-  fsph[2] += fz;
+  if constexpr (AXES == 3) {
+    f[2] += fz;
+    fsph[2] += fz;
+  }
 }
 
+// PLANAR (method muscl's fluids in a 2d simulation, whose z coordinates and velocities are 0):
+// the pair terms of the fluid path in x and y only (callgrind, shock2d: the z terms were about
+// a tenth of this loop's instructions)
 template <int DIM, int NEWTON_PAIR, ContinuityForm CONTINUITY, int SOLVER, HeatModel HEAT,
-          bool RECONSTRUCT>
+          bool RECONSTRUCT, bool PLANAR>
 void PairSPHRiemann::eval()
 {
   const double *pressure = states->pressure;
@@ -251,8 +265,8 @@ void PairSPHRiemann::eval()
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = x[j][0] - xi;    // r_j - r_i: the R axis points from i to j
       const double dy = x[j][1] - yi;
-      const double dz = x[j][2] - zi;
-      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double dz = PLANAR ? 0.0 : x[j][2] - zi;
+      const double rsq = PLANAR ? dx * dx + dy * dy : dx * dx + dy * dy + dz * dz;
       const double h = smoothing * pair_smoothing_length(di, diameter[j]);
       const double support = kernel_support * h;
       if (rsq >= support * support) continue;
@@ -337,9 +351,13 @@ void PairSPHRiemann::eval()
               mirrored_wall_velocity(vj, vest[i], wall_normal[i] + 2, vi);
           }
         }
-        pi.velocity_r = vi[0] * ex + vi[1] * ey + vi[2] * ez;
+        // a . b over the axes in use (x, y in a plane)
+        auto dot = [](double ax, double ay, double az, double bx, double by, double bz) {
+          return PLANAR ? ax * bx + ay * by : ax * bx + ay * by + az * bz;
+        };
+        pi.velocity_r = dot(vi[0], vi[1], vi[2], ex, ey, ez);
         const GasParticle pj{rmass[j], rho[j], pressure[j], impedance[j],
-                             vj[0] * ex + vj[1] * ey + vj[2] * ez};
+                             dot(vj[0], vj[1], vj[2], ex, ey, ez)};
         // the two sides of the contact: the particles' own states (first order, the
         // paper) or the limited linear reconstruction at the pair midpoint (method muscl;
         // a fluid-wall pair stays first order: the wall has no fluid gradients)
@@ -348,13 +366,13 @@ void PairSPHRiemann::eval()
         if (RECONSTRUCT && !wall_pair) {
           const double *gi = correction[i], *gj = correction[j];
           auto along = [&](const double *g) {
-            return g[0] * dx + g[1] * dy + g[2] * dz;
+            return dot(g[0], g[1], g[2], dx, dy, dz);
           };
           // e . (grad v) dr: the change of U^R over the pair
           const double ev[3] = {ex, ey, ez}, d[3] = {dx, dy, dz};
-          const PairStates u =
-              reconstruct_pair(limiter_kind, u_l, u_r, projected_change(gi + 12, ev, d),
-                               projected_change(gj + 12, ev, d));
+          const PairStates u = reconstruct_pair(
+              limiter_kind, u_l, u_r, projected_change < PLANAR ? 2 : 3 > (gi + 12, ev, d),
+              projected_change < PLANAR ? 2 : 3 > (gj + 12, ev, d));
           u_l = u.left;
           u_r = u.right;
           // pressure and density within the positivity bound (core/reconstruction.h): each
@@ -404,15 +422,15 @@ void PairSPHRiemann::eval()
         ContactState star_g = star;
         if (gradient_correction) {
           const double *li = correction[i], *lj = correction[j];
-          gx = 0.5 * ((li[0] + lj[0]) * ex + (li[3] + lj[3]) * ey + (li[4] + lj[4]) * ez);
-          gy = 0.5 * ((li[3] + lj[3]) * ex + (li[1] + lj[1]) * ey + (li[5] + lj[5]) * ez);
-          gz = 0.5 * ((li[4] + lj[4]) * ex + (li[5] + lj[5]) * ey + (li[2] + lj[2]) * ez);
+          gx = 0.5 * dot(li[0] + lj[0], li[3] + lj[3], li[4] + lj[4], ex, ey, ez);
+          gy = 0.5 * dot(li[3] + lj[3], li[1] + lj[1], li[5] + lj[5], ex, ey, ez);
+          gz = PLANAR ? 0.0 : 0.5 * dot(li[4] + lj[4], li[5] + lj[5], li[2] + lj[2], ex, ey, ez);
           const double ux = 0.5 * (vi[0] + vj[0]) + jump * ex;
           const double uy = 0.5 * (vi[1] + vj[1]) + jump * ey;
-          const double uz = 0.5 * (vi[2] + vj[2]) + jump * ez;
-          pi_g.velocity_r = vi[0] * gx + vi[1] * gy + vi[2] * gz;
-          pj_g.velocity_r = vj[0] * gx + vj[1] * gy + vj[2] * gz;
-          star_g.velocity = ux * gx + uy * gy + uz * gz;
+          const double uz = PLANAR ? 0.0 : 0.5 * (vi[2] + vj[2]) + jump * ez;
+          pi_g.velocity_r = dot(vi[0], vi[1], vi[2], gx, gy, gz);
+          pj_g.velocity_r = dot(vj[0], vj[1], vj[2], gx, gy, gz);
+          star_g.velocity = dot(ux, uy, uz, gx, gy, gz);
         }
         // method muscl: the pair's work shared by the particles' own volume changes
         // (work volume, core/gas_pair_terms.h); the paper's (15)-(16) otherwise
@@ -440,14 +458,14 @@ void PairSPHRiemann::eval()
           }
         }
 
-        const double fx = t.force_r * gx, fy = t.force_r * gy, fz = t.force_r * gz;
+        const double fx = t.force_r * gx, fy = t.force_r * gy, fz = PLANAR ? 0.0 : t.force_r * gz;
         fxi += fx;
         fyi += fy;
-        fzi += fz;
+        if constexpr (!PLANAR) fzi += fz;
         drhoi += t.drho_i;
         desphi += t.de_i;
         if (j_owned_here) {
-          add_pair_force(f[j], fsph[j], -fx, -fy, -fz);
+          add_pair_force<PLANAR ? 2 : 3>(f[j], fsph[j], -fx, -fy, -fz);
           drho[j] += t.drho_j;
           desph[j] += t.de_j;
         }

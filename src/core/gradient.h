@@ -58,11 +58,16 @@ inline void symmetric_times(const double *s, const double *x, double *y)
 
 // e . (G d) for a velocity gradient G[a][b] = d v_a / d x_b in 9 entries (row a): the change
 // of the velocity along e over the separation d, as that gradient estimates it
+// (AXES 2: e and d in the plane z = 0, the in-plane entries of G only)
+template <int AXES = 3>
 inline double projected_change(const double *g, const double *e, const double *d)
 {
   double change = 0.0;
-  for (int a = 0; a < 3; a++)
-    change += e[a] * (g[3 * a] * d[0] + g[3 * a + 1] * d[1] + g[3 * a + 2] * d[2]);
+  for (int a = 0; a < AXES; a++) {
+    double row = g[3 * a] * d[0] + g[3 * a + 1] * d[1];
+    if constexpr (AXES == 3) row += g[3 * a + 2] * d[2];
+    change += e[a] * row;
+  }
   return change;
 }
 
