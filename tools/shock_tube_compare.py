@@ -8,7 +8,9 @@ exact_solution.dat (x, rho, u, p at t = 20, gamma = 1.4).
 Needs the environment of tools/env.sh (tools/lmp and tools/validate set it).
 Prints, for each style, the L1 density error normalised by the density jump
 (0.75) over the range of the exact solution, the number of steps and the
-wall time of the run (LAMMPS 'Loop time'). The runs and the measure are
+wall time of the run (LAMMPS 'Loop time'), and where the error lies: the
+shares of that L1 (with the jump where the lattice puts it) from each region of
+the exact solution at t = 20. The runs and the measure are
 riemann_sph_tools/shock_tube.py's.
 """
 
@@ -36,6 +38,12 @@ def main(argv=None):
     for r in (ideal, riemann):
         print(f"{r['style']:28s} {r['l1_rho']:9.3e} {r['steps']:6d} {r['loop_time']:8.3f} "
               f"{r['neighbours_per_atom']:10.2f}")
+    dat = shock_tube.exact_solution_dat(source)
+    print("shares of L1 rho (jump where the lattice puts it) by region of the exact solution:")
+    for r, (x, rho) in ((ideal, ideal_profile), (riemann, riemann_profile)):
+        total, _, shares = shock_tube.l1(x, rho, 1.0, dat)
+        parts = ", ".join(f"{name} {share:.4f}" for name, share in shares.items())
+        print(f"  {r['style']:26s} {total:.4f}: {parts}")
     print(f"error ratio idealgas/riemann {ideal['l1_rho'] / riemann['l1_rho']:.2f}, "
           f"time-to-solution ratio idealgas/riemann {ideal['loop_time'] / riemann['loop_time']:.2f}")
     if args.png:
