@@ -51,3 +51,14 @@ TEST(Gradient, ProjectedChangeOfAVelocityGradient)
   const double stretch[9] = {3, 0, 0, 0, 0, 0, 0, 0, 0};
   EXPECT_DOUBLE_EQ(projected_change(stretch, e, d), 3.0 * 2.0 * 0.5);
 }
+
+// In the plane z = 0 (a 2d simulation) the in-plane form reads the xx, xy, yx, yy entries only
+// and gives e . (G d) of the full form, whatever the z row and column hold.
+TEST(Gradient, InPlaneProjectedChangeIsTheFullOneForPlanarVectors)
+{
+  const double g[9] = {1.5, -0.7, 9.0, 0.3, 2.2, -8.0, 7.0, 6.0, 5.0};
+  const double e[3] = {0.6, 0.8, 0.0}, d[3] = {-1.2, 0.4, 0.0};
+  const double expected = 0.6 * (1.5 * -1.2 + -0.7 * 0.4) + 0.8 * (0.3 * -1.2 + 2.2 * 0.4);
+  EXPECT_DOUBLE_EQ(projected_change<2>(g, e, d), expected);
+  EXPECT_DOUBLE_EQ(projected_change<3>(g, e, d), expected);
+}
