@@ -401,7 +401,8 @@ double PairSPHRiemann::memory_usage()
   double columns = (strain_rate ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) +
       (transport_sums ? 4 : 0) + (tensile_stress ? 6 : 0) + (gradients ? gradient_columns : 0) +
       (density_sums ? 1 : 0) + (wall_sums ? WALL_COLUMNS : 0) + LIST_STATE_COLUMNS;
-  return Pair::memory_usage() + columns * nmax * sizeof(double) + states->memory_usage();
+  return Pair::memory_usage() + columns * nmax * sizeof(double) + states->memory_usage() +
+      supported_pairs.capacity() * sizeof(SupportedPair) + supported_begin.capacity() * sizeof(int);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -455,6 +456,8 @@ void PairSPHRiemann::compute(int eflag, int vflag)
 
 template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
 {
+  // the in-plane passes where the kernel is 2d in a 2d simulation (its z components are 0)
+  const bool planar = DIM == 2 && domain->dimension == 2;
   compute_diameters<DIM>(nall);
   if (density_summation()) {
     // the density sums with the diameters of the last density, twice: once more with the
@@ -469,15 +472,13 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
     int passes = DENSITY_PASSES;
     if (update->setupflag) passes = setup_at_start() ? DENSITY_SETUP_PASSES : 0;
     for (int pass = 0; pass < passes; pass++) {
-      const double change = sum_density<DIM>();
+      const double change = planar ? sum_density<DIM, DIM == 2>() : sum_density<DIM, false>();
       compute_diameters<DIM>(nall);
       if (update->setupflag && change <= 1.0e-15) break;
     }
   }
   compute_particle_states(nall);    // pressure, impedance (and T) of the density in use
   if (walls_on()) extrapolate_wall_pressures<DIM>();
-  // the in-plane pass where the kernel is 2d in a 2d simulation (its z components are 0)
-  const bool planar = DIM == 2 && domain->dimension == 2;
   if (gradient_fields())
     planar ? compute_gradients<DIM, true, DIM == 2>() : compute_gradients<DIM, true, false>();
   else if (gradient_correction)

@@ -168,6 +168,16 @@ class PairSPHRiemann : public Pair {
   // gradients of rho (3, at 6), P (3, at 9) and the velocity (9, d v_a / d x_b at 12 + 3 a + b)
   static constexpr int GRADIENT_COLUMNS = 21;
   double **gradients;
+  // method muscl's fluids: the pairs within their support as the gradient pass found them
+  // (neighbour j, distance, smoothing length and kernel derivative; those of list entry ii
+  // from supported_begin[ii]), which the pair loop eval<> then walks instead of the list
+  struct SupportedPair {
+    int j;
+    double r, h, dw;
+  };
+  std::vector<SupportedPair> supported_pairs;
+  std::vector<int> supported_begin;
+  bool keep_supported_pairs() const { return reconstruct() && mechanics_on && !strength_on; }
   std::vector<double> type_shock_a, type_shock_b;    // two-shock solver: W(w) of each type
   std::vector<double> type_pressure_floor;           // lowest contact pressure of each type
   std::vector<double> type_gamma;                    // solver exact: gamma of each atom type
@@ -192,7 +202,7 @@ class PairSPHRiemann : public Pair {
   void apply_plane_stress();
   void grow_per_atom_arrays();
   template <int DIM, bool FIELDS, bool PLANAR> void compute_gradients();
-  template <int DIM> double sum_density();
+  template <int DIM, bool PLANAR> double sum_density();
   double *density_sums;    // density summation: sum_j W_ij of each particle
   bool walls_on() const { return !wall_types.empty(); }
   // walls, per wall particle: the sums of (27) (2), its unit normal axis after the wall pass
@@ -210,6 +220,7 @@ class PairSPHRiemann : public Pair {
   double moved_since_build(int i) const;
   void finish_list_state();
   template <int DIM> void compute_diameters(int nall);
+  void coincident_atoms_error(int i, int j) const;
   template <int DIM> void compute_passes(int nall, bool viscous);
   template <int DIM, int NEWTON_PAIR, RiemannSPH::ContinuityForm CONTINUITY, int SOLVER,
             RiemannSPH::HeatModel HEAT, bool RECONSTRUCT, bool PLANAR = false>

@@ -35,8 +35,9 @@
 using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
-// returns the largest relative change of an owned density (over all ranks)
-template <int DIM> double PairSPHRiemann::sum_density()
+// returns the largest relative change of an owned density (over all ranks); PLANAR: a 2d
+// simulation (z = 0), the distances from x and y
+template <int DIM, bool PLANAR> double PairSPHRiemann::sum_density()
 {
   const double *diameter = states->diameter;
   const int nlocal = atom->nlocal;
@@ -57,8 +58,9 @@ template <int DIM> double PairSPHRiemann::sum_density()
       double ni = kernel_value<DIM>(0.0, smoothing * diameter[i], shape);
       for (int jj = 0; jj < list->numneigh[i]; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
-        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
+        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
+        const double rsq = PLANAR ? dx * dx + dy * dy
+                                  : dx * dx + dy * dy + (x[j][2] - x[i][2]) * (x[j][2] - x[i][2]);
         const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
         if (rsq >= kernel_support * kernel_support * h * h) continue;
         const double w = kernel_value<DIM>(std::sqrt(rsq), h, shape);
@@ -87,6 +89,7 @@ template <int DIM> double PairSPHRiemann::sum_density()
   return change_all;
 }
 
-template double PairSPHRiemann::sum_density<1>();
-template double PairSPHRiemann::sum_density<2>();
-template double PairSPHRiemann::sum_density<3>();
+template double PairSPHRiemann::sum_density<1, false>();
+template double PairSPHRiemann::sum_density<2, false>();
+template double PairSPHRiemann::sum_density<2, true>();
+template double PairSPHRiemann::sum_density<3, false>();

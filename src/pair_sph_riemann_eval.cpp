@@ -138,6 +138,13 @@ void PairSPHRiemann::eval_heat_dispatch()
   }
 }
 
+// two particles closer than 1e-10 h: no pair direction (both passes that walk the pairs check)
+void PairSPHRiemann::coincident_atoms_error(int i, int j) const
+{
+  error->one(FLERR, "Pair style sph/riemann: atoms {} and {} are at the same position {} {} {}",
+             atom->tag[i], atom->tag[j], atom->x[i][0], atom->x[i][1], atom->x[i][2]);
+}
+
 template void PairSPHRiemann::eval_dispatch<1>();
 template void PairSPHRiemann::eval_dispatch<2>();
 template void PairSPHRiemann::eval_dispatch<3>();
@@ -259,24 +266,32 @@ void PairSPHRiemann::eval()
       rates[i][8] += w.z;
     }
 
+    // method muscl's fluids walk the pairs within their support that the gradient pass
+    // kept, with its distance, smoothing length and kernel derivative (the same numbers)
+    constexpr bool SUPPORTED = RECONSTRUCT && MECHANICS && SOLVER != ELASTIC;
     const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    [[maybe_unused]] const SupportedPair *supported =
+        SUPPORTED ? supported_pairs.data() + supported_begin[ii] : nullptr;
+    const int jnum = SUPPORTED ? supported_begin[ii + 1] - supported_begin[ii] : numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+      const int j = SUPPORTED ? supported[jj].j : jlist[jj] & NEIGHMASK;
       const double dx = x[j][0] - xi;    // r_j - r_i: the R axis points from i to j
       const double dy = x[j][1] - yi;
       const double dz = PLANAR ? 0.0 : x[j][2] - zi;
-      const double rsq = PLANAR ? dx * dx + dy * dy : dx * dx + dy * dy + dz * dz;
-      const double h = smoothing * pair_smoothing_length(di, diameter[j]);
-      const double support = kernel_support * h;
-      if (rsq >= support * support) continue;
-      if (rsq < 1.0e-20 * h * h)
-        error->one(FLERR,
-                   "Pair style sph/riemann: atoms {} and {} are at the same position {} {} {}",
-                   atom->tag[i], atom->tag[j], xi, yi, zi);
-
-      const double r = std::sqrt(rsq);
-      const double dw = kernel_derivative<DIM>(r, h, shape);
+      double r, h, dw;
+      if constexpr (SUPPORTED) {
+        r = supported[jj].r;
+        h = supported[jj].h;
+        dw = supported[jj].dw;
+      } else {
+        const double rsq = PLANAR ? dx * dx + dy * dy : dx * dx + dy * dy + dz * dz;
+        h = smoothing * pair_smoothing_length(di, diameter[j]);
+        const double support = kernel_support * h;
+        if (rsq >= support * support) continue;
+        if (rsq < 1.0e-20 * h * h) coincident_atoms_error(i, j);
+        r = std::sqrt(rsq);
+        dw = kernel_derivative<DIM>(r, h, shape);
+      }
       const bool j_owned_here = NEWTON_PAIR || j < nlocal;
 
       if constexpr (SOLVER == ELASTIC) {

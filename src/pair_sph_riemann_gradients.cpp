@@ -13,7 +13,10 @@
    across a free-slip contact (55) joins two bodies whose velocities need
    not be continuous: it is left out, each body's particles at that
    contact are at a free surface, and the determinant floor is that of
-   solids (core/gradient.h).
+   solids (core/gradient.h).  For method muscl's fluids the pass keeps the
+   pairs it found within their support, with their distance, smoothing
+   length and kernel derivative, and the pair loop walks those (its
+   supports are the same: the diameters do not change in between).
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_riemann.h"
@@ -59,20 +62,31 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
   const KernelShape shape = kernel_shape;
   // the array has COLUMNS columns (grow_per_atom_arrays allocates by the same rule)
   if (nall > 0) memset(&gradients[0][0], 0, sizeof(double) * COLUMNS * nall);
+  // the pairs within their support, for the pair loop (keep_supported_pairs)
+  const bool keep = FIELDS && keep_supported_pairs();
+  if (keep) {
+    supported_pairs.clear();
+    supported_begin.resize(list->inum + 1);
+  }
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     double *gi = gradients[i];
+    if (keep) supported_begin[ii] = static_cast<int>(supported_pairs.size());
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (bodies && type_pair_slip[type[i] * (ntypes + 1) + type[j]]) continue;
       const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], PLANAR ? 0.0 : x[j][2] - x[i][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
-      if (rsq >= kernel_support * kernel_support * h * h || rsq <= 0.0) continue;
+      if (rsq >= kernel_support * kernel_support * h * h) continue;
+      if (keep && rsq < 1.0e-20 * h * h) coincident_atoms_error(i, j);
+      if (rsq <= 0.0) continue;
       const double r = std::sqrt(rsq);
-      const double c = -kernel_derivative<DIM>(r, h, shape) / (h * r);    // |W'| / (h r)
+      const double dw = kernel_derivative<DIM>(r, h, shape);
+      if (keep) supported_pairs.push_back({j, r, h, dw});
+      const double c = -dw / (h * r);    // |W'| / (h r)
       const double wi = rmass[j] / rho[j] * c, wj = rmass[i] / rho[i] * c;
       const bool j_owned_here = newton || j < nlocal;
       double *gj = gradients[j];
@@ -101,6 +115,7 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
       }
     }
   }
+  if (keep) supported_begin[list->inum] = static_cast<int>(supported_pairs.size());
   if (newton) comm->reverse_comm(this, COLUMNS);
 
   for (int i = 0; i < nlocal; i++) {

@@ -168,13 +168,16 @@ def test_pair_requires_the_fix():
                  "requires fix sph/riemann")
 
 
-def test_two_particles_at_the_same_position():
-    expect_error(BOX + """
+@pytest.mark.parametrize("method", ["muscl", "paper"])
+def test_two_particles_at_the_same_position(method):
+    """Method muscl's gradient pass finds them (the pair loop walks the pairs it kept),
+    method paper's pair loop."""
+    expect_error(BOX + f"""
 create_atoms 1 single 0.005 0.005 0.005 units box
 set atom 65 sph/rho 1.2
 set atom 65 sph/e 2e5
 set atom 65 mass 1.2e-6
-pair_style sph/riemann
+pair_style sph/riemann method {method}
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
 fix integrate all sph/riemann
 run 0
