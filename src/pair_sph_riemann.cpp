@@ -447,6 +447,11 @@ void PairSPHRiemann::compute(int eflag, int vflag)
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
+bool PairSPHRiemann::in_plane() const
+{
+  return kernel_dim == 2 && domain->dimension == 2;
+}
+
 /* ----------------------------------------------------------------------
    the neighbour passes of one force call in their order: the diameters,
    the summed density (method muscl), the particle states (pressure,
@@ -456,8 +461,7 @@ void PairSPHRiemann::compute(int eflag, int vflag)
 
 template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
 {
-  // the in-plane passes where the kernel is 2d in a 2d simulation (its z components are 0)
-  const bool planar = DIM == 2 && domain->dimension == 2;
+  const bool planar = in_plane();
   compute_diameters<DIM>(nall);
   if (density_summation()) {
     // the density sums with the diameters of the last density, twice: once more with the

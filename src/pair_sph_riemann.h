@@ -178,6 +178,8 @@ class PairSPHRiemann : public Pair {
   std::vector<SupportedPair> supported_pairs;
   std::vector<int> supported_begin;
   bool keep_supported_pairs() const { return reconstruct() && mechanics_on && !strength_on; }
+  // a 2d kernel in a 2d simulation (z = 0 for every atom): the passes that take x and y only
+  bool in_plane() const;
   std::vector<double> type_shock_a, type_shock_b;    // two-shock solver: W(w) of each type
   std::vector<double> type_pressure_floor;           // lowest contact pressure of each type
   std::vector<double> type_gamma;                    // solver exact: gamma of each atom type

@@ -26,7 +26,6 @@
 #include "core/wall_pressure.h"
 
 #include "atom.h"
-#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "neigh_list.h"
@@ -84,7 +83,7 @@ template <int DIM, int SOLVER> void PairSPHRiemann::eval_continuity_dispatch(int
 {
   if (reconstruct()) {
     // method muscl in a 2d simulation: the in-plane loop (PLANAR in eval)
-    if (DIM == 2 && domain->dimension == 2)
+    if (in_plane())
       newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, SOLVER, true, DIM == 2>()
              : eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, SOLVER, true, DIM == 2>();
     else
@@ -192,6 +191,7 @@ void PairSPHRiemann::eval()
   [[maybe_unused]] const double *temperature = states->temperature;
   const double *diameter = states->diameter;
   constexpr bool MECHANICS = SOLVER != NO_MECHANICS;
+  constexpr int AXES = PLANAR ? 2 : 3;    // the axes the fluid path sums over
   constexpr bool TRANSPORT = CONTINUITY == ContinuityForm::CONTACT_TRANSPORT;
   auto avec = AtomVecSPHRiemann::instance(lmp);
   const double *const *const x = atom->x;
@@ -385,9 +385,9 @@ void PairSPHRiemann::eval()
           };
           // e . (grad v) dr: the change of U^R over the pair
           const double ev[3] = {ex, ey, ez}, d[3] = {dx, dy, dz};
-          const PairStates u = reconstruct_pair(
-              limiter_kind, u_l, u_r, projected_change < PLANAR ? 2 : 3 > (gi + 12, ev, d),
-              projected_change < PLANAR ? 2 : 3 > (gj + 12, ev, d));
+          const PairStates u =
+              reconstruct_pair(limiter_kind, u_l, u_r, projected_change<AXES>(gi + 12, ev, d),
+                               projected_change<AXES>(gj + 12, ev, d));
           u_l = u.left;
           u_r = u.right;
           // pressure and density within the positivity bound (core/reconstruction.h): each
@@ -480,7 +480,7 @@ void PairSPHRiemann::eval()
         drhoi += t.drho_i;
         desphi += t.de_i;
         if (j_owned_here) {
-          add_pair_force<PLANAR ? 2 : 3>(f[j], fsph[j], -fx, -fy, -fz);
+          add_pair_force<AXES>(f[j], fsph[j], -fx, -fy, -fz);
           drho[j] += t.drho_j;
           desph[j] += t.de_j;
         }
