@@ -169,11 +169,11 @@ class PairSPHRiemann : public Pair {
   static constexpr int GRADIENT_COLUMNS = 21;
   double **gradients;
   // method muscl's fluids: the pairs within their support as the gradient pass found them
-  // (neighbour j, distance, smoothing length and kernel derivative; those of list entry ii
+  // (neighbour j, distance and kernel derivative; those of list entry ii
   // from supported_begin[ii]), which the pair loop eval<> then walks instead of the list
   struct SupportedPair {
     int j;
-    double r, h, dw;
+    double r, dw;
   };
   std::vector<SupportedPair> supported_pairs;
   std::vector<int> supported_begin;

@@ -267,7 +267,8 @@ void PairSPHRiemann::eval()
     }
 
     // method muscl's fluids walk the pairs within their support that the gradient pass
-    // kept, with its distance, smoothing length and kernel derivative (the same numbers)
+    // kept, with its distance and kernel derivative (the same numbers; the smoothing length
+    // is as cheap to form again from the diameters as to store)
     constexpr bool SUPPORTED = RECONSTRUCT && MECHANICS && SOLVER != ELASTIC;
     const int *jlist = firstneigh[i];
     [[maybe_unused]] const SupportedPair *supported =
@@ -281,7 +282,7 @@ void PairSPHRiemann::eval()
       double r, h, dw;
       if constexpr (SUPPORTED) {
         r = supported[jj].r;
-        h = supported[jj].h;
+        h = smoothing * pair_smoothing_length(di, diameter[j]);
         dw = supported[jj].dw;
       } else {
         const double rsq = PLANAR ? dx * dx + dy * dy : dx * dx + dy * dy + dz * dz;

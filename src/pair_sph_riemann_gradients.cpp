@@ -14,9 +14,9 @@
    not be continuous: it is left out, each body's particles at that
    contact are at a free surface, and the determinant floor is that of
    solids (core/gradient.h).  For method muscl's fluids the pass keeps the
-   pairs it found within their support, with their distance, smoothing
-   length and kernel derivative, and the pair loop walks those (its
-   supports are the same: the diameters do not change in between).
+   pairs it found within their support, with their distance and kernel
+   derivative, and the pair loop walks those (its supports are the same:
+   the diameters do not change in between).
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_riemann.h"
@@ -85,7 +85,7 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
       if (rsq <= 0.0) continue;
       const double r = std::sqrt(rsq);
       const double dw = kernel_derivative<DIM>(r, h, shape);
-      if (keep) supported_pairs.push_back({j, r, h, dw});
+      if (keep) supported_pairs.push_back({j, r, dw});
       const double c = -dw / (h * r);    // |W'| / (h r)
       const double wi = rmass[j] / rho[j] * c, wj = rmass[i] / rho[i] * c;
       const bool j_owned_here = newton || j < nlocal;
