@@ -26,6 +26,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_store_atom.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -54,7 +55,7 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     gradient_columns(6), cut_global(0.0), nmax(0),
     states(std::make_unique<SPHRiemannParticleStates>(lmp)), strain_rate(nullptr),
     stress_rates(nullptr), transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr),
-    density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
+    entropy_store(nullptr), density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
 {
   set_defaults();
   strength_on = 0;
@@ -80,6 +81,8 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(density_sums);
   memory->destroy(wall_sums);
   memory->destroy(list_state);
+  if (entropy_store && modify->get_fix_by_id(entropy_store_id))
+    modify->delete_fix(entropy_store_id);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -123,6 +126,17 @@ void PairSPHRiemann::init_style()
     if (material_of_type(itype).has_strength()) strength_on = 1;
   resolve_method();
   resolve_walls();
+  // volume entropy: the entropy function of each particle, its rate and the density its
+  // weights were taken at live with the atom (exchange, restart) in an internal fix
+  // STORE/ATOM; A = 0: not set yet (prepare_volume_weights sets it)
+  entropy_store = nullptr;
+  if (volume_entropy) {
+    entropy_store_id = "SPH_RIEMANN_ENTROPY";
+    entropy_store = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(entropy_store_id));
+    if (!entropy_store)
+      entropy_store = dynamic_cast<FixStoreAtom *>(
+          modify->add_fix(entropy_store_id + " all STORE/ATOM 3 0 0 1"));
+  }
 
   type_gamma.assign(atom->ntypes + 1, 0.0);
   type_cv.assign(atom->ntypes + 1, 0.0);
@@ -475,11 +489,17 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
     // the neighbour reach anew without perturbing the flow)
     int passes = DENSITY_PASSES;
     if (update->setupflag) passes = setup_at_start() ? DENSITY_SETUP_PASSES : 0;
+    if (volume_entropy) prepare_volume_weights(nall);
     for (int pass = 0; pass < passes; pass++) {
-      const double change = planar ? sum_density<DIM, DIM == 2>() : sum_density<DIM, false>();
+      double change;
+      if (volume_entropy)
+        change = planar ? sum_density<DIM, DIM == 2, true>() : sum_density<DIM, false, true>();
+      else
+        change = planar ? sum_density<DIM, DIM == 2, false>() : sum_density<DIM, false, false>();
       compute_diameters<DIM>(nall);
       if (update->setupflag && change <= 1.0e-15) break;
     }
+    if (volume_entropy) prepare_entropy_rates(nall);
   }
   compute_particle_states(nall);    // pressure, impedance (and T) of the density in use
   if (walls_on()) extrapolate_wall_pressures<DIM>();
@@ -489,6 +509,7 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
     planar ? compute_gradients<DIM, false, DIM == 2>() : compute_gradients<DIM, false, false>();
   if (viscous) add_artificial_viscosity<DIM>();
   eval_dispatch<DIM>();
+  if (volume_entropy) keep_entropy_rates();
 }
 
 /* ----------------------------------------------------------------------
@@ -507,4 +528,79 @@ void PairSPHRiemann::apply_plane_stress()
         plane_stress_rate(from_voigt(dsdev), atom->rho[i] * c * c, mat.shear_modulus);
     to_voigt(rate, dsdev);
   }
+}
+
+/* ----------------------------------------------------------------------
+   volume entropy (core/volume_weights.h): the weights of this force call,
+   from each particle's entropy function A and its last density and energy
+   (kept: the setup of a run that continues one weighs as the last step did).
+   A follows the particle's dissipation: the rate the last force call
+   found (keep_entropy_rates) over the step taken since, A decreasing by at
+   most half in a step (the dissipation of one particle is negative where
+   the contact flux moves energy to its neighbour).  An ideal-gas particle
+   without A (a new simulation, new atoms, a data file) takes
+   A = (gamma - 1) e / rho^(gamma - 1) of the density it has; the ghosts
+   get A by a forward communication.  A setup advances nothing: run N then
+   run M is run N + M
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::prepare_volume_weights(int nall)
+{
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  const double *rho = atom->rho, *esph = atom->esph, *rmass = atom->rmass;
+  double **store = entropy_store->astore;
+  const double dt = update->dt;
+  const bool advance = !update->setupflag || setup_at_start();
+  entropy_all.assign(2 * nall, 0.0);
+  for (int i = 0; i < nlocal; i++) {
+    if (material_of_type(type[i]).eos != EosKind::IDEAL_GAS) continue;
+    if (!(store[i][0] > 0.0)) {
+      store[i][1] = 0.0;
+      store[i][2] = rho[i];
+      if (esph[i] > 0.0) store[i][0] = entropy_function(type_gamma[type[i]], rho[i], esph[i]);
+    } else if (advance) {
+      if (!update->setupflag)
+        store[i][0] = std::max(store[i][0] + dt * store[i][1], 0.5 * store[i][0]);
+      store[i][2] = rho[i];
+    }
+    entropy_all[2 * i] = store[i][0];
+    entropy_all[2 * i + 1] = store[i][2];
+  }
+  comm_payload = CommPayload::ENTROPY;
+  comm->forward_comm(this, 2);
+  weighted.resize(nall);
+  for (int i = 0; i < nall; i++) {
+    const bool gas = material_of_type(type[i]).eos == EosKind::IDEAL_GAS;
+    weighted[i] = gas ? weighted_particle(rmass[i], type_gamma[type[i]], entropy_all[2 * i],
+                                          entropy_all[2 * i + 1], esph[i])
+                      : WeightedParticle{0.0, 0.0, 0.0};
+  }
+}
+
+// dA/dt = (gamma - 1) rho^(1 - gamma) times the dissipation of the pair loop, of the density
+// just summed
+void PairSPHRiemann::prepare_entropy_rates(int nall)
+{
+  const int *type = atom->type;
+  entropy_factor.assign(nall, 0.0);
+  entropy_rate.assign(nall, 0.0);
+  for (int i = 0; i < nall; i++) {
+    if (material_of_type(type[i]).eos != EosKind::IDEAL_GAS) continue;
+    const double gamma = type_gamma[type[i]];
+    entropy_factor[i] = (gamma - 1.0) / std::pow(atom->rho[i], gamma - 1.0);
+  }
+}
+
+// the rates of the owned particles, complete after the ghosts' sums, kept with the atoms for
+// the next force call (a setup that continues a run keeps the last step's)
+void PairSPHRiemann::keep_entropy_rates()
+{
+  if (force->newton_pair) {
+    comm_payload = CommPayload::ENTROPY_RATE;
+    comm->reverse_comm(this, 1);
+  }
+  if (update->setupflag && !setup_at_start()) return;
+  double **store = entropy_store->astore;
+  for (int i = 0; i < atom->nlocal; i++) store[i][1] = entropy_rate[i];
 }

@@ -28,6 +28,7 @@
 #include "core/heat_exchange.h"
 #include "core/kernel.h"
 #include "core/reconstruction.h"
+#include "core/volume_weights.h"
 
 #include <memory>
 #include <string>
@@ -108,7 +109,7 @@ class PairSPHRiemann : public Pair {
   // the keywords as given (NOT_GIVEN: the default of the method, resolved in init_style)
   static constexpr int NOT_GIVEN = -1;
   int method_choice, solver_choice, continuity_choice, correction_choice, limiter_choice,
-      work_choice, kernel_shape_choice;
+      work_choice, kernel_shape_choice, volume_choice;
   double smoothing_choice, growth_choice, artificial_stress_choice;
   // in effect for this run
   int method;                    // METHOD_PAPER or METHOD_MUSCL
@@ -129,6 +130,7 @@ class PairSPHRiemann : public Pair {
   int transport_contact;         // particles move with the mean of their contact velocities
   int gradient_correction;       // renormalised kernel gradient (L = M^-1 per particle)
   int work_volume;               // method muscl fluids: core/gas_pair_terms.h work volume
+  int volume_entropy;            // method muscl gases: entropy-weighted volumes (volume_weights.h)
   double artificial_stress_epsilon;    // method muscl solids: epsilon of GMS (4.11), 0: off
   // walls: atom types whose pressure is extrapolated from the fluid (core/wall_pressure.h)
   std::string wall_types;         // as given ("" = none), resolved in init_style
@@ -147,6 +149,8 @@ class PairSPHRiemann : public Pair {
     TENSILE_STRESS,       // method muscl solids: the artificial stress R (forward, 6)
     GRADIENTS,            // correction matrix and gradients (reverse sums, forward results)
     DENSITY,              // density summation: sum W (reverse, 1), rho (forward, 1)
+    ENTROPY,              // volume entropy: A and the density of the weights (forward, 2)
+    ENTROPY_RATE,         // volume entropy: dA/dt (reverse, 1)
     WALL_PRESSURE         // walls: the sums (reverse, 15), the pressure and normal (forward, 4)
   };
   CommPayload comm_payload;
@@ -177,6 +181,20 @@ class PairSPHRiemann : public Pair {
   };
   std::vector<SupportedPair> supported_pairs;
   std::vector<int> supported_begin;
+  // volume entropy: each particle's entropy function A (column 0), its rate dA/dt of the last
+  // force call (1) and the density its weights were taken at (2), kept with the atoms by an
+  // internal fix STORE/ATOM; A and that density of owned and ghosts (pairs), the weights
+  class FixStoreAtom *entropy_store;
+  std::string entropy_store_id;
+  std::vector<double> entropy_all, entropy_factor, entropy_rate;
+  std::vector<RiemannSPH::WeightedParticle> weighted;
+  void prepare_volume_weights(int nall);
+  void prepare_entropy_rates(int nall);
+  void keep_entropy_rates();
+  double volume_weight_of(int i, int j) const
+  {
+    return RiemannSPH::volume_weight(weighted[i], weighted[j]);
+  }
   bool keep_supported_pairs() const { return reconstruct() && mechanics_on && !strength_on; }
   // a 2d kernel in a 2d simulation (z = 0 for every atom): the passes that take x and y only
   bool in_plane() const;
@@ -204,7 +222,7 @@ class PairSPHRiemann : public Pair {
   void apply_plane_stress();
   void grow_per_atom_arrays();
   template <int DIM, bool FIELDS, bool PLANAR> void compute_gradients();
-  template <int DIM, bool PLANAR> double sum_density();
+  template <int DIM, bool PLANAR, bool WEIGHTED> double sum_density();
   double *density_sums;    // density summation: sum_j W_ij of each particle
   bool walls_on() const { return !wall_types.empty(); }
   // walls, per wall particle: the sums of (27) (2), its unit normal axis after the wall pass

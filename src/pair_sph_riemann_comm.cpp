@@ -59,6 +59,13 @@ int PairSPHRiemann::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_
     for (int k = 0; k < n; k++) buf[k] = atom->rho[list_[k]];
     return n;
   }
+  if (comm_payload == CommPayload::ENTROPY) {    // A and the density of the weights
+    for (int k = 0; k < n; k++) {
+      buf[2 * k] = entropy_all[2 * list_[k]];
+      buf[2 * k + 1] = entropy_all[2 * list_[k] + 1];
+    }
+    return 2 * n;
+  }
   if (comm_payload == CommPayload::WALL_PRESSURE) {
     int m = 0;
     for (int k = 0; k < n; k++) {
@@ -86,6 +93,13 @@ void PairSPHRiemann::unpack_forward_comm(int n, int first, double *buf)
     for (int k = 0; k < n; k++) atom->rho[first + k] = buf[k];
     return;
   }
+  if (comm_payload == CommPayload::ENTROPY) {
+    for (int k = 0; k < n; k++) {
+      entropy_all[2 * (first + k)] = buf[2 * k];
+      entropy_all[2 * (first + k) + 1] = buf[2 * k + 1];
+    }
+    return;
+  }
   if (comm_payload == CommPayload::WALL_PRESSURE) {
     int m = 0;
     for (int k = first; k < first + n; k++) {
@@ -103,6 +117,10 @@ void PairSPHRiemann::unpack_forward_comm(int n, int first, double *buf)
 
 int PairSPHRiemann::pack_reverse_comm(int n, int first, double *buf)
 {
+  if (comm_payload == CommPayload::ENTROPY_RATE) {
+    for (int k = 0; k < n; k++) buf[k] = entropy_rate[first + k];
+    return n;
+  }
   if (comm_payload == CommPayload::VISCOUS_PRESSURE || comm_payload == CommPayload::DENSITY) {
     const double *src = comm_payload == CommPayload::DENSITY ? density_sums : strain_rate;
     for (int k = 0; k < n; k++) buf[k] = src[first + k];
@@ -122,6 +140,10 @@ int PairSPHRiemann::pack_reverse_comm(int n, int first, double *buf)
 
 void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
 {
+  if (comm_payload == CommPayload::ENTROPY_RATE) {
+    for (int k = 0; k < n; k++) entropy_rate[list_[k]] += buf[k];
+    return;
+  }
   if (comm_payload == CommPayload::VISCOUS_PRESSURE || comm_payload == CommPayload::DENSITY) {
     double *dst = comm_payload == CommPayload::DENSITY ? density_sums : strain_rate;
     for (int k = 0; k < n; k++) dst[list_[k]] += buf[k];

@@ -36,8 +36,9 @@ using namespace LAMMPS_NS;
 using namespace RiemannSPH;
 
 // returns the largest relative change of an owned density (over all ranks); PLANAR: a 2d
-// simulation (z = 0), the distances from x and y
-template <int DIM, bool PLANAR> double PairSPHRiemann::sum_density()
+// simulation (z = 0), the distances from x and y; WEIGHTED: volume entropy, each neighbour
+// counted by its weight (core/volume_weights.h) instead of 1
+template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_density()
 {
   const double *diameter = states->diameter;
   const int nlocal = atom->nlocal;
@@ -64,8 +65,13 @@ template <int DIM, bool PLANAR> double PairSPHRiemann::sum_density()
         const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
         if (rsq >= kernel_support * kernel_support * h * h) continue;
         const double w = kernel_value<DIM>(std::sqrt(rsq), h, shape);
-        ni += w;
-        if (newton || j < nlocal) density_sums[j] += w;
+        if constexpr (WEIGHTED) {
+          ni += volume_weight_of(i, j) * w;
+          if (newton || j < nlocal) density_sums[j] += volume_weight_of(j, i) * w;
+        } else {
+          ni += w;
+          if (newton || j < nlocal) density_sums[j] += w;
+        }
       }
       density_sums[i] += ni;
     }
@@ -89,7 +95,11 @@ template <int DIM, bool PLANAR> double PairSPHRiemann::sum_density()
   return change_all;
 }
 
-template double PairSPHRiemann::sum_density<1, false>();
-template double PairSPHRiemann::sum_density<2, false>();
-template double PairSPHRiemann::sum_density<2, true>();
-template double PairSPHRiemann::sum_density<3, false>();
+template double PairSPHRiemann::sum_density<1, false, false>();
+template double PairSPHRiemann::sum_density<2, false, false>();
+template double PairSPHRiemann::sum_density<2, true, false>();
+template double PairSPHRiemann::sum_density<3, false, false>();
+template double PairSPHRiemann::sum_density<1, false, true>();
+template double PairSPHRiemann::sum_density<2, false, true>();
+template double PairSPHRiemann::sum_density<2, true, true>();
+template double PairSPHRiemann::sum_density<3, false, true>();

@@ -450,8 +450,12 @@ void PairSPHRiemann::eval()
         }
         // method muscl: the pair's work shared by the particles' own volume changes
         // (work volume, core/gas_pair_terms.h); the paper's (15)-(16) otherwise
+        // (volume entropy: with the weights of the summed density, core/volume_weights.h)
+        const double w_ij = volume_entropy ? volume_weight_of(i, j) : 1.0;
+        const double w_ji = volume_entropy ? volume_weight_of(j, i) : 1.0;
         const GasPairTerms t = volume_work
-            ? volume_gas_pair_terms<CONTINUITY>(pi_g, pj_g, star_g, h, dw, continuity_factor)
+            ? volume_gas_pair_terms<CONTINUITY>(pi_g, pj_g, star_g, h, dw, continuity_factor, w_ij,
+                                                w_ji)
             : gas_pair_terms<CONTINUITY>(pi_g, pj_g, star_g, h, dw, continuity_factor);
         if constexpr (TRANSPORT) {
           // each particle moves with the mean of its pairs' jump e
@@ -484,6 +488,17 @@ void PairSPHRiemann::eval()
           add_pair_force<AXES>(f[j], fsph[j], -fx, -fy, -fz);
           drho[j] += t.drho_j;
           desph[j] += t.de_j;
+        }
+        if (volume_entropy) {
+          // each particle's dissipation: its energy rate less P times its volume's rate,
+          // -dV_i/dt = V_i^2 w_ij W'/h (U_j - U_i) (volume_weights.h), as dA/dt
+          const double closing = (dw / h) * (pj_g.velocity_r - pi_g.velocity_r);
+          const double vi = rmass[i] / rho[i], vj = rmass[j] / rho[j];
+          entropy_rate[i] +=
+              entropy_factor[i] * (t.de_i - pressure[i] * vi * vi * w_ij * closing / rmass[i]);
+          if (j_owned_here)
+            entropy_rate[j] +=
+                entropy_factor[j] * (t.de_j - pressure[j] * vj * vj * w_ji * closing / rmass[j]);
         }
       }
 

@@ -65,7 +65,7 @@ static constexpr double SOLID_ARTIFICIAL_STRESS = 0.3;
 void PairSPHRiemann::set_defaults()
 {
   method_choice = solver_choice = continuity_choice = correction_choice = limiter_choice =
-      work_choice = NOT_GIVEN;
+      work_choice = volume_choice = NOT_GIVEN;
   smoothing_choice = 0.0;             // not given
   artificial_stress_choice = -1.0;    // not given
   method = METHOD_PAPER;
@@ -88,6 +88,7 @@ void PairSPHRiemann::set_defaults()
   transport_contact = 0;
   gradient_correction = 0;
   work_volume = 0;
+  volume_entropy = 0;
   artificial_stress_epsilon = 0.0;
   wall_types.clear();
 }
@@ -111,7 +112,8 @@ static int keyword_choice(LAMMPS *lmp, const std::string &key, const std::string
                           [plane strain|stress]
                           [continuity contact|mean] [continuity_factor C]
                           [correction none|gradient] [transport particle|contact]
-                          [work contact|volume] [artificial_stress EPSILON] [wall TYPES]
+                          [work contact|volume] [volume number|entropy]
+                          [artificial_stress EPSILON] [wall TYPES]
 ------------------------------------------------------------------------- */
 
 void PairSPHRiemann::settings(int narg, char **arg)
@@ -167,6 +169,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
       correction_choice = keyword_choice(lmp, key, value, {"none", "gradient"});
     } else if (key == "work") {
       work_choice = keyword_choice(lmp, key, value, {"contact", "volume"});
+    } else if (key == "volume") {
+      volume_choice = keyword_choice(lmp, key, value, {"number", "entropy"});
     } else if (key == "transport") {
       transport_contact = keyword_choice(lmp, key, value, {"particle", "contact"});
     } else if (key == "plane") {
@@ -338,6 +342,14 @@ void PairSPHRiemann::resolve_method()
     // fluids: the work of each pair shared by the particles' own volume changes, which the
     // summed density follows (core/gas_pair_terms.h); work contact: the paper's (15)-(16)
     work_volume = strength_on ? 0 : given_or(work_choice, 1);
+    // the summed density's volumes: the number density, or weighted by each particle's
+    // entropy (core/volume_weights.h), whose pair force and work shares are those of work volume
+    volume_entropy = given_or(volume_choice, 0);
+    if (volume_entropy && (strength_on || !work_volume))
+      error->all(FLERR,
+                 "Pair style sph/riemann: volume entropy weights the volumes whose changes work "
+                 "volume shares the work by: it needs a fluid scene with work volume{}",
+                 strength_on ? " (a material here has a shear modulus G)" : "");
     limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
     if (!strength_on && artificial_stress_choice > 0.0)
       error->all(FLERR,
@@ -374,7 +386,12 @@ void PairSPHRiemann::resolve_method()
       error->all(FLERR,
                  "Pair style sph/riemann: work volume belongs to method muscl (it shares a pair's "
                  "work by the volume changes of the summed density; method paper integrates (14))");
+    if (volume_choice == 1)
+      error->all(FLERR,
+                 "Pair style sph/riemann: volume entropy belongs to method muscl (it weights the "
+                 "summed density; method paper integrates (14))");
     work_volume = 0;
+    volume_entropy = 0;
     artificial_stress_epsilon = 0.0;
     solver = given_or(solver_choice, ACOUSTIC);
     continuity_mean = given_or(continuity_choice, 0);

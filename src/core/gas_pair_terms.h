@@ -171,16 +171,19 @@ inline double contact_flux_weight(const GasParticle &pi, const GasParticle &pj)
 
 // The pair terms of work volume (the header): force and energy shares as above, the
 // density rates of set_density_rates<FORM> (method muscl sums its density instead)
+// (volume entropy, core/volume_weights.h: w_ij the weight of j in i's summed density and w_ji
+// that of i in j's; V_i^2 w_ij and V_j^2 w_ji take the place of V_i^2 and V_j^2)
 template <ContinuityForm FORM = ContinuityForm::MEAN>
 inline GasPairTerms volume_gas_pair_terms(const GasParticle &pi, const GasParticle &pj,
                                           const ContactState &star, double h, double dw,
-                                          double continuity_factor = 2.0)
+                                          double continuity_factor = 2.0, double w_ij = 1.0,
+                                          double w_ji = 1.0)
 {
   GasPairTerms t;
   t.contact = star;
   set_density_rates<FORM>(pi, pj, star, dw / h, continuity_factor, t);
   const double vi = pi.mass / pi.rho, vj = pj.mass / pj.rho;
-  const double vi2 = vi * vi, vj2 = vj * vj;
+  const double vi2 = vi * vi * w_ij, vj2 = vj * vj * w_ji;
   const double phi = contact_flux_weight(pi, pj);
   t.force_r = star.pressure * ((1.0 - phi) * (vi2 + vj2) + phi * 2.0 * vi * vj) * dw / h;
   const double theta_i = vi2 / (vi2 + vj2);

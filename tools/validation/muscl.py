@@ -26,11 +26,14 @@ def _run(example, variables, check=False):
 
 # Noh variants: the default, the default with the corrected pair direction that method
 # muscl used in 1D before (doc/theory.md section 15), the default with the paper's energy
-# shares (16) (work contact, method muscl before 2026-12-21), the paper's scheme
+# shares (16) (work contact, method muscl before 2026-12-21), the entropy-weighted volumes
+# (volume entropy, core/volume_weights.h), the paper's scheme
 NOH_VARIANTS = [("muscl", ""), ("muscl", "correction gradient"), ("muscl", "work contact"),
+                ("muscl", "volume entropy"), ("paper", "")]
+# Sod's problems: the default, the paper's energy shares, the entropy-weighted volumes, the
+# paper's scheme
+SOD_VARIANTS = [("muscl", ""), ("muscl", "work contact"), ("muscl", "volume entropy"),
                 ("paper", "")]
-# Sod's problems: the default, the paper's energy shares, the paper's scheme
-SOD_VARIANTS = [("muscl", ""), ("muscl", "work contact"), ("paper", "")]
 
 
 def noh(tmp):
@@ -81,7 +84,8 @@ def blast(tmp):
     rows = []
     wave = exact_riemann.wave_pattern(BLAST_LEFT, BLAST_RIGHT)
     for method, solver, extra in (("muscl", "twoshock", ""), ("muscl", "exact", ""),
-                                  ("muscl", "twoshock", "work contact"), ("paper", "exact", "")):
+                                  ("muscl", "twoshock", "work contact"),
+                                  ("muscl", "twoshock", "volume entropy"), ("paper", "exact", "")):
         label = variant_label(method, extra)
         out = tmp / ("blast_%s_%s" % (label.replace(" ", "_"), solver))
         done, loop = _run("blast/in.blast", [("N", 400), ("method", method), ("solver", solver),
@@ -109,10 +113,12 @@ def shock2d(tmp):
     muscl, _ = shock_tube.run_riemann(out, source, method="muscl")
     contact, _ = shock_tube.run_riemann(tmp / "shock2d_work_contact", source, method="muscl",
                                         extra="work contact")
+    entropy, _ = shock_tube.run_riemann(tmp / "shock2d_volume_entropy", source, method="muscl",
+                                        extra="volume entropy")
     out2 = tmp / "shock2d_paper"
     paper, _ = shock_tube.run_riemann(out2, source, method="paper")
     return {"sph/idealgas": ideal, "method muscl": muscl, "method muscl work contact": contact,
-            "method paper": paper}
+            "method muscl volume entropy": entropy, "method paper": paper}
 
 
 def gasbox_cost(tmp):
@@ -139,6 +145,16 @@ def section(tmp):
     s2d = shock2d(tmp)
     cost = gasbox_cost(tmp)
     muscl_noh = [r for r in noh_rows if r["method"] == "muscl" and "l1_rho" in r]
+
+    def sod_l1(case, label, n):
+        return next((r["rho"] for r in sod_rows
+                     if r["case"] == case and r["method"] == label and r["n"] == n
+                     and "rho" in r), float("nan"))
+
+    def blast_l1(label):
+        return next((r["l1_rho"] for r in blast_rows
+                     if r["method"] == label and r["solver"] == "twoshock" and "l1_rho" in r),
+                    float("nan"))
 
     def noh_l1(label, n):
         return next((r["l1_rho"] for r in noh_rows
@@ -175,7 +191,12 @@ def section(tmp):
               "the other side's spacing, and the light one keeps the entropy the start-up gave "
               "it (theory section 15, where volumes weighted by pressure are tried); the "
               "contact, the shock and the rarefaction's ends are spread over a few particles "
-              "each. The rows `muscl work contact` show "
+              "each. The rows `muscl volume entropy` show the option that weights the summed "
+              "density by each particle's entropy (core/volume_weights.h, theory section 15): "
+              "shock2d %.5f (target 0.008), Sod (1978) at N = 400 L1(rho) %.4g against "
+              "%.4g, the blast %.4g against %.4g, but Noh %.4g against %.4g at N = 400; it is not "
+              "yet the default (the Sedov, vacuum and 3D cases are not measured with it). "
+              "The rows `muscl work contact` show "
               "method muscl with the paper's energy shares (16), its default before 2026-12-21: "
               "each particle's energy changes at the contact velocity while its summed volume "
               "follows its own, which moves energy across the contact discontinuity and widens "
@@ -189,6 +210,10 @@ def section(tmp):
               "the centre until its L1 stopped falling with N; with work volume it converges "
               "(%.4g at N = 800, the plain gradient %.4g), and the 1D default keeps the plain "
               "kernel gradient." % (
+                  s2d["method muscl volume entropy"]["l1_rho"],
+                  sod_l1("sod", "muscl volume entropy", 400), sod_l1("sod", "muscl", 400),
+                  blast_l1("muscl volume entropy"), blast_l1("muscl"),
+                  noh_l1("muscl volume entropy", 400), noh_l1("muscl", 400),
                   s2d["method muscl work contact"]["l1_rho"], s2d_l1,
                   noh_l1("muscl work contact", 400), noh_l1("muscl", 400),
                   noh_l1("muscl correction gradient", 800), noh_l1("muscl", 800)), ""]

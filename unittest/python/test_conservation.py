@@ -44,6 +44,22 @@ def test_closed_box_conserves_momentum_energy(lmp, scheme, newton, transport):
     assert change > VELOCITY_CHANGE * np.sqrt((v0 ** 2).sum(axis=1).mean())
 
 
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_volume_entropy_conserves_momentum_energy(lmp, newton):
+    """The entropy-weighted volumes (volume entropy): the pair force and the work shares
+    with the weights of the summed density stay antisymmetric and energy-sharing pair by
+    pair (core/gas_pair_terms.h), so the box conserves momentum and total energy to
+    round-off; its entropies vary from particle to particle by the dissipation of the random
+    field, so the weights are not all 1."""
+    commands(lmp, gas_box_commands(newton=newton, scheme="kdk", extra_pair="volume entropy"))
+    lmp.command("run 0")
+    _, p0, e0, pscale = totals(lmp)
+    lmp.command(f"run {STEPS}")
+    _, p1, e1, _ = totals(lmp)
+    np.testing.assert_allclose(p1, p0, rtol=0, atol=ROUNDOFF * pscale)
+    assert abs(e1 - e0) <= ROUNDOFF * e0
+
+
 def test_paper_energy_update_is_not_conservative(lmp):
     """The energy update as printed (B.11) drifts by O(dt^2) per step: the
     conservation test above is able to detect a non-conservative update."""

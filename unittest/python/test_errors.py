@@ -290,6 +290,18 @@ def test_artificial_stress_belongs_to_solids_under_method_muscl():
                      "artificial_stress 0.3 applies to method muscl")
 
 
+def test_volume_entropy_belongs_to_gases_under_method_muscl():
+    # the entropy weights of the summed density (core/volume_weights.h) enter the volumes whose
+    # changes work volume shares the work by
+    expect_run_error("method paper volume entropy", "gas-gamma1.4", "",
+                     "volume entropy belongs to method muscl")
+    expect_run_error("work contact volume entropy", "gas-gamma1.4", "",
+                     "volume entropy weights the volumes")
+    expect_run_error("volume entropy", "aluminium-elastic", "", "a shear modulus")
+    expect_error(BOX + "pair_style sph/riemann volume mass",
+                 "volume must be number or entropy, not 'mass'")
+
+
 def test_work_belongs_to_fluids_under_method_muscl():
     # work volume shares a pair's work by the summed density's volume changes: method paper
     # integrates (14) instead, and solids take method muscl's solid path

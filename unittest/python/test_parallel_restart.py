@@ -53,11 +53,29 @@ write_dump all custom {{out}} id x y z vx vy vz c_state[1] c_state[2] f_initial[
     assert np.sqrt(((velocity - initial) ** 2).sum(axis=0).mean()) > 0.5 * speed
 
 
+def test_volume_entropy_one_and_two_ranks_agree(tmp_path):
+    """The entropy-weighted volumes: each particle's entropy function travels with it (fix
+    STORE/ATOM) and reaches the ghosts by the pair's communication."""
+    text = gas_box_commands(n=8, scheme="kdk", extra_pair="volume entropy") + """
+compute state all property/atom rho esph
+run 200
+write_dump all custom {out} id x y z vx vy vz c_state[1] c_state[2] proc modify sort id format float %.17g
+"""
+    one, two = one_and_two_ranks(text, tmp_path, COLUMNS + ("proc",))
+    n = len(COLUMNS)
+    scale = np.abs(one[:n]).max(axis=1, keepdims=True)
+    assert np.all(np.abs(one[:n] - two[:n]) <= ROUNDOFF * scale + 1e-300)
+    assert set(two[-1]) == {0, 1}
+
+
+@pytest.mark.parametrize("extra", ["", "volume entropy"])
 @pytest.mark.parametrize("scheme", ["euler", "kdk"])
-def test_restart_continues_the_run(tmp_path, scheme):
+def test_restart_continues_the_run(tmp_path, scheme, extra):
+    """With volume entropy the restart file carries each particle's entropy function and
+    its rate (the pair's fix STORE/ATOM), which the pair given again picks up."""
     restart = tmp_path / "state.restart"
     a = new_lammps()
-    commands(a, gas_box_commands(scheme=scheme))
+    commands(a, gas_box_commands(scheme=scheme, extra_pair=extra))
     a.command("run 100")
     a.command(f"write_restart {restart}")
     a.command("run 100")
@@ -66,7 +84,7 @@ def test_restart_continues_the_run(tmp_path, scheme):
 
     b = new_lammps()
     b.command(f"read_restart {restart}")
-    b.command("pair_style sph/riemann")
+    b.command(f"pair_style sph/riemann {extra}")
     b.command("pair_coeff * * parshikov-medin.materials gas-gamma1.4")
     b.command(f"neighbor {0.003} bin")
     b.command("neigh_modify every 1 delay 0 check yes")
@@ -77,17 +95,18 @@ def test_restart_continues_the_run(tmp_path, scheme):
     assert_same_state(uninterrupted, continued)
 
 
+@pytest.mark.parametrize("extra", ["", "volume entropy"])
 @pytest.mark.parametrize("scheme", ["euler", "kdk"])
-def test_runs_in_parts_continue_one_run(scheme):
+def test_runs_in_parts_continue_one_run(scheme, extra):
     """run 100 then run 100 is run 200 (method muscl, the summed density): the second run's
     setup keeps the densities summed at the last step (the setup of a simulation's start,
     at timestep 0, iterates them to their fixed point instead), so chunked runs, the remedy
     that sizes the neighbour reach anew, do not perturb the flow."""
     whole = new_lammps()
-    commands(whole, gas_box_commands(scheme=scheme))
+    commands(whole, gas_box_commands(scheme=scheme, extra_pair=extra))
     whole.command("run 200")
     parts = new_lammps()
-    commands(parts, gas_box_commands(scheme=scheme))
+    commands(parts, gas_box_commands(scheme=scheme, extra_pair=extra))
     parts.command("run 100")
     parts.command("run 100")
     assert_same_state(state(whole), state(parts))

@@ -64,7 +64,7 @@ def run_sod(tmp_path, n, continuity="contact", scheme="euler", transport="partic
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     printed = dict(re.findall(r"^L1 (\w+) (\S+)$", done.stdout, re.M))
     tag = method if method != "paper" else continuity + ("-transport" if transport == "contact" else "")
-    name = {"sod": "sod1978", "toro123": "toro123"}.get(case, "sod")
+    name = {"sod": "sod1978", "toro123": "toro123", "shock2d": "shock2d"}.get(case, "sod")
     stem = tmp_path / f"{name}_N{n}_{scheme}_{tag}"
     errors = json.loads(stem.with_suffix(".json").read_text())
     assert set(printed) == {"rho", "u", "p", "e"}
@@ -222,3 +222,37 @@ def test_contact_keeps_each_gas_entropy(tmp_path):
         off[keywords] = int((entropy_errors(columns, 400) > 0.1).sum())
     assert off[""] <= 2, off
     assert off["work contact"] > 2, off
+
+
+def contact_pressure_error(columns, n):
+    """The largest |P / p* - 1| of the particles within 2 spacings of the exact contact of
+    examples/sod -var case shock2d (LAMMPS's shock tube on a line) at t = 20."""
+    left, right = dict(rho=1.0, u=0.0, p=1.0, gamma=1.4), dict(rho=0.25, u=0.0, p=0.25, gamma=1.4)
+    waves = exact_riemann.wave_pattern(left, right)
+    dx = 100.0 / n
+    x, rho, e = columns["x"], columns["c_state[1]"], columns["c_state[2]"]
+    near = np.abs(x - (50.0 + waves["u_star"] * 20.0)) < 2.0 * dx
+    return float(np.abs(0.4 * rho[near] * e[near] / waves["p_star"] - 1.0).max())
+
+
+def test_volume_entropy_joins_unequal_masses_at_equal_pressure(tmp_path):
+    """LAMMPS's shock tube on a line (one lattice: the masses, 1 | 0.25 per spacing, carry the
+    density step): the contact the flow forms joins particles of unequal masses and spacings.
+    With the number density each of the two particles there takes in the other side's
+    spacing, and their pressures stay off p* by 18 % and 15 % at N = 100 and 200 (measured);
+    with the entropy-weighted volumes (volume entropy, core/volume_weights.h: at equal
+    pressure a neighbour counts by its volume) by 7.6 % at both (0.43x and 0.51x): we require
+    less than 2/3 of the number density's error, a margin above those ratios for the start-up
+    that sets this error; the L1 density error is lower at both resolutions and still
+    converges (order >= 0.6, the issue's bound for the default)."""
+    l1, off = {}, {}
+    for keywords in ("", "volume entropy"):
+        for n in (100, 200):
+            errors, columns = run_sod(tmp_path / f"{keywords or 'number'}_{n}".replace(" ", "_"),
+                                      n, method="muscl", case="shock2d", keywords=keywords)
+            l1[keywords, n] = errors["rho"]
+            off[keywords, n] = contact_pressure_error(columns, n)
+    for n in (100, 200):
+        assert off["volume entropy", n] < 2.0 / 3.0 * off["", n], off
+        assert l1["volume entropy", n] < l1["", n], l1
+    assert observed_order([l1["volume entropy", n] for n in (100, 200)], (100, 200)) >= 0.6, l1
