@@ -35,6 +35,8 @@ PAPER = (("method", "paper"),)
 METHODS = (
     Method("idealgas", "sph/idealgas (LAMMPS)", False, ()),
     Method("muscl", "sph/riemann default (method muscl, kdk)", True, (("method", "muscl"),)),
+    Method("entropy", "sph/riemann method muscl, volume entropy", True,
+           (("method", "muscl"), ("extra", "volume entropy"))),
     Method("acoustic", "sph/riemann paper, acoustic euler", True, PAPER),
     Method("exact", "sph/riemann paper, exact euler", True, PAPER + (("solver", "exact"),)),
     Method("kdk", "sph/riemann paper, acoustic kdk", True, PAPER + (("scheme", "kdk"),)),
@@ -178,7 +180,8 @@ def orders(points, attr="l1"):
 
 MARKERS = {"idealgas": ("k", "o", "-"), "acoustic": ("C0", "s", "-"), "exact": ("C1", "^", "-"),
            "kdk": ("C2", "D", "--"), "muscl": ("C5", "*", "-"), "mean": ("C3", "v", ":"), "transport": ("C4", "P", "-"),
-           "transport15": ("C5", "X", "-."), "corrected": ("C6", "*", "-")}
+           "transport15": ("C5", "X", "-."), "corrected": ("C6", "*", "-"),
+           "entropy": ("C8", "h", "--")}
 
 
 def pareto_front(points):
