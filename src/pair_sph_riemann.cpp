@@ -416,7 +416,11 @@ double PairSPHRiemann::memory_usage()
       (transport_sums ? 4 : 0) + (tensile_stress ? 6 : 0) + (gradients ? gradient_columns : 0) +
       (density_sums ? 1 : 0) + (wall_sums ? WALL_COLUMNS : 0) + LIST_STATE_COLUMNS;
   return Pair::memory_usage() + columns * nmax * sizeof(double) + states->memory_usage() +
-      supported_pairs.capacity() * sizeof(SupportedPair) + supported_begin.capacity() * sizeof(int);
+      supported_pairs.capacity() * sizeof(SupportedPair) +
+      supported_begin.capacity() * sizeof(int) +
+      (entropy_all.capacity() + entropy_factor.capacity() + entropy_rate.capacity()) *
+      sizeof(double) +
+      weighted.capacity() * sizeof(WeightedParticle);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -139,16 +139,20 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
                       "met" if a_met else "missed", st.TEND,
                       a_tts if a_tts >= 1 else 1 / a_tts, "less" if a_tts >= 1 else "more",
                       riemann.steps, idealgas.steps))
-    c_best = pareto_analysis(points)[1]
-    c_best = [v["best"] for v in c_best.values() if v is not None]
+    c_verdicts = pareto_analysis(points)[1]
+    c_best = [v["best"] for v in c_verdicts.values() if v is not None]
+    c_default = c_verdicts.get("muscl")
     if c_best:
         pb, rb = max(c_best, key=lambda pr: pr[1])
+        default_text = ("the default's lowest %.2f at s = %s, target >= %.0f: %s"
+                        % (c_default["worst"][1], fmt_num(c_default["worst"][0].spacing),
+                           TARGET_ERROR_RATIO, "met" if c_met else "missed")
+                        if c_default else "the default not comparable")
         summary.append("Error against cost on that case (lattice spacing s = %s, %d rows): at "
                        "equal wall time the best ratio of sph/idealgas's L1 density error to "
-                       "sph/riemann's is %.2f (%s at s = %s; target >= %.0f: %s)%s."
+                       "sph/riemann's is %.2f (%s at s = %s; %s)%s."
                        % (", ".join(fmt_num(s) for s in mode.pareto_spacings), PARETO_ROWS,
-                          rb, METHOD[pb.method].label, fmt_num(pb.spacing), TARGET_ERROR_RATIO,
-                          "met" if c_met else "missed",
+                          rb, METHOD[pb.method].label, fmt_num(pb.spacing), default_text,
                           "; observed orders p (L1 ~ s^p): %s" % ", ".join(
                               "%s %.2f" % (METHOD[k].key if k != "idealgas" else "sph/idealgas",
                                            v[0]) for k, v in c_orders.items())

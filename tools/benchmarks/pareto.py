@@ -259,7 +259,8 @@ def plot_pareto(points, prov, path):
 def pareto_analysis(points):
     """The target: sph/idealgas's L1 / sph/riemann's L1 >= TARGET_ERROR_RATIO at equal loop
     time. A variant meets it when the ratio reaches the target at every one of its spacings
-    inside sph/idealgas's time range; the target is met when one variant meets it.
+    inside sph/idealgas's time range; the target is met when the default (method muscl)
+    meets it, the other variants are reported beside it.
     Returns (met or None when nothing was comparable, per-variant dict, text)."""
     ratios = equal_time_ratios(points)
     verdicts = {}
@@ -276,7 +277,9 @@ def pareto_analysis(points):
     if not comparable:
         return None, verdicts, ("not measured: no sph/riemann run took a loop time inside "
                                 "sph/idealgas's measured range.")
-    met = any(v["met"] for v in comparable.values())
+    # the target is the default's (the issue: "tools/bench ... run the new default"); the
+    # other variants are reported beside it
+    met = comparable["muscl"]["met"] if "muscl" in comparable else None
     parts = []
     for key, v in comparable.items():
         (pw, rw), (pb, rb) = v["worst"], v["best"]
