@@ -55,7 +55,8 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     gradient_columns(6), cut_global(0.0), nmax(0),
     states(std::make_unique<SPHRiemannParticleStates>(lmp)), strain_rate(nullptr),
     stress_rates(nullptr), transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr),
-    entropy_store(nullptr), density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
+    entropy_store(nullptr), entropy_states(nullptr), entropy_factor(nullptr), entropy_rate(nullptr),
+    density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
 {
   set_defaults();
   strength_on = 0;
@@ -81,6 +82,9 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(density_sums);
   memory->destroy(wall_sums);
   memory->destroy(list_state);
+  memory->destroy(entropy_states);
+  memory->destroy(entropy_factor);
+  memory->destroy(entropy_rate);
   if (entropy_store && modify->get_fix_by_id(entropy_store_id))
     modify->delete_fix(entropy_store_id);
   if (allocated) {
@@ -408,19 +412,20 @@ void PairSPHRiemann::grow_per_atom_arrays()
   keep(memory, density_sums, density_summation(), grow, nmax, "pair:density_sums");
   keep(memory, wall_sums, WALL_COLUMNS, walls_on(), grow, nmax, "pair:wall_sums");
   keep(memory, list_state, LIST_STATE_COLUMNS, true, grow, nmax, "pair:list_state");
+  keep(memory, entropy_states, 2, volume_entropy, grow, nmax, "pair:entropy_states");
+  keep(memory, entropy_factor, volume_entropy, grow, nmax, "pair:entropy_factor");
+  keep(memory, entropy_rate, volume_entropy, grow, nmax, "pair:entropy_rate");
 }
 
 double PairSPHRiemann::memory_usage()
 {
   double columns = (strain_rate ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) +
       (transport_sums ? 4 : 0) + (tensile_stress ? 6 : 0) + (gradients ? gradient_columns : 0) +
-      (density_sums ? 1 : 0) + (wall_sums ? WALL_COLUMNS : 0) + LIST_STATE_COLUMNS;
+      (density_sums ? 1 : 0) + (wall_sums ? WALL_COLUMNS : 0) + LIST_STATE_COLUMNS +
+      (entropy_states ? 4 : 0);
   return Pair::memory_usage() + columns * nmax * sizeof(double) + states->memory_usage() +
       supported_pairs.capacity() * sizeof(SupportedPair) +
-      supported_begin.capacity() * sizeof(int) +
-      (entropy_all.capacity() + entropy_factor.capacity() + entropy_rate.capacity()) *
-      sizeof(double) +
-      weighted.capacity() * sizeof(WeightedParticle);
+      supported_begin.capacity() * sizeof(int) + weighted.capacity() * sizeof(WeightedParticle);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -556,8 +561,8 @@ void PairSPHRiemann::prepare_volume_weights(int nall)
   double **store = entropy_store->astore;
   const double dt = update->dt;
   const bool advance = !update->setupflag || setup_at_start();
-  entropy_all.assign(2 * nall, 0.0);
   for (int i = 0; i < nlocal; i++) {
+    entropy_states[i][0] = entropy_states[i][1] = 0.0;
     if (material_of_type(type[i]).eos != EosKind::IDEAL_GAS) continue;
     if (!(store[i][0] > 0.0)) {
       store[i][1] = 0.0;
@@ -568,18 +573,16 @@ void PairSPHRiemann::prepare_volume_weights(int nall)
         store[i][0] = std::max(store[i][0] + dt * store[i][1], 0.5 * store[i][0]);
       store[i][2] = rho[i];
     }
-    entropy_all[2 * i] = store[i][0];
-    entropy_all[2 * i + 1] = store[i][2];
+    entropy_states[i][0] = store[i][0];
+    entropy_states[i][1] = store[i][2];
   }
   comm_payload = CommPayload::ENTROPY;
   comm->forward_comm(this, 2);
+  // (a particle without A, every one that is not an ideal gas, is not weighted)
   weighted.resize(nall);
-  for (int i = 0; i < nall; i++) {
-    const bool gas = material_of_type(type[i]).eos == EosKind::IDEAL_GAS;
-    weighted[i] = gas ? weighted_particle(rmass[i], type_gamma[type[i]], entropy_all[2 * i],
-                                          entropy_all[2 * i + 1], esph[i])
-                      : WeightedParticle{0.0, 0.0, 0.0};
-  }
+  for (int i = 0; i < nall; i++)
+    weighted[i] = weighted_particle(rmass[i], type_gamma[type[i]], entropy_states[i][0],
+                                    entropy_states[i][1], esph[i]);
 }
 
 // dA/dt = (gamma - 1) rho^(1 - gamma) times the dissipation of the pair loop, of the density
@@ -587,12 +590,11 @@ void PairSPHRiemann::prepare_volume_weights(int nall)
 void PairSPHRiemann::prepare_entropy_rates(int nall)
 {
   const int *type = atom->type;
-  entropy_factor.assign(nall, 0.0);
-  entropy_rate.assign(nall, 0.0);
   for (int i = 0; i < nall; i++) {
-    if (material_of_type(type[i]).eos != EosKind::IDEAL_GAS) continue;
-    const double gamma = type_gamma[type[i]];
-    entropy_factor[i] = (gamma - 1.0) / std::pow(atom->rho[i], gamma - 1.0);
+    entropy_rate[i] = 0.0;
+    entropy_factor[i] = material_of_type(type[i]).eos == EosKind::IDEAL_GAS
+        ? entropy_per_energy(type_gamma[type[i]], atom->rho[i])
+        : 0.0;
   }
 }
 

@@ -183,17 +183,19 @@ class PairSPHRiemann : public Pair {
   std::vector<int> supported_begin;
   // volume entropy: each particle's entropy function A (column 0), its rate dA/dt of the last
   // force call (1) and the density its weights were taken at (2), kept with the atoms by an
-  // internal fix STORE/ATOM; A and that density of owned and ghosts (pairs), the weights
+  // internal fix STORE/ATOM; of owned and ghost particles: A and that density (2 columns),
+  // dA/dE and the sums of dA/dt of the pair loop, the weights
   class FixStoreAtom *entropy_store;
   std::string entropy_store_id;
-  std::vector<double> entropy_all, entropy_factor, entropy_rate;
+  double **entropy_states;
+  double *entropy_factor, *entropy_rate;
   std::vector<RiemannSPH::WeightedParticle> weighted;
   void prepare_volume_weights(int nall);
   void prepare_entropy_rates(int nall);
   void keep_entropy_rates();
-  double volume_weight_of(int i, int j) const
+  RiemannSPH::PairVolumeWeights volume_weights_of(int i, int j) const
   {
-    return RiemannSPH::volume_weight(weighted[i], weighted[j]);
+    return RiemannSPH::volume_weights(weighted[i], weighted[j]);
   }
   bool keep_supported_pairs() const { return reconstruct() && mechanics_on && !strength_on; }
   // a 2d kernel in a 2d simulation (z = 0 for every atom): the passes that take x and y only
@@ -213,6 +215,7 @@ class PairSPHRiemann : public Pair {
   bool gradient_fields() const { return reconstruct() || solid_muscl(); }
   bool artificial_stress_on() const { return solid_muscl() && artificial_stress_epsilon > 0.0; }
   double **comm_array(int &columns) const;
+  double *one_column_sums() const;
   void set_defaults();
   void resolve_method();
   void allocate();

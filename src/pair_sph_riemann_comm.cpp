@@ -32,6 +32,9 @@ double **PairSPHRiemann::comm_array(int &columns) const
     case CommPayload::TENSILE_STRESS:
       columns = 6;
       return tensile_stress;
+    case CommPayload::ENTROPY:    // forward: A and the density of the weights
+      columns = 2;
+      return entropy_states;
     case CommPayload::GRADIENTS:
       columns = gradient_columns;
       return gradients;
@@ -47,6 +50,22 @@ double **PairSPHRiemann::comm_array(int &columns) const
   }
 }
 
+// the reverse payloads of one value per atom: the density sums, the strain rate of solver
+// mean, volume entropy's dA/dt (nullptr: another payload)
+double *PairSPHRiemann::one_column_sums() const
+{
+  switch (comm_payload) {
+    case CommPayload::DENSITY:
+      return density_sums;
+    case CommPayload::VISCOUS_PRESSURE:
+      return strain_rate;
+    case CommPayload::ENTROPY_RATE:
+      return entropy_rate;
+    default:
+      return nullptr;
+  }
+}
+
 int PairSPHRiemann::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
                                       int * /*pbc*/)
 {
@@ -58,13 +77,6 @@ int PairSPHRiemann::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_
   if (comm_payload == CommPayload::DENSITY) {
     for (int k = 0; k < n; k++) buf[k] = atom->rho[list_[k]];
     return n;
-  }
-  if (comm_payload == CommPayload::ENTROPY) {    // A and the density of the weights
-    for (int k = 0; k < n; k++) {
-      buf[2 * k] = entropy_all[2 * list_[k]];
-      buf[2 * k + 1] = entropy_all[2 * list_[k] + 1];
-    }
-    return 2 * n;
   }
   if (comm_payload == CommPayload::WALL_PRESSURE) {
     int m = 0;
@@ -93,13 +105,6 @@ void PairSPHRiemann::unpack_forward_comm(int n, int first, double *buf)
     for (int k = 0; k < n; k++) atom->rho[first + k] = buf[k];
     return;
   }
-  if (comm_payload == CommPayload::ENTROPY) {
-    for (int k = 0; k < n; k++) {
-      entropy_all[2 * (first + k)] = buf[2 * k];
-      entropy_all[2 * (first + k) + 1] = buf[2 * k + 1];
-    }
-    return;
-  }
   if (comm_payload == CommPayload::WALL_PRESSURE) {
     int m = 0;
     for (int k = first; k < first + n; k++) {
@@ -117,12 +122,7 @@ void PairSPHRiemann::unpack_forward_comm(int n, int first, double *buf)
 
 int PairSPHRiemann::pack_reverse_comm(int n, int first, double *buf)
 {
-  if (comm_payload == CommPayload::ENTROPY_RATE) {
-    for (int k = 0; k < n; k++) buf[k] = entropy_rate[first + k];
-    return n;
-  }
-  if (comm_payload == CommPayload::VISCOUS_PRESSURE || comm_payload == CommPayload::DENSITY) {
-    const double *src = comm_payload == CommPayload::DENSITY ? density_sums : strain_rate;
+  if (const double *src = one_column_sums()) {
     for (int k = 0; k < n; k++) buf[k] = src[first + k];
     return n;
   }
@@ -140,12 +140,7 @@ int PairSPHRiemann::pack_reverse_comm(int n, int first, double *buf)
 
 void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
 {
-  if (comm_payload == CommPayload::ENTROPY_RATE) {
-    for (int k = 0; k < n; k++) entropy_rate[list_[k]] += buf[k];
-    return;
-  }
-  if (comm_payload == CommPayload::VISCOUS_PRESSURE || comm_payload == CommPayload::DENSITY) {
-    double *dst = comm_payload == CommPayload::DENSITY ? density_sums : strain_rate;
+  if (double *dst = one_column_sums()) {
     for (int k = 0; k < n; k++) dst[list_[k]] += buf[k];
     return;
   }

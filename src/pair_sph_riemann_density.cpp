@@ -66,8 +66,9 @@ template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_densit
         if (rsq >= kernel_support * kernel_support * h * h) continue;
         const double w = kernel_value<DIM>(std::sqrt(rsq), h, shape);
         if constexpr (WEIGHTED) {
-          ni += volume_weight_of(i, j) * w;
-          if (newton || j < nlocal) density_sums[j] += volume_weight_of(j, i) * w;
+          const PairVolumeWeights v = volume_weights_of(i, j);
+          ni += v.of_j_in_i * w;
+          if (newton || j < nlocal) density_sums[j] += v.of_i_in_j * w;
         } else {
           ni += w;
           if (newton || j < nlocal) density_sums[j] += w;

@@ -451,8 +451,9 @@ void PairSPHRiemann::eval()
         // method muscl: the pair's work shared by the particles' own volume changes
         // (work volume, core/gas_pair_terms.h); the paper's (15)-(16) otherwise
         // (volume entropy: with the weights of the summed density, core/volume_weights.h)
-        const double w_ij = volume_entropy ? volume_weight_of(i, j) : 1.0;
-        const double w_ji = volume_entropy ? volume_weight_of(j, i) : 1.0;
+        const PairVolumeWeights v = volume_entropy ? volume_weights_of(i, j)
+                                                   : PairVolumeWeights{1.0, 1.0};
+        const double w_ij = v.of_j_in_i, w_ji = v.of_i_in_j;
         const GasPairTerms t = volume_work
             ? volume_gas_pair_terms<CONTINUITY>(pi_g, pj_g, star_g, h, dw, continuity_factor, w_ij,
                                                 w_ji)

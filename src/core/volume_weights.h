@@ -48,23 +48,41 @@ struct WeightedParticle {
 constexpr double volume_weight_kappa = 0.1;
 constexpr double volume_weight_ratio_max = 4.0;
 
-// the weight of j in i's summed density (1 where either particle is not weighted)
-inline double volume_weight(const WeightedParticle &i, const WeightedParticle &j)
+// the weights of a pair: of j in i's summed density and of i in j's (1 where either particle
+// is not weighted); the blend phi is the pair's, computed once
+struct PairVolumeWeights {
+  double of_j_in_i, of_i_in_j;
+};
+
+inline PairVolumeWeights volume_weights(const WeightedParticle &i, const WeightedParticle &j)
 {
-  if (!(i.x > 0.0) || !(j.x > 0.0)) return 1.0;
-  const double q =
-      std::min(volume_weight_ratio_max, std::max(1.0 / volume_weight_ratio_max, j.x / i.x));
+  if (!(i.x > 0.0) || !(j.x > 0.0)) return {1.0, 1.0};
+  auto bounded = [](double q) {
+    return std::min(volume_weight_ratio_max, std::max(1.0 / volume_weight_ratio_max, q));
+  };
   const double step = std::fabs(i.pressure - j.pressure);
   const double sum = step + volume_weight_kappa * std::min(i.stiffness, j.stiffness);
   double phi = sum > 0.0 ? step / sum : 0.0;
   phi *= phi;
-  return (1.0 - phi) * q + phi;
+  return {(1.0 - phi) * bounded(j.x / i.x) + phi, (1.0 - phi) * bounded(i.x / j.x) + phi};
+}
+
+// the weight of j in i's summed density
+inline double volume_weight(const WeightedParticle &i, const WeightedParticle &j)
+{
+  return volume_weights(i, j).of_j_in_i;
 }
 
 // the entropy weight of an ideal gas: x = m A^(1/gamma), A = (gamma - 1) e / rho^(gamma - 1)
 inline double entropy_function(double gamma, double rho, double e)
 {
   return (gamma - 1.0) * e / std::pow(rho, gamma - 1.0);
+}
+
+// dA/dE at fixed density, (gamma - 1) / rho^(gamma - 1): the entropy rate of an energy rate
+inline double entropy_per_energy(double gamma, double rho)
+{
+  return (gamma - 1.0) / std::pow(rho, gamma - 1.0);
 }
 
 // the weight state of a particle from its entropy function A, its density and energy

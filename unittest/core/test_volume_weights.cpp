@@ -21,6 +21,8 @@ TEST(VolumeWeights, EntropyFunctionAndWeightOfAnIdealGas)
 {
   const double rho = 0.3964, p = 0.4821, e = p / ((GAMMA - 1.0) * rho);
   EXPECT_NEAR(entropy_function(GAMMA, rho, e), p / std::pow(rho, GAMMA), 1e-14);
+  // dA/dE at fixed density
+  EXPECT_NEAR(entropy_per_energy(GAMMA, rho) * e, entropy_function(GAMMA, rho, e), 1e-14);
   const WeightedParticle w = gas(0.25, rho, p);
   EXPECT_NEAR(w.x, 0.25 / rho * std::pow(p, 1.0 / GAMMA), 1e-14);
   EXPECT_NEAR(w.pressure, p, 1e-13);
