@@ -74,10 +74,11 @@ def section(tmp):
               "stays lodged in the bulging plate to 120 us and the free plate moves on with it "
               "(the paper states only that the projectile deforms more and more target material "
               "flows). At 80 degrees the "
-              "paper's cube bounces off; ours loses its normal velocity in the contact and "
-              "glances along the plate and off its edge without rebounding (outcome "
-              "'deflection'): the same overdamping of elastic recovery as the rubber rings "
-              "(section 9). Momentum and energy are kept to round-off in every case (closed "
+              "cube starts over the plate's upstream edge (the example's default there: the "
+              "paper gives no starting point) and bounces off, as in the paper's Fig. 15 "
+              "(outcome 'ricochet'); started over the plate's centre it passes the far edge "
+              "before its normal velocity has reversed and leaves still moving into the plate "
+              "(outcome 'deflection', section 13). Momentum and energy are kept to round-off in every case (closed "
               "system of two free bodies, newton on).", ""]
     for angle in (0, 30, 80):
         lines += [f"![impact {angle}](figures/impact_{angle}_frames.png)", "",

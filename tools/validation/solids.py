@@ -49,14 +49,16 @@ def rubber(tmp):
 
 
 def impact(tmp):
+    """The cube at 80 degrees from both starts along the plate (examples/impact: 'edge', the
+    default there, and 'centre') and at 0 degrees, both methods."""
     rows = []
-    for angle in (80, 0):
+    for angle, start in ((80, "edge"), (80, "centre"), (0, "centre")):
         for method in ("muscl", "paper"):
-            out = tmp / f"impact_{angle}_{method}"
+            out = tmp / f"impact_{angle}_{start}_{method}"
             done, wall, steps = run_loops("impact/in.impact", angle=angle, out=out, method=method,
-                                     images="no")
+                                          images="no", start=start)
             r = json.loads((out / f"impact_{angle}.json").read_text())
-            rows.append((angle, method, r, wall, steps))
+            rows.append((angle, start, method, r, wall, steps))
     return rows
 
 
@@ -102,7 +104,7 @@ def section(tmp):
     lz = d["muscl"][0]
     r3 = next(r for r in rub if r[:3] == ("rubber-monaghan2000", 3, "muscl"))[3]
     r9 = next(r for r in rub if r[:3] == ("rubber-monaghan2000", 9, "muscl"))[3]
-    e80 = next(r for r in imp if r[:2] == (80, "muscl"))[2]
+    e80 = next(r for r in imp if r[:3] == (80, "edge", "muscl"))[3]
     normal80 = e80["cube_vx"]
     finest_rows = max(r[0] for r in cant if r[1] == "muscl")
     c12 = next(r for r in cant if r[1] == "muscl" and r[0] == finest_rows)[2]
@@ -131,7 +133,8 @@ def section(tmp):
              f"{r3['restitution']:.3f}, {r9['restitution']:.3f} (Monaghan's G) | "
              f"{ok(r3['restitution'] >= 0.3 and r9['restitution'] >= 0.3)} |",
              f"| Fig. 15 cube at 80 degrees rebounds (normal velocity reverses) | "
-             f"v_x = {normal80:.0f} m/s (into the plate: > 0) | {ok(normal80 < 0)} |",
+             f"v_x = {normal80:.0f} m/s (into the plate: > 0; the cube started at the plate's "
+             f"upstream edge) | {ok(normal80 < 0)} |",
              f"| cantilever period within 5 %, loss < 5 % per period | "
              f"{c12.get('period_ratio', float('nan')):.3f} of Euler-Bernoulli, "
              f"{c12.get('amplitude_loss_per_period', float('nan')):.3f} per period ({finest_rows} rows) | "
@@ -166,14 +169,26 @@ def section(tmp):
     lines += ["", "![rubber muscl](figures/rubber_muscl.png)", ""]
 
     lines += ["**Cube on plate** (examples/impact), last frame (tools/impact_report.py).", "",
-              "| angle | method | outcome | cube velocity (x, y) [m/s] | plug particles | "
-              "plate back face [m] | steps | wall s |", "|---|---|---|---|---|---|---|---|"]
-    for angle, method, r, wall, steps in imp:
-        lines.append(f"| {angle} | {method} | {r['outcome']} | ({r['cube_vx']:.0f}, "
+              "| angle | start | method | outcome | cube velocity (x, y) [m/s] | plug particles | "
+              "plate back face [m] | steps | wall s |", "|---|---|---|---|---|---|---|---|---|"]
+    for angle, start, method, r, wall, steps in imp:
+        lines.append(f"| {angle} | {start} | {method} | {r['outcome']} | ({r['cube_vx']:.0f}, "
                      f"{r['cube_vy']:.0f}) | {r['plug_particles']} | {r['plate_back_face']:.4f} | "
                      f"{steps} | {wall:.1f} |")
-    lines += ["", "At 80 degrees method muscl keeps more of the cube's normal velocity than the "
-              "paper's scheme but the cube does not rebound: the contact is plastic (Y0 = 0.5 GPa "
+    d = 0.01 / 6    # the example's spacing; the plate spans y = -20 d ... 20 d, the cube 6 d
+    v_along = 2000.0 * np.sin(np.radians(80.0))
+    lines += ["", f"At 80 degrees (2000 m/s: {2000.0 * np.cos(np.radians(80.0)):.0f} m/s along "
+              f"the plate normal, {v_along:.0f} m/s along the plate) the cube's normal velocity "
+              "falls through the contact. Started over its centre (start 'centre') the cube's "
+              f"leading face passes the plate's far edge after {17 * d / v_along * 1e6:.0f} us "
+              f"and its trailing face after {23 * d / v_along * 1e6:.0f} us: it leaves the plate "
+              "still moving into it (outcome 'deflection'), with both methods. Started over the "
+              "plate's upstream edge (the example's default at 80 degrees) it has "
+              f"{34 * d / v_along * 1e6:.0f} us of travel over the plate, its normal velocity "
+              "reverses and it rebounds (outcome 'ricochet', the paper's Fig. 15), with both "
+              "methods. The paper gives no starting point; its frames to 50 us show a cube that "
+              "bounces off the plate. The contact is "
+              "plastic (Y0 = 0.5 GPa "
               "against an impact stress of order rho C v = 10 GPa). At 0 degrees the 3-particle "
               "plate dishes into a cone ahead of the cube instead of shearing out a plug: with "
               "3 particles across, every plate particle is a surface particle, and such thin "

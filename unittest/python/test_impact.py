@@ -17,7 +17,11 @@ Bounds and why:
   the first 20 steps (the cube has moved 3 us x 1000 m/s < D sideways);
 - normal impact perforates the plate with a plug (the paper's Fig. 13 outcome)
   with the paper's scheme, from tools/impact_report.py's connectivity analysis of
-  the last frame.  The other checks run the default, method muscl.
+  the last frame.  The other checks run the default, method muscl;
+- at 80 degrees, started over the plate's upstream edge (the example's default
+  there), the cube rebounds (the paper's Fig. 15: its velocity normal to the
+  plate reverses and it leaves the plate on the impact side), with either
+  method.
 """
 
 import json
@@ -85,3 +89,13 @@ def test_normal_impact_perforates_with_a_plug(tmp_path):
     assert r["outcome"] == "perforation"
     assert r["plug_particles"] > 0
     assert r["plug_vx"] > 0
+
+
+@pytest.mark.parametrize("method", ["muscl", "paper"])
+def test_oblique_impact_ricochets(tmp_path, method):
+    done = run_example("impact/in.impact", tmp_path, "angle", 80, "images", "no",
+                       "method", method)
+    assert done.returncode == 0, done.stdout[-3000:]
+    r = json.loads((tmp_path / "impact_80.json").read_text())
+    assert r["outcome"] == "ricochet"
+    assert r["cube_vx"] < 0
