@@ -49,8 +49,9 @@ static constexpr double MUSCL_WENDLAND_SMOOTHING_3D = 1.4;
 // which only the limited contact dissipation holds; with eta = 1.25 they grew into a hinge
 // at the root of the 2D cantilever (12 rows, doc/validation.md section 13), with 1.5 they do
 // not; a wider kernel smooths the bending stress over more of the thickness (period 6.4 %,
-// 8.2 %, 10 % long at 1.5, 1.75, 2 with 12 rows).  1D has no transverse modes: the paper's 1
-// (Fig. 4 as accurate as the paper's scheme)
+// 8.2 %, 10 % long at 1.5, 1.75, 2 with 12 rows); in 3D the plate extruded over 3 periodic
+// layers swings at 1.5 and loses atoms within its first period at 1.2 and 1.3.  1D has no
+// transverse modes: the paper's 1 (Fig. 4 as accurate as the paper's scheme)
 static constexpr double SOLID_MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.5, 1.5};
 
 // method muscl for solids: epsilon of the artificial stress (core/artificial_stress.h), the

@@ -13,6 +13,9 @@ from validation.common import FIGURES, run_loops
 
 CANTILEVER = [(6, "muscl", None), (12, "muscl", None), (16, "muscl", None), (12, "muscl", 1.25),
               (16, "muscl artificial_stress 0", None), (6, "paper", None)]
+# the same plate in 3D (3 periodic layers): the 3D default smoothing for solids and smaller ones
+CANTILEVER_3D = [(6, "muscl", None), (6, "muscl", 1.3), (6, "muscl", 1.2)]
+CANTILEVER_LAYERS = 3
 
 
 def disc(tmp):
@@ -64,15 +67,17 @@ def impact(tmp):
 
 def cantilever(tmp):
     rows = []
-    for n_rows, method, smoothing in CANTILEVER:
-        out = tmp / f"cantilever_{n_rows}_{method}_{smoothing}".replace(" ", "_")
-        spec = method if smoothing is None else f"{method} smoothing {smoothing}"
-        done, wall, steps = run_loops("cantilever/in.cantilever", out=out, rows=n_rows,
-                                 method=spec, periods=2)
-        r = json.loads((out / "cantilever.json").read_text()) if done.returncode == 0 else {}
-        rows.append((n_rows, spec, r, wall, steps))
-        if (n_rows, method, smoothing) == (12, "muscl", None):
-            (out / "cantilever.png").replace(FIGURES / "cantilever.png")
+    for dim, cases in ((2, CANTILEVER), (3, CANTILEVER_3D)):
+        for n_rows, method, smoothing in cases:
+            out = tmp / f"cantilever_{dim}d_{n_rows}_{method}_{smoothing}".replace(" ", "_")
+            spec = method if smoothing is None else f"{method} smoothing {smoothing}"
+            done, wall, steps = run_loops("cantilever/in.cantilever", out=out, rows=n_rows,
+                                          method=spec, periods=2, dim=dim, nz=CANTILEVER_LAYERS)
+            r = (json.loads((out / "cantilever.json").read_text()) if done.returncode == 0
+                 else {"error": lammps.error_line(done.stdout)})
+            rows.append((dim, n_rows, spec, r, wall, steps))
+            if (dim, n_rows, method, smoothing) == (2, 12, "muscl", None):
+                (out / "cantilever.png").replace(FIGURES / "cantilever.png")
     return rows
 
 
@@ -106,8 +111,8 @@ def section(tmp):
     r9 = next(r for r in rub if r[:3] == ("rubber-monaghan2000", 9, "muscl"))[3]
     e80 = next(r for r in imp if r[:3] == (80, "edge", "muscl"))[3]
     normal80 = e80["cube_vx"]
-    finest_rows = max(r[0] for r in cant if r[1] == "muscl")
-    c12 = next(r for r in cant if r[1] == "muscl" and r[0] == finest_rows)[2]
+    finest_rows = max(r[1] for r in cant if r[:3:2] == (2, "muscl"))
+    c12 = next(r for r in cant if r[:3] == (2, finest_rows, "muscl"))[3]
 
     def ok(flag):
         return "yes" if flag else "**no**"
@@ -200,15 +205,20 @@ def section(tmp):
               "L = 0.2 m, H = 0.02 m, plane strain, E = 2 MPa, nu = 0.3975, first-mode velocity "
               "with a tip speed of 0.01 c0, clamped over 4 rows by fix setforce, 2 periods; "
               "tools/cantilever_report.py).", "",
-              "| rows across H | method | period / Euler-Bernoulli | amplitude lost per period | "
-              "steps | wall s |", "|---|---|---|---|---|---|"]
-    for n_rows, spec, r, wall, steps in cant:
-        ratio = f"{r['period_ratio']:.4f}" if "period_ratio" in r else "no swing (stays bent)"
+              "| kernel | rows across H | method | period / Euler-Bernoulli | amplitude lost per "
+              "period | steps | wall s |", "|---|---|---|---|---|---|---|"]
+    for dim, n_rows, spec, r, wall, steps in cant:
+        kernel = "2D" if dim == 2 else f"3D ({CANTILEVER_LAYERS} periodic layers)"
+        if "error" in r:
+            ratio = "stopped: " + r["error"][:90]
+        else:
+            ratio = f"{r['period_ratio']:.4f}" if "period_ratio" in r else "no swing (stays bent)"
         loss = (f"{r['amplitude_loss_per_period']:.4f}"
                 if "amplitude_loss_per_period" in r and "period_ratio" in r else "-")
-        lines.append(f"| {n_rows} | {spec} | {ratio} | {loss} | {steps} | {wall:.1f} |")
-    study = sorted(((n, r) for n, spec, r, _, _ in cant if spec == "muscl" and "period_ratio" in r),
-                   key=lambda nr: nr[0])
+        lines.append(f"| {kernel} | {n_rows} | {spec} | {ratio} | {loss} | {steps} | {wall:.1f} |")
+    study = sorted(((n, r) for dim, n, spec, r, _, _ in cant
+                    if (dim, spec) == (2, "muscl") and "period_ratio" in r), key=lambda nr: nr[0])
+    r3 = next(r for dim, n, spec, r, _, _ in cant if (dim, spec) == (3, "muscl"))
     periods = ", ".join("%+.1f %% at %d rows" % (100 * (r["period_ratio"] - 1), n) for n, r in study)
     losses = ", ".join("%.1f %% at %d rows" % (100 * r.get("amplitude_loss_per_period",
                                                           float("nan")), n) for n, r in study)
@@ -225,7 +235,14 @@ def section(tmp):
               "12-row plate 32 %% slow, 38 %% lost per period); the row above shows it with "
               "the artificial stress. The "
               "paper's scheme freezes the plate bent: its numerical viscosity turns the swing "
-              "into heat." % (periods, losses), "",
+              "into heat." % (periods, losses),
+              "", "The 3D rows run the same plane-strain plate with the 3D kernel (`-var dim 3 "
+              f"-var nz {CANTILEVER_LAYERS}`): at the 3D default smoothing 1.5 it swings as in 2D "
+              f"(period {r3.get('period_ratio', float('nan')):.3f} of Euler-Bernoulli at 6 rows); "
+              "with the smaller supports that would make the elastic bar of performance section 8 "
+              "cheaper and its fronts sharper (smoothing 1.2 or 1.3) the run stops with atoms "
+              "lost within the first period (the rows above): in 3D too the solids' default "
+              "needs the wider kernel.", "",
               "![cantilever](figures/cantilever.png)", ""]
 
     lines += ["**Elastic fronts** (examples/solid-bar at 1 m/s, 400 particles, 1D kernel) and "
