@@ -302,10 +302,11 @@ void PairSPHRiemann::eval()
         const PairGeometry pair{{dx, dy, dz}, r, {dx * inv_r, dy * inv_r, dz * inv_r}, h, dw};
         const SolidParticle sj = solid_particle(j);
         const bool slip = type_pair_slip[itype * (ntypes + 1) + type[j]];
-        const bool gradient_form = RECONSTRUCT && !slip;
-        const SolidPairTerms t = gradient_form
+        // method muscl: an open slipping contact is no pair (nor in the gradients)
+        if (RECONSTRUCT && slip && slip_contact_open(si, sj, pair.e)) continue;
+        const SolidPairTerms t = RECONSTRUCT
             ? solid_gradient_pair_terms(si, sj, pair, correction[i], correction[j],
-                                        correction[i] + 12, correction[j] + 12, limiter_kind)
+                                        correction[i] + 12, correction[j] + 12, limiter_kind, slip)
             : solid_contact_pair_terms(si, sj, pair, slip);
         if (t.open) continue;
         // a pair force on i (-force on j) and the energy rates of both
@@ -322,7 +323,7 @@ void PairSPHRiemann::eval()
         add_pair_terms(t.force, t.de_i, t.de_j);
         // method muscl within a body: the artificial stress against the tensile
         // instability (core/artificial_stress.h), the particle spacing dp = (D_i + D_j) / 2
-        if (gradient_form && tensile) {
+        if (RECONSTRUCT && !slip && tensile) {
           const double weight = artificial_stress_weight(r, h, h / smoothing);
           if (weight > 0.0) {
             const ArtificialStressTerms a = artificial_stress_pair_terms(
@@ -332,8 +333,7 @@ void PairSPHRiemann::eval()
           }
         }
         // method paper: the density (14) and stress rates (A.4), (A.6) from the contact;
-        // method muscl takes them from each body's velocity gradient, without its contacts
-        // with other bodies
+        // method muscl takes them from each particle's velocity gradient
         if constexpr (!RECONSTRUCT) {
           const Vec3 &e = pair.e;
           const double ustar = CONTINUITY == ContinuityForm::MEAN

@@ -10,10 +10,14 @@
    gradients L_i times the sums, exact for linear fields.  The ghosts get
    the results by a forward communication (the reconstruction of a pair
    reads both particles' gradients).  In a solid (method muscl) a pair
-   across a free-slip contact (55) joins two bodies whose velocities need
-   not be continuous: it is left out, each body's particles at that
-   contact are at a free surface, and the determinant floor is that of
-   solids (core/gradient.h).  For method muscl's fluids the pass keeps the
+   across a free-slip contact (55) joins two bodies whose tangential
+   velocities need not be continuous: while the contact is closed (its
+   normal traction compresses, core/solid_pair_terms.h) the pair counts in
+   both particles' correction matrices with its relative velocity along e
+   only, ((v_j - v_i) . e) e, so that the normal compression across the
+   contact is seen as within one body and the sliding is not; an open
+   contact is left out (each body's particles there are at a free
+   surface).  The determinant floor is that of solids (core/gradient.h).  For method muscl's fluids the pass keeps the
    pairs it found within their support, with their distance and kernel
    derivative, and the pair loop walks those (its supports are the same:
    the diameters do not change in between).
@@ -23,8 +27,10 @@
 
 #include "core/gradient.h"
 #include "core/kernel.h"
+#include "core/solid_pair_terms.h"
 
 #include "atom.h"
+#include "atom_vec_sph_riemann.h"
 #include "comm.h"
 #include "force.h"
 #include "neigh_list.h"
@@ -55,6 +61,18 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
   const int *type = atom->type;
   const int ntypes = atom->ntypes;
   const bool bodies = solid_muscl();
+  // a solid particle for the open test of a slipping contact (bodies: sdev and impedance_t
+  // exist)
+  auto solid_particle = [&](int k) -> SolidParticle {
+    const double *const *sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
+    return {rmass[k],
+            rho[k],
+            states->pressure[k],
+            from_voigt(sdev[k]),
+            {vest[k][0], vest[k][1], vest[k][2]},
+            states->impedance[k],
+            states->impedance_t[k]};
+  };
   const double floor = bodies ? moment_determinant_floor_solid : moment_determinant_floor;
   // solids use the velocity gradient only (their density and pressure are not reconstructed);
   // fluids reconstruct the density only for solver exact (its columns stay 0 otherwise)
@@ -76,7 +94,7 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
     if (keep) supported_begin[ii] = static_cast<int>(supported_pairs.size());
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (bodies && type_pair_slip[type[i] * (ntypes + 1) + type[j]]) continue;
+      const bool slip = bodies && type_pair_slip[type[i] * (ntypes + 1) + type[j]];
       const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], PLANAR ? 0.0 : x[j][2] - x[i][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
@@ -84,6 +102,8 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
       if (keep && rsq < 1.0e-20 * h * h) coincident_atoms_error(i, j);
       if (rsq <= 0.0) continue;
       const double r = std::sqrt(rsq);
+      const Vec3 e{d[0] / r, d[1] / r, d[2] / r};
+      if (slip && slip_contact_open(solid_particle(i), solid_particle(j), e)) continue;
       const double dw = kernel_derivative<DIM>(r, h, shape);
       if (keep) supported_pairs.push_back({j, r, dw});
       const double c = -dw / (h * r);    // |W'| / (h r)
@@ -109,9 +129,17 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
         };
         if (first_field == 0) add_field(0, rho[j] - rho[i]);
         if (first_field <= 1) add_field(1, pressure[j] - pressure[i]);
-        add_field(2, vest[j][0] - vest[i][0]);
-        add_field(3, vest[j][1] - vest[i][1]);
-        if constexpr (!PLANAR) add_field(4, vest[j][2] - vest[i][2]);
+        double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1],
+                        PLANAR ? 0.0 : vest[j][2] - vest[i][2]};
+        if (slip) {    // across a closed slipping contact: the normal part only
+          const double dvn = dv[0] * e.x + dv[1] * e.y + dv[2] * e.z;
+          dv[0] = dvn * e.x;
+          dv[1] = dvn * e.y;
+          dv[2] = dvn * e.z;
+        }
+        add_field(2, dv[0]);
+        add_field(3, dv[1]);
+        if constexpr (!PLANAR) add_field(4, dv[2]);
       }
     }
   }

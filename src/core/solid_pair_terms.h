@@ -74,21 +74,35 @@ struct SolidPairTerms {
   double contact_normal_velocity = 0.0;
 };
 
+// Free slip (55): the contact of the two sides' normal stresses and velocities along e, with
+// no transverse impedance (the tangential traction it gives is zero)
+inline SolidContact slip_contact(const SolidParticle &pi, const SolidParticle &pj, const Vec3 &e)
+{
+  const Vec3 ti = dot(stress_vector(pi.pressure, pi.deviator, e), e) * e;
+  const Vec3 tj = dot(stress_vector(pj.pressure, pj.deviator, e), e) * e;
+  return solid_contact({pi.velocity, ti, pi.impedance_l, 0.0},
+                       {pj.velocity, tj, pj.impedance_l, 0.0}, e);
+}
+
+// A slipping contact holds no tension: open (no terms, and in method muscl no part of either
+// particle's gradients) where its normal traction would pull
+inline bool slip_contact_open(const SolidParticle &pi, const SolidParticle &pj, const Vec3 &e)
+{
+  return dot(slip_contact(pi, pj, e).traction, e) > 0.0;
+}
+
 // Method paper: the elastic-plastic contact of (23)-(28) in (31), (32); slip: free slip (55)
 inline SolidPairTerms solid_contact_pair_terms(const SolidParticle &pi, const SolidParticle &pj,
                                                const PairGeometry &g, bool slip)
 {
   const Vec3 &e = g.e;
-  Vec3 ti = stress_vector(pi.pressure, pi.deviator, e);
-  Vec3 tj = stress_vector(pj.pressure, pj.deviator, e);
-  double zti = pi.impedance_t, ztj = pj.impedance_t;
-  if (slip) {
-    ti = dot(ti, e) * e;
-    tj = dot(tj, e) * e;
-    zti = ztj = 0.0;
-  }
-  const SolidContact c = solid_contact({pi.velocity, ti, pi.impedance_l, zti},
-                                       {pj.velocity, tj, pj.impedance_l, ztj}, e);
+  const SolidContact c = slip
+      ? slip_contact(pi, pj, e)
+      : solid_contact({pi.velocity, stress_vector(pi.pressure, pi.deviator, e), pi.impedance_l,
+                       pi.impedance_t},
+                      {pj.velocity, stress_vector(pj.pressure, pj.deviator, e), pj.impedance_l,
+                       pj.impedance_t},
+                      e);
   SolidPairTerms t;
   if (slip && dot(c.traction, e) > 0.0) {
     t.open = true;
@@ -109,17 +123,22 @@ inline SolidPairTerms solid_contact_pair_terms(const SolidParticle &pi, const So
 // Method muscl within a body: the Bonet-Lok force with the limited contact dissipation.
 // l_i, l_j: the particles' correction matrices L (6-entry form); grad_v_i, grad_v_j: their
 // corrected velocity gradients (g[3 a + b] = d v_a / d x_b, core/solid_gradient_terms.h).
+// Across a closed free-slip contact (slip: the gradient pass took the pair's relative
+// velocity along e only, ((v_j - v_i) . e) e) the central part is its projection on e, the
+// force whose work is that share of the two stress powers: no shear crosses the pair.
 inline SolidPairTerms solid_gradient_pair_terms(const SolidParticle &pi, const SolidParticle &pj,
                                                 const PairGeometry &g, const double *l_i,
                                                 const double *l_j, const double *grad_v_i,
-                                                const double *grad_v_j, Limiter limiter)
+                                                const double *grad_v_j, Limiter limiter,
+                                                bool slip = false)
 {
   const Vec3 &e = g.e;
   const double vv = pi.mass * pj.mass / (pi.rho * pj.rho);
   const double c = -g.dw / (g.h * g.r);
-  const Vec3 central = (vv * c) *
+  Vec3 central = (vv * c) *
       (corrected_stress_vector(pi.pressure, pi.deviator, l_i, g.dr) +
        corrected_stress_vector(pj.pressure, pj.deviator, l_j, g.dr));
+  if (slip) central = dot(central, e) * e;
   const double uni = dot(pi.velocity, e), unj = dot(pj.velocity, e);
   // e . (grad v) dr of each particle: its estimate of the normal velocity change
   const double ev[3] = {e.x, e.y, e.z}, d[3] = {g.dr.x, g.dr.y, g.dr.z};

@@ -65,6 +65,27 @@ def impact(tmp):
     return rows
 
 
+def normal_impact_text(imp):
+    """What the table's 0-degree rows show, in words."""
+    r = {method: r for angle, start, method, r, _, _ in imp if angle == 0}
+    muscl, paper = r["muscl"], r["paper"]
+    if muscl["outcome"] == "perforation":
+        return (f"At 0 degrees method muscl perforates the plate and drives out a plug of "
+                f"{muscl['plug_particles']} particles at {muscl['plug_vx']:.0f} m/s, the cube "
+                f"leaving at {muscl['cube_vx']:.0f} m/s (the paper's scheme: a plug of "
+                f"{paper['plug_particles']} particles, the cube's whole footprint, and the cube "
+                f"at {paper['cube_vx']:.0f} m/s). With 3 particles across, every plate particle "
+                "is a surface particle and the outcome depends on how the plate's particles "
+                "separate, which neither scheme models (no fracture model). Before the "
+                "slipping contact of method muscl took part in both bodies' gradients "
+                "(2026-12-24, theory section 16) its contact held only about half the contact "
+                "stress and the plate dished into a cone ahead of the cube.")
+    return (f"At 0 degrees method muscl's outcome is '{muscl['outcome']}' (the paper's scheme: "
+            f"'{paper['outcome']}'): with 3 particles across, every plate particle is a surface "
+            "particle, and the outcome depends on how the plate's particles separate, which "
+            "neither scheme models (no fracture model).")
+
+
 def cantilever(tmp):
     rows = []
     for dim, cases in ((2, CANTILEVER), (3, CANTILEVER_3D)):
@@ -194,12 +215,8 @@ def section(tmp):
               "methods. The paper gives no starting point; its frames to 50 us show a cube that "
               "bounces off the plate. The contact is "
               "plastic (Y0 = 0.5 GPa "
-              "against an impact stress of order rho C v = 10 GPa). At 0 degrees the 3-particle "
-              "plate dishes into a cone ahead of the cube instead of shearing out a plug: with "
-              "3 particles across, every plate particle is a surface particle, and such thin "
-              "bodies are too soft in bending (the cantilever below, 31 % slow with 4 rows); "
-              "the outcome depends on how the plate's particles separate, which neither scheme "
-              "models (no fracture model).", ""]
+              "against an impact stress of order rho C v = 10 GPa). "
+              + normal_impact_text(imp), ""]
 
     lines += ["**Oscillating cantilever** (examples/cantilever: Gray, Monaghan & Swift 2001; "
               "L = 0.2 m, H = 0.02 m, plane strain, E = 2 MPa, nu = 0.3975, first-mode velocity "

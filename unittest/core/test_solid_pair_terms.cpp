@@ -109,3 +109,46 @@ TEST(SolidPairTerms, GradientFormLinearFieldHasNoDissipation)
   EXPECT_EQ(t.de_i, 0.0);
   EXPECT_EQ(t.de_j, 0.0);
 }
+
+// The open test of a slipping contact is the one its contact terms make: open in tension,
+// closed where the sides approach
+TEST(SolidPairTerms, SlipContactOpenIsTheContactTermsTest)
+{
+  SolidParticle i = particle(1.0, 2.0, 0.0, {-1.0, 0.0, 0.0});
+  SolidParticle j = particle(1.0, 2.0, 0.0, {1.0, 0.0, 0.0});
+  i.deviator = j.deviator = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const PairGeometry g = geometry({1.0, 0.0, 0.0});
+  EXPECT_TRUE(slip_contact_open(i, j, g.e));
+  std::swap(i.velocity, j.velocity);
+  EXPECT_FALSE(slip_contact_open(i, j, g.e));
+  const SolidParticle a = particle(1.0, 2.0, 3.0, {0.4, -0.2, 0.1}, 0.7);
+  const SolidParticle b = particle(1.5, 2.5, 1.0, {-0.3, 0.5, 0.2}, -0.2);
+  const PairGeometry o = geometry({0.6, 0.3, -0.2});
+  EXPECT_EQ(slip_contact_open(a, b, o.e), solid_contact_pair_terms(a, b, o, true).open);
+}
+
+// Method muscl across a closed slipping contact: the central force is the bonded one
+// projected on e (no shear crosses), and its work on the relative velocity is its work on
+// the relative velocity along e, the share of the two stress powers that the gradient pass
+// takes with ((v_j - v_i) . e) e
+TEST(SolidPairTerms, SlipGradientFormIsTheNormalPartOfTheBondedForce)
+{
+  SolidParticle i = particle(1.0, 2.0, 3.0, {0.2, 0.1, -0.4}, 0.7);
+  SolidParticle j = particle(1.5, 2.5, 1.0, {0.2, 0.1, -0.4}, -0.2);
+  const PairGeometry g = geometry({0.6, 0.3, -0.2});
+  const double l_i[6] = {1.2, 0.9, 1.1, 0.05, -0.02, 0.03};
+  const double l_j[6] = {0.95, 1.3, 1.0, -0.04, 0.01, 0.02};
+  // equal velocities: no dissipation, the central parts alone
+  const SolidPairTerms bonded = solid_gradient_pair_terms(i, j, g, l_i, l_j, kNoGradient,
+                                                          kNoGradient, Limiter::VAN_LEER, false);
+  const SolidPairTerms slip = solid_gradient_pair_terms(i, j, g, l_i, l_j, kNoGradient, kNoGradient,
+                                                        Limiter::VAN_LEER, true);
+  const Vec3 expected = dot(bonded.force, g.e) * g.e;
+  const Vec3 d = slip.force - expected;
+  EXPECT_NEAR(std::sqrt(dot(d, d)), 0.0, 1e-14);
+  const Vec3 across = bonded.force - expected;
+  EXPECT_GT(std::sqrt(dot(across, across)), 1e-3);                // the bonded force has shear here
+  const Vec3 du = Vec3{0.4, -0.2, 0.1} - Vec3{-0.3, 0.5, 0.2};    // v_i - v_j
+  const Vec3 du_normal = dot(du, g.e) * g.e;
+  EXPECT_NEAR(dot(slip.force, du), dot(bonded.force, du_normal), 1e-14);
+}

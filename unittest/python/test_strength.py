@@ -446,3 +446,73 @@ def test_free_rotating_disc_keeps_its_angular_momentum(lmp, method):
         assert change < 1e-10
     else:
         assert change > 0.01
+
+
+HALVES = """
+units si
+dimension 3
+boundary f p p
+atom_style sph/riemann
+atom_modify map array
+region box block -0.01 0.11 0 0.004 0 0.004 units box
+create_box 2 box
+region bar block 0 0.1 EDGE EDGE EDGE EDGE units box
+lattice sc 0.001 origin 0.5 0.5 0.5
+create_atoms 1 region bar
+set type 1 sph/rho 2700
+set type 1 sph/e 0
+set type 1 mass 2.7e-6
+variable right atom x>0.05
+group right variable right
+set group right type 2
+variable vx atom 1.0*(x<0.05)-1.0*(x>=0.05)
+velocity all set v_vx 0 0 units box
+pair_style sph/riemann interface {interface}
+pair_coeff * * parshikov-medin.materials aluminium-elastic aluminium-elastic-b
+neighbor 0.0003 bin
+neigh_modify every 1 delay 0 check yes
+compute s all property/atom sxx
+compute eos all sph/riemann/atom
+variable sigma atom -c_eos[1]+c_s
+variable t equal time
+"""
+
+
+@pytest.mark.parametrize("interface", ["bonded", "slip"])
+def test_muscl_head_on_collision_across_a_slipping_contact(interface):
+    """Two halves of an elastic aluminium bar (3D, 4 x 4 periodic, 100 particles along x)
+    collide at -/+ 1 m/s (method muscl).  A head-on contact carries no shear, so free slip
+    (55) must give what a bonded contact gives: the exact plateau sigma_xx = -rho C^l v at
+    rest behind the two fronts at 4 us (within 1 %, where the bonded contact holds 0.3 %;
+    the particles within 2 spacings of the contact excluded, whose relative velocity along
+    each pair alone enters their gradients), and after the fronts have come back from the
+    free ends (2 x 0.05 m / C^l = 16 us) an elastic rebound: at 24 us the slipping halves
+    separate at more than 0.9 of the impact speed (exact: 1), where the bonded bar holds
+    together (below 0.1)."""
+    c_l = np.sqrt((73e9 + 4 * 23e9 / 3) / 2700.0)
+    lmp = new_lammps()
+    try:
+        commands(lmp, HALVES.replace("{interface}", interface))
+        lmp.command("fix integrate all sph/riemann tstop 4e-6")
+        lmp.command("fix stop all halt 1 v_t >= 3.999999e-6 error continue")
+        lmp.command("run 1000")
+        x = per_atom(lmp, "x")[:, 0]
+        v = per_atom(lmp, "v")[:, 0]
+        ids = np.array(lmp.numpy.extract_atom("id")[:len(x)])
+        sigma = np.array(lmp.extract_variable("sigma", "all", 1))[:len(x)][np.argsort(ids)]
+        lmp.command("fix integrate all sph/riemann tstop 24e-6")
+        lmp.command("fix stop all halt 1 v_t >= 23.99999e-6 error continue")
+        lmp.command("run 10000")
+        assert lmp.get_thermo("time") == pytest.approx(24e-6, rel=1e-9)
+        types = per_atom(lmp, "type")
+        v_end = per_atom(lmp, "v")[:, 0]
+    finally:
+        lmp.close()
+    behind = (np.abs(x - 0.05) < 0.5 * c_l * 4e-6) & (np.abs(x - 0.05) > 0.002)
+    assert sigma[behind].mean() == pytest.approx(-2700.0 * c_l, rel=0.01)
+    assert np.abs(v[behind]).max() < 0.05
+    separation = v_end[types == 2].mean() - v_end[types == 1].mean()
+    if interface == "slip":
+        assert separation > 2 * 0.9
+    else:
+        assert abs(separation) < 2 * 0.1
