@@ -410,7 +410,7 @@ void PairSPHRiemann::grow_per_atom_arrays()
        "pair:gradients");
   gradient_columns = columns;
   keep(memory, density_sums, density_summation(), grow, nmax, "pair:density_sums");
-  keep(memory, wall_sums, WALL_COLUMNS, walls_on(), grow, nmax, "pair:wall_sums");
+  keep(memory, wall_sums, WALL_COLUMNS, fluid_walls(), grow, nmax, "pair:wall_sums");
   keep(memory, list_state, LIST_STATE_COLUMNS, true, grow, nmax, "pair:list_state");
   keep(memory, entropy_states, 2, volume_entropy, grow, nmax, "pair:entropy_states");
   keep(memory, entropy_factor, volume_entropy, grow, nmax, "pair:entropy_factor");
@@ -511,7 +511,7 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
     if (volume_entropy) prepare_entropy_rates(nall);
   }
   compute_particle_states(nall);    // pressure, impedance (and T) of the density in use
-  if (walls_on()) extrapolate_wall_pressures<DIM>();
+  if (fluid_walls()) extrapolate_wall_pressures<DIM>();
   if (gradient_fields())
     planar ? compute_gradients<DIM, true, DIM == 2>() : compute_gradients<DIM, true, false>();
   else if (gradient_correction)

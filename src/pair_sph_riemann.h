@@ -228,6 +228,10 @@ class PairSPHRiemann : public Pair {
   template <int DIM, bool PLANAR, bool WEIGHTED> double sum_density();
   double *density_sums;    // density summation: sum_j W_ij of each particle
   bool walls_on() const { return !wall_types.empty(); }
+  // fluids: the wall pass extrapolates the wall pressures; solids: each wall particle takes
+  // the mirror image of the body particle in each of its pairs (no wall pass)
+  bool fluid_walls() const { return walls_on() && !strength_on; }
+  bool solid_walls() const { return walls_on() && strength_on; }
   // walls, per wall particle: the sums of (27) (2), its unit normal axis after the wall pass
   // (3, at 2; its pressure goes to 'pressure'), the moments of its wall neighbours (10)
   static constexpr int MOMENTS = 5;

@@ -206,7 +206,9 @@ void PairSPHRiemann::eval()
   [[maybe_unused]] const double *const *const correction = this->gradients;
   [[maybe_unused]] const Limiter limiter_kind = static_cast<Limiter>(limiter);
   // walls: the unit normal of each wall particle at 2-4 (pair_sph_riemann_walls.cpp)
-  [[maybe_unused]] const double *const *const wall_normal = walls_on() ? wall_sums : nullptr;
+  [[maybe_unused]] const double *const *const wall_normal = fluid_walls() ? wall_sums : nullptr;
+  // solids: the wall types of pair_style ... wall (mirror walls, core/solid_pair_terms.h)
+  [[maybe_unused]] const char *const solid_wall = solid_walls() ? type_wall.data() : nullptr;
   const double *rmass = atom->rmass;
   const double *rho = atom->rho;
   const int *type = atom->type;
@@ -300,14 +302,28 @@ void PairSPHRiemann::eval()
         // Bonet-Lok force with the limited contact dissipation within a body
         const double inv_r = 1.0 / r;
         const PairGeometry pair{{dx, dy, dz}, r, {dx * inv_r, dy * inv_r, dz * inv_r}, h, dw};
-        const SolidParticle sj = solid_particle(j);
-        const bool slip = type_pair_slip[itype * (ntypes + 1) + type[j]];
+        // the two sides as the pair sees them: a wall particle (solid_wall) is the mirror
+        // image of its body partner, with the body's correction and gradient; wall-wall
+        // pairs are no pairs
+        const bool wall_i = solid_wall && solid_wall[itype];
+        const bool wall_j = solid_wall && solid_wall[type[j]];
+        if (wall_i && wall_j) continue;
+        SolidParticle sa = si, sb = solid_particle(j);
+        [[maybe_unused]] const double *l_a = nullptr, *l_b = nullptr;
+        if constexpr (RECONSTRUCT) {
+          l_a = correction[wall_i ? j : i];
+          l_b = correction[wall_j ? i : j];
+        }
+        if (wall_j) sb = mirror_image(si, sb, pair.e);
+        if (wall_i) sa = mirror_image(sb, si, pair.e);
+        const SolidParticle &sj = sb;
+        const bool slip = wall_i || wall_j || type_pair_slip[itype * (ntypes + 1) + type[j]];
         // method muscl: an open slipping contact is no pair (nor in the gradients)
-        if (RECONSTRUCT && slip && slip_contact_open(si, sj, pair.e)) continue;
+        if (RECONSTRUCT && slip && slip_contact_open(sa, sb, pair.e)) continue;
         const SolidPairTerms t = RECONSTRUCT
-            ? solid_gradient_pair_terms(si, sj, pair, correction[i], correction[j],
-                                        correction[i] + 12, correction[j] + 12, limiter_kind, slip)
-            : solid_contact_pair_terms(si, sj, pair, slip);
+            ? solid_gradient_pair_terms(sa, sb, pair, l_a, l_b, l_a + 12, l_b + 12, limiter_kind,
+                                        slip)
+            : solid_contact_pair_terms(sa, sb, pair, slip);
         if (t.open) continue;
         // a pair force on i (-force on j) and the energy rates of both
         auto add_pair_terms = [&](const Vec3 &force, double de_i, double de_j) {

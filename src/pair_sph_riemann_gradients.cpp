@@ -61,6 +61,7 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
   const int *type = atom->type;
   const int ntypes = atom->ntypes;
   const bool bodies = solid_muscl();
+  const char *const solid_wall = solid_walls() ? type_wall.data() : nullptr;
   // a solid particle for the open test of a slipping contact (bodies: sdev and impedance_t
   // exist)
   auto solid_particle = [&](int k) -> SolidParticle {
@@ -94,7 +95,13 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
     if (keep) supported_begin[ii] = static_cast<int>(supported_pairs.size());
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const bool slip = bodies && type_pair_slip[type[i] * (ntypes + 1) + type[j]];
+      // walls of solids (pair_style ... wall): mirrors of their body partners, no gradients
+      // of their own
+      const bool wall_i = solid_wall && solid_wall[type[i]];
+      const bool wall_j = solid_wall && solid_wall[type[j]];
+      if (wall_i && wall_j) continue;
+      const bool slip =
+          bodies && (wall_i || wall_j || type_pair_slip[type[i] * (ntypes + 1) + type[j]]);
       const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], PLANAR ? 0.0 : x[j][2] - x[i][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
@@ -103,36 +110,45 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
       if (rsq <= 0.0) continue;
       const double r = std::sqrt(rsq);
       const Vec3 e{d[0] / r, d[1] / r, d[2] / r};
-      if (slip && slip_contact_open(solid_particle(i), solid_particle(j), e)) continue;
+      if (slip) {
+        SolidParticle si = solid_particle(i), sj = solid_particle(j);
+        if (wall_j) sj = mirror_image(si, sj, e);
+        if (wall_i) si = mirror_image(sj, si, e);
+        if (slip_contact_open(si, sj, e)) continue;
+      }
       const double dw = kernel_derivative<DIM>(r, h, shape);
       if (keep) supported_pairs.push_back({j, r, dw});
       const double c = -dw / (h * r);    // |W'| / (h r)
       const double wi = rmass[j] / rho[j] * c, wj = rmass[i] / rho[i] * c;
-      const bool j_owned_here = newton || j < nlocal;
+      const bool i_sums = !wall_i;    // a wall keeps no sums
+      const bool j_sums = (newton || j < nlocal) && !wall_j;
       double *gj = gradients[j];
       double m[6];
       outer_self(d, m);
       // the moment entries xx, yy, zz, xy, xz, yz; in a plane xx, yy and xy
       constexpr int MOMENT_ENTRIES[6] = {0, 1, 3, 2, 4, 5};
       constexpr int NMOMENTS = PLANAR ? 3 : 6;
-      for (int n = 0; n < NMOMENTS; n++) gi[MOMENT_ENTRIES[n]] += wi * m[MOMENT_ENTRIES[n]];
-      if (j_owned_here)
+      if (i_sums)
+        for (int n = 0; n < NMOMENTS; n++) gi[MOMENT_ENTRIES[n]] += wi * m[MOMENT_ENTRIES[n]];
+      if (j_sums)
         for (int n = 0; n < NMOMENTS; n++) gj[MOMENT_ENTRIES[n]] += wj * m[MOMENT_ENTRIES[n]];
       if constexpr (FIELDS) {
         // (q_j - q_i)(r_j - r_i) is the same seen from j: both sums take it with + sign
         auto add_field = [&](int q, double dq) {
           for (int b = 0; b < AXES; b++) {
             const double s = dq * d[b];
-            gi[6 + 3 * q + b] += wi * s;
-            if (j_owned_here) gj[6 + 3 * q + b] += wj * s;
+            if (i_sums) gi[6 + 3 * q + b] += wi * s;
+            if (j_sums) gj[6 + 3 * q + b] += wj * s;
           }
         };
         if (first_field == 0) add_field(0, rho[j] - rho[i]);
         if (first_field <= 1) add_field(1, pressure[j] - pressure[i]);
         double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1],
                         PLANAR ? 0.0 : vest[j][2] - vest[i][2]};
-        if (slip) {    // across a closed slipping contact: the normal part only
-          const double dvn = dv[0] * e.x + dv[1] * e.y + dv[2] * e.z;
+        if (slip) {    // across a closed slipping contact: the normal part only; from a
+                       // body particle to its mirror image in a wall twice that
+          const double dvn =
+              (wall_i || wall_j ? 2.0 : 1.0) * (dv[0] * e.x + dv[1] * e.y + dv[2] * e.z);
           dv[0] = dvn * e.x;
           dv[1] = dvn * e.y;
           dv[2] = dvn * e.z;

@@ -1,8 +1,10 @@
 /* ----------------------------------------------------------------------
    Riemann SPH plugin for LAMMPS.
 
-   pair_style sph/riemann wall TYPES: the wall pass, one neighbour loop
-   after the particle states with its own communication.  The pressure of
+   pair_style sph/riemann wall TYPES with fluids: the wall pass, one
+   neighbour loop after the particle states with its own communication.
+   (With solids a wall particle is the mirror image of the body particle in
+   each of its pairs, core/solid_pair_terms.h: no wall pass.)  The pressure of
    each particle of a wall type is extrapolated from the fluid particles
    (those of the other types) within its support, eq. (27) of Adami, Hu &
    Adams (2012) (core/wall_pressure.h), with the acceleration of the
@@ -55,14 +57,11 @@ void PairSPHRiemann::resolve_walls()
   for (int itype = lo; itype <= hi; itype++) type_wall[itype] = 1;
   if (hi - lo + 1 == ntypes)
     error->all(FLERR,
-               "Pair style sph/riemann: wall {} makes every atom type a wall: no fluid is left to "
-               "extrapolate the wall pressure from",
+               "Pair style sph/riemann: wall {} makes every atom type a wall: no fluid or body is "
+               "left for the walls to hold",
                wall_types);
-  if (strength_on)
-    error->all(FLERR,
-               "Pair style sph/riemann: wall {} extrapolates the pressure of a fluid; some "
-               "material here has a shear modulus (a solid's contact carries its stress)",
-               wall_types);
+  // with solids the walls are mirrors (pair_sph_riemann_eval.cpp): no pressure to extrapolate
+  if (strength_on) return;
   const auto gravities = modify->get_fix_by_style("^gravity");
   if (gravities.size() > 1)
     error->all(FLERR,

@@ -91,6 +91,21 @@ inline bool slip_contact_open(const SolidParticle &pi, const SolidParticle &pj, 
   return dot(slip_contact(pi, pj, e).traction, e) > 0.0;
 }
 
+// A rigid frictionless wall (pair_style sph/riemann wall with solids): in each pair of a body
+// particle and a wall particle the wall side is the body particle's mirror image in the
+// wall, seen along e: its stress and impedances, its tangential velocity and the normal
+// velocity reflected about the wall particle's, u_n' = 2 u_n,wall - u_n, with the wall
+// particle's own mass and density (its volume).  The contact of the two is the rigid wall's,
+// U*_n = u_n,wall (the acoustic solution of equal impedances), and the pair is a slipping
+// one (55): no shear crosses it, and it opens where it would pull.
+inline SolidParticle mirror_image(const SolidParticle &body, const SolidParticle &wall,
+                                  const Vec3 &e)
+{
+  const Vec3 velocity = body.velocity + (2.0 * dot(wall.velocity - body.velocity, e)) * e;
+  return {wall.mass, wall.rho,         body.pressure,   body.deviator,
+          velocity,  body.impedance_l, body.impedance_t};
+}
+
 // Method paper: the elastic-plastic contact of (23)-(28) in (31), (32); slip: free slip (55)
 inline SolidPairTerms solid_contact_pair_terms(const SolidParticle &pi, const SolidParticle &pj,
                                                const PairGeometry &g, bool slip)

@@ -7,7 +7,7 @@ hydrostatic state (tools/hydrostatic_report.py); the dam break (tools/validation
 import json
 
 from riemann_sph_tools import runner as lammps
-from validation import dam_break
+from validation import dam_break, solid_wall
 
 
 def section(tmp):
@@ -51,6 +51,7 @@ def section(tmp):
               "next to the piston or the wall have outgrown the neighbour cutoff.", ""]
     lines += hydrostatic(tmp)
     lines += dam_break.section(tmp)
+    lines += solid_wall.section(tmp)
     return lines
 
 

@@ -152,3 +152,24 @@ TEST(SolidPairTerms, SlipGradientFormIsTheNormalPartOfTheBondedForce)
   const Vec3 du_normal = dot(du, g.e) * g.e;
   EXPECT_NEAR(dot(slip.force, du), dot(bonded.force, du_normal), 1e-14);
 }
+
+// A rigid wall's mirror image: the contact of a body particle and its image moves with the
+// wall along e (U*_n = u_n,wall, the acoustic solution of equal impedances), the image keeps
+// the body's tangential velocity, stress and impedances and the wall particle's volume
+TEST(SolidPairTerms, MirrorImageMakesTheContactOfARigidWall)
+{
+  const SolidParticle body = particle(1.0, 2.0, 3.0, {0.4, -0.2, 0.1}, 0.7);
+  const SolidParticle wall = particle(1.3, 2.6, 0.0, {0.05, 0.3, -0.1});
+  const PairGeometry g = geometry({0.6, 0.3, -0.2});
+  const SolidParticle image = mirror_image(body, wall, g.e);
+  EXPECT_EQ(image.mass, wall.mass);
+  EXPECT_EQ(image.rho, wall.rho);
+  EXPECT_EQ(image.pressure, body.pressure);
+  EXPECT_EQ(image.deviator.xy, body.deviator.xy);
+  EXPECT_EQ(image.impedance_l, body.impedance_l);
+  const Vec3 tangential =
+      (image.velocity - body.velocity) - dot(image.velocity - body.velocity, g.e) * g.e;
+  EXPECT_NEAR(std::sqrt(dot(tangential, tangential)), 0.0, 1e-15);
+  const SolidContact c = slip_contact(body, image, g.e);
+  EXPECT_NEAR(dot(c.velocity, g.e), dot(wall.velocity, g.e), 1e-15);
+}

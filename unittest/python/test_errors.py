@@ -473,18 +473,19 @@ pair_coeff * * liquids.materials water-c20 water-c20
 run 0""", fragment)
 
 
-def test_wall_needs_one_gravity_and_a_fluid():
+def test_wall_needs_one_gravity():
     expect_error(TWO_TYPE_BOX + """pair_style sph/riemann wall 2
 pair_coeff * * liquids.materials water-c20 water-c20
 fix g1 all gravity 9.81 vector 0 0 -1
 fix g2 all gravity 1.0 vector 1 0 0
 run 0""", "wall 2 takes the fluid's acceleration from its fix gravity; there are 2")
-    expect_error(TWO_TYPE_BOX + """pair_style sph/riemann wall 2
-pair_coeff * * parshikov-medin.materials aluminium-elastic aluminium-elastic
-run 0""", "wall 2 extrapolates the pressure of a fluid")
 
 
-def test_wall_particles_stay_outside_the_fix_group():
-    expect_error(TWO_TYPE_BOX + """pair_style sph/riemann wall 2
-pair_coeff * * liquids.materials water-c20 water-c20
+# a fluid's walls (pressure extrapolated) and a solid's (mirrors, examples/solid-wall)
+@pytest.mark.parametrize("materials", ["liquids.materials water-c20 water-c20",
+                                       "parshikov-medin.materials aluminium-elastic "
+                                       "aluminium-elastic"])
+def test_wall_particles_stay_outside_the_fix_group(materials):
+    expect_error(TWO_TYPE_BOX + f"""pair_style sph/riemann wall 2
+pair_coeff * * {materials}
 run 0""", "of wall type 2 (pair_style sph/riemann wall) is in its group 'all'")
