@@ -8,8 +8,10 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_store_atom.h"
 #include "lammps.h"
 #include "memory.h"
+#include "modify.h"
 #include "utils.h"
 
 #include <algorithm>
@@ -178,12 +180,15 @@ void AtomVecSPHRiemann::create_atom_post(int ilocal)
 }
 
 /* ----------------------------------------------------------------------
-   Atoms line: id type rho esph mass x y z [ix iy iz] [# sph/riemann T sxx syy szz sxy sxz syz]
-   The tail after '#' carries the temperature and the deviatoric stress: LAMMPS
-   checks that every line has the word count of fields_data_atom (or 3 more), so
-   optional columns can only follow a '#', which LAMMPS skips and passes on
-   here; files without it (all earlier ones) read as before, with T = S = 0.
-   Any other comment after '#' is ignored.
+   Atoms line: id type rho esph mass x y z [ix iy iz]
+     [# sph/riemann T sxx syy szz sxy sxz syz [A]]
+   The tail after '#' carries the temperature and the deviatoric stress, and
+   for pair_style sph/riemann volume entropy the particle's entropy function
+   A (kept here by atom ID until the pair takes it): LAMMPS checks that every
+   line has the word count of fields_data_atom (or 3 more), so optional
+   columns can only follow a '#', which LAMMPS skips and passes on here;
+   files without it (all earlier ones) read as before, with T = S = 0.  Any
+   other comment after '#' is ignored.
 ------------------------------------------------------------------------- */
 
 void AtomVecSPHRiemann::data_atom(double *coord, imageint imagetmp,
@@ -195,24 +200,29 @@ void AtomVecSPHRiemann::data_atom(double *coord, imageint imagetmp,
   while (k < values.size() && values[k][0] != '#') k++;
   if (k + 1 >= values.size() || values[k] != "#" || values[k + 1] != style_name) return;
   const std::size_t first = k + 2;
-  if (values.size() - first != 7)
+  const std::size_t count = values.size() - first;
+  if (count != 7 && count != 8)
     error->one(FLERR,
                "Atoms section of data file: atom {}: '# {}' must be followed by 7 values "
-               "(temperature sxx syy szz sxy sxz syz), not {}",
-               atom->tag[ilocal], style_name, values.size() - first);
-  double tail[7];
-  for (int m = 0; m < 7; m++) {
+               "(temperature sxx syy szz sxy sxz syz) or 8 (and the entropy function A), not {}",
+               atom->tag[ilocal], style_name, count);
+  double tail[8];
+  for (std::size_t m = 0; m < count; m++) {
     const std::string &word = values[first + m];
     if (!utils::is_double(word))
       error->one(FLERR, "Atoms section of data file: atom {}: '{}' after '# {}' is not a number",
                  atom->tag[ilocal], word, style_name);
     tail[m] = utils::numeric(FLERR, word, false, lmp);
-    if (!std::isfinite(tail[m]))
+    if (!std::isfinite(tail[m]) || (m == 7 && !(tail[m] > 0.0)))
       error->one(FLERR, "Atoms section of data file: atom {} has {} {}", atom->tag[ilocal],
-                 m == 0 ? "temperature" : "deviatoric stress", word);
+                 m == 0      ? "temperature"
+                     : m < 7 ? "deviatoric stress"
+                             : "entropy function A",
+                 word);
   }
   temperature[ilocal] = tail[0];
   for (int m = 0; m < 6; m++) sdev[ilocal][m] = tail[1 + m];
+  if (count == 8) data_entropy[atom->tag[ilocal]] = tail[7];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -288,22 +298,34 @@ void AtomVecSPHRiemann::pack_property_atom(int index, double *buf, int nvalues, 
 /* ----------------------------------------------------------------------
    write_data, on every rank: the Atoms values of fields_data_atom, and on
    rank 0 the temperature and deviator of every atom that has one (not
-   zero), for the '# sph/riemann' tail of its line (the buffer of
-   write_data has room for fields_data_atom only)
+   zero), and its entropy function A where pair_style sph/riemann volume
+   entropy keeps one, for the '# sph/riemann' tail of its line (the buffer
+   of write_data has room for fields_data_atom only)
 ------------------------------------------------------------------------- */
 
 void AtomVecSPHRiemann::pack_data(double **buf)
 {
   AtomVec::pack_data(buf);
   const int nlocal = atom->nlocal;
+  auto *store = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(entropy_store_id));
+  const double *const *entropy = store ? store->astore : nullptr;
+  // per atom: its ID, the count of its values (7 or 8) and the values
   std::vector<double> mine;
   for (int i = 0; i < nlocal; i++) {
-    bool any = temperature[i] != 0.0;
+    // A read from a data file that no pair has taken yet, else the pair's
+    const auto stashed = data_entropy.find(atom->tag[i]);
+    const double a = stashed != data_entropy.end() ? stashed->second
+        : entropy                                  ? entropy[i][0]
+                                                   : 0.0;
+    const bool has_entropy = a > 0.0;
+    bool any = has_entropy || temperature[i] != 0.0;
     for (int m = 0; m < 6; m++) any = any || sdev[i][m] != 0.0;
     if (!any) continue;
     mine.push_back(ubuf(atom->tag[i]).d);
+    mine.push_back(has_entropy ? 8.0 : 7.0);
     mine.push_back(temperature[i]);
     for (int m = 0; m < 6; m++) mine.push_back(sdev[i][m]);
+    if (has_entropy) mine.push_back(a);
   }
   const int nprocs = comm->nprocs;
   int count = mine.size();
@@ -320,10 +342,10 @@ void AtomVecSPHRiemann::pack_data(double **buf)
               0, world);
   data_tail.clear();
   if (comm->me == 0)
-    for (int n = 0; n < total; n += 8) {
-      std::array<double, 7> values;
-      for (int m = 0; m < 7; m++) values[m] = all[n + 1 + m];
-      data_tail[static_cast<tagint>(ubuf(all[n]).i)] = values;
+    for (int n = 0; n < total;) {
+      const auto values = static_cast<int>(all[n + 1]);
+      data_tail[static_cast<tagint>(ubuf(all[n]).i)].assign(&all[n + 2], &all[n + 2 + values]);
+      n += 2 + values;
     }
 }
 
@@ -342,7 +364,8 @@ void AtomVecSPHRiemann::pack_vel(double **buf)
    in the shortest form that reads back exactly (AtomVec prints 16 digits),
    so that write_data -> read_data round-trips bit for bit.  The fields are
    fields_data_atom: id type rho esph mass x y z, then the image flags, then
-   for atoms with a temperature or deviator '# sph/riemann T sxx syy szz sxy sxz syz'.
+   for atoms with a temperature or deviator '# sph/riemann T sxx syy szz sxy sxz syz', and
+   A after them where the atom has an entropy function.
 ------------------------------------------------------------------------- */
 
 void AtomVecSPHRiemann::write_data(FILE *fp, int n, double **buf)

@@ -10,8 +10,8 @@
 
 #include "atom_vec.h"
 
-#include <array>
 #include <unordered_map>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -40,6 +40,12 @@ class AtomVecSPHRiemann : public AtomVec {
   // the atom style of this LAMMPS instance, or nullptr when it is another one
   static AtomVecSPHRiemann *instance(class LAMMPS *);
 
+  // pair_style sph/riemann volume entropy: the ID of its fix STORE/ATOM (the entropy
+  // function A of each particle in column 0), and the A values that read_data found in the
+  // '# sph/riemann' tails of this rank's Atoms lines, by atom ID, until the pair takes them
+  static constexpr const char *entropy_store_id = "SPH_RIEMANN_ENTROPY";
+  std::unordered_map<tagint, double> data_entropy;
+
  private:
   double *rmass, *rho, *drho, *esph, *desph, *temperature;
   double **vest;
@@ -51,9 +57,9 @@ class AtomVecSPHRiemann : public AtomVec {
   int alias_custom(const std::string &name, int cols);
   void point_custom(int index, double **array);
 
-  // write_data: the temperature and deviator of the atoms that carry one, by atom ID,
-  // gathered on rank 0 for the '# sph/riemann' tail of their Atoms lines
-  std::unordered_map<tagint, std::array<double, 7>> data_tail;
+  // write_data: the temperature and deviator (and entropy function) of the atoms that carry
+  // one, by atom ID, gathered on rank 0 for the '# sph/riemann' tail of their Atoms lines
+  std::unordered_map<tagint, std::vector<double>> data_tail;
 };
 
 }    // namespace LAMMPS_NS

@@ -135,11 +135,12 @@ void PairSPHRiemann::init_style()
   // STORE/ATOM; A = 0: not set yet (prepare_volume_weights sets it)
   entropy_store = nullptr;
   if (volume_entropy) {
-    entropy_store_id = "SPH_RIEMANN_ENTROPY";
+    entropy_store_id = AtomVecSPHRiemann::entropy_store_id;
     entropy_store = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(entropy_store_id));
     if (!entropy_store)
       entropy_store = dynamic_cast<FixStoreAtom *>(
           modify->add_fix(entropy_store_id + " all STORE/ATOM 3 0 0 1"));
+    take_data_entropies();
   }
 
   type_gamma.assign(atom->ntypes + 1, 0.0);

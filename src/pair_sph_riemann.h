@@ -191,6 +191,7 @@ class PairSPHRiemann : public Pair {
   double *entropy_factor, *entropy_rate;
   std::vector<RiemannSPH::WeightedParticle> weighted;
   void prepare_volume_weights(int nall);
+  void take_data_entropies();
   void prepare_entropy_rates(int nall);
   void keep_entropy_rates();
   RiemannSPH::PairVolumeWeights volume_weights_of(int i, int j) const

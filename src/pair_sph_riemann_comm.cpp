@@ -10,6 +10,11 @@
 
 #include "atom.h"
 #include "atom_vec_sph_riemann.h"
+#include "comm.h"
+#include "fix_store_atom.h"
+
+#include <unordered_map>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace RiemannSPH;
@@ -153,4 +158,46 @@ void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
   int m = 0;
   for (int k = 0; k < n; k++)
     for (int c = 0; c < columns; c++) dst[list_[k]][c] += buf[m++];
+}
+
+/* ----------------------------------------------------------------------
+   volume entropy: the entropy functions that read_data found in the data
+   file's '# sph/riemann' tails (atom_vec_sph_riemann.cpp) go to the
+   particles, wherever they are now (a command after read_data may have
+   moved them to another rank): every rank's are gathered on all ranks, once
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::take_data_entropies()
+{
+  auto &found = AtomVecSPHRiemann::instance(lmp)->data_entropy;
+  std::vector<double> mine;
+  mine.reserve(2 * found.size());
+  for (const auto &entry : found) {
+    mine.push_back(ubuf(entry.first).d);
+    mine.push_back(entry.second);
+  }
+  found.clear();
+  const int nprocs = comm->nprocs;
+  int count = mine.size();
+  std::vector<int> counts(nprocs), displs(nprocs);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  int total = 0;
+  for (int p = 0; p < nprocs; p++) {
+    displs[p] = total;
+    total += counts[p];
+  }
+  if (total == 0) return;
+  std::vector<double> all(total);
+  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                 MPI_DOUBLE, world);
+  std::unordered_map<tagint, double> entropy;
+  for (int n = 0; n < total; n += 2) entropy[static_cast<tagint>(ubuf(all[n]).i)] = all[n + 1];
+  double **store = entropy_store->astore;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const auto it = entropy.find(atom->tag[i]);
+    if (it == entropy.end()) continue;
+    store[i][0] = it->second;    // A; its rate comes with the next force call
+    store[i][1] = 0.0;
+    store[i][2] = atom->rho[i];
+  }
 }

@@ -1,6 +1,6 @@
 """write_data -> read_data brings back the whole particle state bit for bit, including the
-temperature and the deviatoric stress (the '# sph/riemann' tail of the Atoms lines), on one
-and two ranks; data files without the tail (the format of earlier versions) still read; the
+temperature and the deviatoric stress (the '# sph/riemann' tail of the Atoms lines), and the
+entropy function of pair_style sph/riemann volume entropy, on one and two ranks; data files without the tail (the format of earlier versions) still read; the
 deviator and the pair force are per-atom arrays of Python's extract_atom (d2_sdev, d2_fsph)
 and of set."""
 
@@ -9,8 +9,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import (LMP, REPO, SMALL_AIR_BOX, clean_environment, commands, new_lammps,
-                      per_atom, run_lmp)
+from conftest import (LMP, REPO, SMALL_AIR_BOX, clean_environment, commands, gas_box_commands,
+                      new_lammps, per_atom, run_lmp)
 
 FIELDS = ("x", "v", "rho", "esph", "rmass", "type", "temperature", "d2_sdev")
 
@@ -105,7 +105,8 @@ def test_old_format_and_mixed_tails(tmp_path):
 
 @pytest.mark.parametrize("tail,message", [
     ("# sph/riemann 300 1 2 3", "must be followed by 7 values (temperature sxx syy szz sxy sxz "
-                                "syz), not 4"),
+                                "syz) or 8 (and the entropy function A), not 4"),
+    ("# sph/riemann 300 1 2 3 4 5 6 -2", "has entropy function A -2"),
     ("# sph/riemann 300 1 2 3 4 5 six", "'six' after '# sph/riemann' is not a number"),
 ])
 def test_malformed_tail(tmp_path, tail, message):
@@ -156,3 +157,56 @@ run 0 post no""")
     f = lmp.numpy.extract_atom("f")[:nlocal]
     np.testing.assert_array_equal(fsph, f)
     assert np.abs(fsph).max() > 0
+
+
+def volume_entropy_data(tmp_path, nprocs):
+    """A gas box with volume entropy after 100 steps, written to a data file."""
+    path = tmp_path / f"entropy{nprocs}.data"
+    run_lmp(gas_box_commands(scheme="kdk", extra_pair="volume entropy") +
+            f"run 100\nwrite_data {path}\n", tmp_path, nprocs=nprocs, name=f"in.e{nprocs}")
+    return path
+
+
+def entropy_column(path):
+    """{atom ID: A} of the Atoms lines' tails."""
+    atoms = path.read_text().split("Atoms # sph/riemann")[1].split("Velocities")[0]
+    return {int(l.split()[0]): float(l.split("#")[1].split()[8])
+            for l in atoms.splitlines() if "# sph/riemann" in l}
+
+
+def test_round_trip_with_entropy_function(tmp_path):
+    """The entropy function A of each particle (the pair's fix STORE/ATOM; it carries the
+    dissipation of the run, so it is not the A of the particle's e and rho) is the 8th value
+    of the tail: written on 1 and 2 ranks alike, read back and written again bit for bit
+    (before any run: read_data keeps it for the pair), and taken by the pair: after run 0
+    the file has the same A."""
+    one, two = volume_entropy_data(tmp_path, 1), volume_entropy_data(tmp_path, 2)
+    a = entropy_column(one)
+    natoms = int(next(l for l in one.read_text().splitlines() if l.endswith(" atoms")).split()[0])
+    assert len(a) == natoms and all(v > 0 for v in a.values())
+    assert entropy_column(two) == pytest.approx(a, rel=1e-12)
+    # the history: A differs from (gamma - 1) e / rho^(gamma - 1) of the written state
+    atoms = [l.split() for l in one.read_text().split("Atoms # sph/riemann")[1]
+             .split("Velocities")[0].splitlines() if "#" in l]
+    state = np.array([0.4 * float(w[3]) / float(w[2]) ** 0.4 for w in atoms])
+    written = np.array([a[int(w[0])] for w in atoms])
+    assert np.abs(written / state - 1).max() > 1e-6
+    again, ran = tmp_path / "again.data", tmp_path / "ran.data"
+    lmp = new_lammps()
+    try:
+        commands(lmp, f"""
+units si
+atom_style sph/riemann
+atom_modify map array
+read_data {one}
+write_data {again}
+pair_style sph/riemann volume entropy
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+neighbor 0.003 bin
+fix integrate all sph/riemann scheme kdk
+run 0
+write_data {ran}""")
+    finally:
+        lmp.close()
+    assert again.read_text().split("Atoms")[1] == one.read_text().split("Atoms")[1]
+    assert entropy_column(ran) == a
