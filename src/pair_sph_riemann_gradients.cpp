@@ -109,8 +109,10 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
       if (keep && rsq < 1.0e-20 * h * h) coincident_atoms_error(i, j);
       if (rsq <= 0.0) continue;
       const double r = std::sqrt(rsq);
-      const Vec3 e{d[0] / r, d[1] / r, d[2] / r};
+      // the pair direction, for a slipping pair only (fluids never form it here)
+      Vec3 e{0.0, 0.0, 0.0};
       if (slip) {
+        e = {d[0] / r, d[1] / r, d[2] / r};
         SolidParticle si = solid_particle(i), sj = solid_particle(j);
         if (wall_j) sj = mirror_image(si, sj, e);
         if (wall_i) si = mirror_image(sj, si, e);
