@@ -47,7 +47,8 @@ def section(tmp):
               "the fronts (method muscl's central gradient spreads the initial velocity step, "
               "section 13's elastic fronts), and kinetic plus internal energy stays at "
               "round-off. test_solid_wall.py asserts the plateau within 1 %%, the rebound "
-              "above 0.9 and the energy to 1e-12, and that two bar halves colliding head on "
-              "(the wall's plane of symmetry) give the same plateau." %
+              "above 0.9 and the energy to 1e-12; test_strength.py that two bar halves "
+              "colliding head on across a slipping contact (the wall's plane of symmetry) "
+              "hold the same plateau." %
               (100 * abs(fine["plateau"]), fine["rebound"]), ""]
     return lines

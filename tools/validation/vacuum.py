@@ -29,25 +29,30 @@ ALLOWANCE = 0.1       # core/neighbour_reach.h
 
 # the variants of each N: the example's own settings (the pair's default growth, runs of 10
 # steps each sizing the reach anew; chunk None: nothing passed), one run with the pair's
-# growth (it stops), one run with room to grow
-TORO_VARIANTS = ((DEFAULT_GROWTH, None), (DEFAULT_GROWTH, 0), (100, 0))
+# growth (it stops), one run with room to grow, and the example's with pair keywords added
+TORO_VARIANTS = ((DEFAULT_GROWTH, None, ""), (DEFAULT_GROWTH, 0, ""), (100, 0, ""),
+                 (DEFAULT_GROWTH, None, "volume entropy"))
 
 
 def toro(tmp):
     rows = []
     rho_star = exact_riemann.wave_pattern(TORO_LEFT, TORO_RIGHT)["rho_star_l"]
     for n in TORO_NS:
-        for growth, chunk in TORO_VARIANTS:
-            out = tmp / ("toro_%d_%s_%s" % (n, growth, chunk))
+        for growth, chunk, extra in TORO_VARIANTS:
+            out = tmp / ("toro_%d_%s_%s_%s" % (n, growth, chunk, extra.replace(" ", "_")))
             variables = [("case", "toro123"), ("N", n), ("out", out)]
             if chunk is not None:    # not the example's own settings
                 variables += [("growth", growth), ("chunk", chunk)]
+            if extra:
+                variables += [("extra", extra)]
             start = time.time()
             done = lammps.run_example("sod/in.sod", variables, check=False)
             wall = time.time() - start
             loops = lammps.loops(done.stdout)
-            row = {"n": n, "growth": growth, "runs": "one" if chunk == 0 else "of 10 steps",
-                   "example": chunk is None, "wall": wall, "steps": sum(l.steps for l in loops)}
+            runs = "one" if chunk == 0 else "of 10 steps"
+            row = {"n": n, "growth": growth, "runs": runs + (", " + extra if extra else ""),
+                   "extra": extra, "example": chunk is None and not extra, "wall": wall,
+                   "steps": sum(l.steps for l in loops)}
             stem = out / ("toro123_N%d_default_muscl" % n)
             if done.returncode != 0 or not stem.with_suffix(".json").exists():
                 row["error"] = lammps.error_line(done.stdout)
@@ -91,7 +96,9 @@ def shock2d(tmp):
 def sphere(tmp):
     rows = []
     # the last: kernel (47) at eta 1.3, method muscl's 3D gas default before Wendland C2 at 1.4
-    for limiter, extra in (("vanleer", ""), ("minmod", ""), ("vanleer", "kernel_shape cubic")):
+    # and the entropy-weighted volumes of the summed density (pair_style ... volume entropy)
+    for limiter, extra in (("vanleer", ""), ("minmod", ""), ("vanleer", "kernel_shape cubic"),
+                           ("vanleer", "volume entropy")):
         out = tmp / ("sphere_%s%s" % (limiter, extra.replace(" ", "_")))
         start = time.time()
         done = lammps.run_example("vacuum-sphere/in.vacuum-sphere",
@@ -153,7 +160,7 @@ def section(tmp):
                   "no" if "error" in spheres[1] else "yes"), ""]
     def pick(n, growth, runs):
         found = [r for r in toro_rows if r["n"] == n and r["growth"] == growth
-                 and r["runs"] == runs and "loop" in r]
+                 and r["runs"] == runs and not r["extra"] and "loop" in r]
         return found[0] if found else None
 
     parts, whole = pick(TORO_NS[-1], DEFAULT_GROWTH, "of 10 steps"), pick(TORO_NS[-1], 100, "one")
@@ -220,6 +227,14 @@ def section(tmp):
               "heat: their energy ends above the adiabatic value (the first-order contact "
               "dissipation at the edge), which the density and velocity errors above do not "
               "see.", ""]
+    ve = next((r for r in spheres if r["limiter"].endswith("volume entropy")), None)
+    if ve and "error" not in ve:
+        lines += ["With the entropy-weighted volumes (`volume entropy`, the last row; the Toro "
+                  "rows `volume entropy` above) the sphere expands to 10 R0 as well: velocity "
+                  "L1 %.4f against %.4f, density L1 inside 0.8 R %.4f against %.4f and the "
+                  "centre's density %.3f against %.3f of the default." % (ve["velocity_l1"], spheres[0]["velocity_l1"],
+                                       ve["density_l1_inner"], spheres[0]["density_l1_inner"],
+                                       ve["centre_density"], spheres[0]["centre_density"]), ""]
     lines += ["### LAMMPS's shock2d, method muscl: pairs per atom with the end particles grown",
               "", "`examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s -var "
               "growth G` (8 rows), G the growth the free ends need to reach t = 20. 'fixed "
