@@ -308,14 +308,15 @@ void PairSPHRiemann::eval()
         const bool wall_i = solid_wall && solid_wall[itype];
         const bool wall_j = solid_wall && solid_wall[type[j]];
         if (wall_i && wall_j) continue;
-        SolidParticle sa = si, sb = solid_particle(j);
+        SolidParticle sb = solid_particle(j), image_of_j{};
         [[maybe_unused]] const double *l_a = nullptr, *l_b = nullptr;
         if constexpr (RECONSTRUCT) {
           l_a = correction[wall_i ? j : i];
           l_b = correction[wall_j ? i : j];
         }
         if (wall_j) sb = mirror_image(si, sb, pair.e);
-        if (wall_i) sa = mirror_image(sb, si, pair.e);
+        if (wall_i) image_of_j = mirror_image(sb, si, pair.e);
+        const SolidParticle &sa = wall_i ? image_of_j : si;
         const SolidParticle &sj = sb;
         const bool slip = wall_i || wall_j || type_pair_slip[itype * (ntypes + 1) + type[j]];
         // method muscl: an open slipping contact is no pair (nor in the gradients)
