@@ -17,7 +17,10 @@
    only, ((v_j - v_i) . e) e, so that the normal compression across the
    contact is seen as within one body and the sliding is not; an open
    contact is left out (each body's particles there are at a free
-   surface).  The determinant floor is that of solids (core/gradient.h).  For method muscl's fluids the pass keeps the
+   surface).  A wall particle of solids (pair_style ... wall) is the mirror
+   image of its body partner: the pair counts in the body particle's sums
+   with twice its normal relative velocity, and the wall keeps no sums.  The
+   determinant floor is that of solids (core/gradient.h).  For method muscl's fluids the pass keeps the
    pairs it found within their support, with their distance and kernel
    derivative, and the pair loop walks those (its supports are the same:
    the diameters do not change in between).

@@ -29,7 +29,10 @@
    normal velocity: m_i dE_i/dt = -kd (U_i - U_mean), m_j dE_j/dt =
    kd (U_j - U_mean), so m_i dE_i + m_j dE_j = -(kd e) . (U_i - U_j).  The
    central part's work is the stress power sigma : grad v of each particle
-   (solid_gradient_terms.h), not a pair term.
+   (solid_gradient_terms.h), not a pair term.  Across a closed free-slip
+   contact the central part is projected on e (the gradients took the
+   pair's relative velocity along e only), and a wall particle is the
+   mirror image of its body partner (mirror_image).
 ------------------------------------------------------------------------- */
 
 #ifndef RIEMANN_SPH_CORE_SOLID_PAIR_TERMS_H
