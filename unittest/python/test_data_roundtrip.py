@@ -25,14 +25,19 @@ velocity all set v_vx 0 0
 """
 
 
-def read_back(path):
-    lmp = new_lammps()
-    try:
-        commands(lmp, f"""
+def read_commands(path):
+    return f"""
 units si
 atom_style sph/riemann
 atom_modify map array
-read_data {path}""")
+read_data {path}
+"""
+
+
+def read_back(path):
+    lmp = new_lammps()
+    try:
+        commands(lmp, read_commands(path))
         return {name: per_atom(lmp, name) for name in FIELDS}
     finally:
         lmp.close()
@@ -194,11 +199,7 @@ def test_round_trip_with_entropy_function(tmp_path):
     again, ran = tmp_path / "again.data", tmp_path / "ran.data"
     lmp = new_lammps()
     try:
-        commands(lmp, f"""
-units si
-atom_style sph/riemann
-atom_modify map array
-read_data {one}
+        commands(lmp, read_commands(one) + f"""
 write_data {again}
 pair_style sph/riemann volume entropy
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
