@@ -513,7 +513,10 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
   }
   compute_particle_states(nall);    // pressure, impedance (and T) of the density in use
   if (fluid_walls()) extrapolate_wall_pressures<DIM>();
-  if (gradient_fields())
+  if (gradient_fields() && solid_muscl())
+    planar ? compute_gradients<DIM, true, DIM == 2, true>()
+           : compute_gradients<DIM, true, false, true>();
+  else if (gradient_fields())
     planar ? compute_gradients<DIM, true, DIM == 2>() : compute_gradients<DIM, true, false>();
   else if (gradient_correction)
     planar ? compute_gradients<DIM, false, DIM == 2>() : compute_gradients<DIM, false, false>();

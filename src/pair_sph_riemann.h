@@ -225,7 +225,7 @@ class PairSPHRiemann : public Pair {
   void compute_particle_states(int nall);
   void apply_plane_stress();
   void grow_per_atom_arrays();
-  template <int DIM, bool FIELDS, bool PLANAR> void compute_gradients();
+  template <int DIM, bool FIELDS, bool PLANAR, bool BODIES = false> void compute_gradients();
   template <int DIM, bool PLANAR, bool WEIGHTED> double sum_density();
   double *density_sums;    // density summation: sum_j W_ij of each particle
   bool walls_on() const { return !wall_types.empty(); }

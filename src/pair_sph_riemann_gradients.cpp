@@ -47,7 +47,9 @@ using namespace RiemannSPH;
 // PLANAR: a 2d simulation, a plane at z = 0 (LAMMPS's 2d model has no z motion): the pass
 // sums the in-plane entries only, x and y of the separations and velocities; the z entries
 // stay 0 (callgrind, shock2d: the full 3-axis sums cost this pass half its instructions)
-template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradients()
+// BODIES: method muscl's solids, whose slipping contacts and walls take part in the sums as
+// below (compiled out of the fluids' pass)
+template <int DIM, bool FIELDS, bool PLANAR, bool BODIES> void PairSPHRiemann::compute_gradients()
 {
   const double *diameter = states->diameter;
   [[maybe_unused]] const double *pressure = states->pressure;
@@ -63,8 +65,8 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
   const double *rmass = atom->rmass, *rho = atom->rho;
   const int *type = atom->type;
   const int ntypes = atom->ntypes;
-  const bool bodies = solid_muscl();
-  const char *const solid_wall = solid_walls() ? type_wall.data() : nullptr;
+  constexpr bool bodies = BODIES;
+  const char *const solid_wall = BODIES && solid_walls() ? type_wall.data() : nullptr;
   // a solid particle for the open test of a slipping contact (bodies: sdev and impedance_t
   // exist)
   auto solid_particle = [&](int k) -> SolidParticle {
@@ -100,11 +102,13 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
       const int j = jlist[jj] & NEIGHMASK;
       // walls of solids (pair_style ... wall): mirrors of their body partners, no gradients
       // of their own
-      const bool wall_i = solid_wall && solid_wall[type[i]];
-      const bool wall_j = solid_wall && solid_wall[type[j]];
-      if (wall_i && wall_j) continue;
-      const bool slip =
-          bodies && (wall_i || wall_j || type_pair_slip[type[i] * (ntypes + 1) + type[j]]);
+      bool wall_i = false, wall_j = false, slip = false;
+      if constexpr (BODIES) {
+        wall_i = solid_wall && solid_wall[type[i]];
+        wall_j = solid_wall && solid_wall[type[j]];
+        if (wall_i && wall_j) continue;
+        slip = wall_i || wall_j || type_pair_slip[type[i] * (ntypes + 1) + type[j]];
+      }
       const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], PLANAR ? 0.0 : x[j][2] - x[i][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
@@ -179,11 +183,15 @@ template <int DIM, bool FIELDS, bool PLANAR> void PairSPHRiemann::compute_gradie
   }
   comm->forward_comm(this, COLUMNS);
 }
-template void PairSPHRiemann::compute_gradients<1, false, false>();
-template void PairSPHRiemann::compute_gradients<1, true, false>();
-template void PairSPHRiemann::compute_gradients<2, false, false>();
-template void PairSPHRiemann::compute_gradients<2, false, true>();
-template void PairSPHRiemann::compute_gradients<2, true, false>();
-template void PairSPHRiemann::compute_gradients<2, true, true>();
-template void PairSPHRiemann::compute_gradients<3, false, false>();
-template void PairSPHRiemann::compute_gradients<3, true, false>();
+template void PairSPHRiemann::compute_gradients<1, false, false, false>();
+template void PairSPHRiemann::compute_gradients<1, true, false, false>();
+template void PairSPHRiemann::compute_gradients<2, false, false, false>();
+template void PairSPHRiemann::compute_gradients<2, false, true, false>();
+template void PairSPHRiemann::compute_gradients<2, true, false, false>();
+template void PairSPHRiemann::compute_gradients<2, true, true, false>();
+template void PairSPHRiemann::compute_gradients<3, false, false, false>();
+template void PairSPHRiemann::compute_gradients<3, true, false, false>();
+template void PairSPHRiemann::compute_gradients<1, true, false, true>();
+template void PairSPHRiemann::compute_gradients<2, true, false, true>();
+template void PairSPHRiemann::compute_gradients<2, true, true, true>();
+template void PairSPHRiemann::compute_gradients<3, true, false, true>();
