@@ -233,6 +233,10 @@ class PairSPHRiemann : public Pair {
   // the mirror image of the body particle in each of its pairs (no wall pass)
   bool fluid_walls() const { return walls_on() && !strength_on; }
   bool solid_walls() const { return walls_on() && strength_on; }
+  // method muscl's solids: whether the slipping contact (or the wall) of particles i and j
+  // along e would pull (core/solid_pair_terms.h); out of line, off the pair loops' hot path
+  bool slip_contact_opens(int i, int j, bool wall_i, bool wall_j, double ex, double ey,
+                          double ez) const;
   // walls, per wall particle: the sums of (27) (2), its unit normal axis after the wall pass
   // (3, at 2; its pressure goes to 'pressure'), the moments of its wall neighbours (10)
   static constexpr int MOMENTS = 5;

@@ -308,19 +308,27 @@ void PairSPHRiemann::eval()
         const bool wall_i = solid_wall && solid_wall[itype];
         const bool wall_j = solid_wall && solid_wall[type[j]];
         if (wall_i && wall_j) continue;
-        SolidParticle sb = solid_particle(j), image_of_j{};
+        const SolidParticle own_j = solid_particle(j);
+        SolidParticle image;    // the wall side's mirror image, set for a wall pair only
+        const SolidParticle *side_i = &si, *side_j = &own_j;
+        if (wall_j) {
+          image = mirror_image(si, own_j, pair.e);
+          side_j = &image;
+        } else if (wall_i) {
+          image = mirror_image(own_j, si, pair.e);
+          side_i = &image;
+        }
+        const SolidParticle &sa = *side_i, &sb = *side_j, &sj = sb;
         [[maybe_unused]] const double *l_a = nullptr, *l_b = nullptr;
         if constexpr (RECONSTRUCT) {
           l_a = correction[wall_i ? j : i];
           l_b = correction[wall_j ? i : j];
         }
-        if (wall_j) sb = mirror_image(si, sb, pair.e);
-        if (wall_i) image_of_j = mirror_image(sb, si, pair.e);
-        const SolidParticle &sa = wall_i ? image_of_j : si;
-        const SolidParticle &sj = sb;
         const bool slip = wall_i || wall_j || type_pair_slip[itype * (ntypes + 1) + type[j]];
         // method muscl: an open slipping contact is no pair (nor in the gradients)
-        if (RECONSTRUCT && slip && slip_contact_open(sa, sb, pair.e)) continue;
+        if (RECONSTRUCT && slip &&
+            slip_contact_opens(i, j, wall_i, wall_j, pair.e.x, pair.e.y, pair.e.z))
+          continue;
         const SolidPairTerms t = RECONSTRUCT
             ? solid_gradient_pair_terms(sa, sb, pair, l_a, l_b, l_a + 12, l_b + 12, limiter_kind,
                                         slip)

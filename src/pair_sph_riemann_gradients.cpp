@@ -33,7 +33,6 @@
 #include "core/solid_pair_terms.h"
 
 #include "atom.h"
-#include "atom_vec_sph_riemann.h"
 #include "comm.h"
 #include "force.h"
 #include "neigh_list.h"
@@ -67,18 +66,6 @@ template <int DIM, bool FIELDS, bool PLANAR, bool BODIES> void PairSPHRiemann::c
   const int ntypes = atom->ntypes;
   constexpr bool bodies = BODIES;
   const char *const solid_wall = BODIES && solid_walls() ? type_wall.data() : nullptr;
-  // a solid particle for the open test of a slipping contact (bodies: sdev and impedance_t
-  // exist)
-  auto solid_particle = [&](int k) -> SolidParticle {
-    const double *const *sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
-    return {rmass[k],
-            rho[k],
-            states->pressure[k],
-            from_voigt(sdev[k]),
-            {vest[k][0], vest[k][1], vest[k][2]},
-            states->impedance[k],
-            states->impedance_t[k]};
-  };
   const double floor = bodies ? moment_determinant_floor_solid : moment_determinant_floor;
   // solids use the velocity gradient only (their density and pressure are not reconstructed);
   // fluids reconstruct the density only for solver exact (its columns stay 0 otherwise)
@@ -120,10 +107,7 @@ template <int DIM, bool FIELDS, bool PLANAR, bool BODIES> void PairSPHRiemann::c
       Vec3 e{0.0, 0.0, 0.0};
       if (slip) {
         e = {d[0] / r, d[1] / r, d[2] / r};
-        SolidParticle si = solid_particle(i), sj = solid_particle(j);
-        if (wall_j) sj = mirror_image(si, sj, e);
-        if (wall_i) si = mirror_image(sj, si, e);
-        if (slip_contact_open(si, sj, e)) continue;
+        if (slip_contact_opens(i, j, wall_i, wall_j, e.x, e.y, e.z)) continue;
       }
       const double dw = kernel_derivative<DIM>(r, h, shape);
       if (keep) supported_pairs.push_back({j, r, dw});

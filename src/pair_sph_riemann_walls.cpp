@@ -18,7 +18,9 @@
 
 #include "pair_sph_riemann.h"
 
+#include "atom_vec_sph_riemann.h"
 #include "core/kernel.h"
+#include "core/solid_pair_terms.h"
 #include "core/wall_pressure.h"
 
 #include "atom.h"
@@ -142,6 +144,33 @@ template <int DIM> void PairSPHRiemann::extrapolate_wall_pressures()
     wall_normal_axis<DIM>(state + MOMENTS, state + 2);
   }
   comm->forward_comm(this, 4);    // the pressure and the normal
+}
+
+/* ----------------------------------------------------------------------
+   solids: the open test of a slipping pair, a wall particle being the
+   mirror image of its body partner (the gradient pass and the pair loop
+   ask it of every slipping pair, the same states in both)
+------------------------------------------------------------------------- */
+
+bool PairSPHRiemann::slip_contact_opens(int i, int j, bool wall_i, bool wall_j, double ex,
+                                        double ey, double ez) const
+{
+  const double *const *sdev = AtomVecSPHRiemann::instance(lmp)->sdev;
+  const double *const *vest = atom->vest;
+  auto particle = [&](int k) -> SolidParticle {
+    return {atom->rmass[k],
+            atom->rho[k],
+            states->pressure[k],
+            from_voigt(sdev[k]),
+            {vest[k][0], vest[k][1], vest[k][2]},
+            states->impedance[k],
+            states->impedance_t[k]};
+  };
+  const Vec3 e{ex, ey, ez};
+  SolidParticle si = particle(i), sj = particle(j);
+  if (wall_j) sj = mirror_image(si, sj, e);
+  if (wall_i) si = mirror_image(sj, si, e);
+  return slip_contact_open(si, sj, e);
 }
 
 template void PairSPHRiemann::extrapolate_wall_pressures<1>();
