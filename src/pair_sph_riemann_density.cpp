@@ -15,7 +15,9 @@
    particle spacing, where a continuity equation integrated with SPH
    divergences drifts from it (doc/theory.md section 15).  At a free surface the sum
    loses part of its support: the density of the outermost particles is
-   low (about 0.75 of the bulk in 1D at eta = 1).
+   low (about 0.75 of the bulk in 1D at eta = 1).  With volume entropy the
+   sum weights each neighbour by core/volume_weights.h, from each particle's
+   entropy function, which the functions at the end of this file keep.
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_riemann.h"
@@ -24,8 +26,10 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "fix_store_atom.h"
 #include "force.h"
 #include "neigh_list.h"
+#include "update.h"
 
 #include <algorithm>
 #include <cmath>
@@ -104,3 +108,75 @@ template double PairSPHRiemann::sum_density<1, false, true>();
 template double PairSPHRiemann::sum_density<2, false, true>();
 template double PairSPHRiemann::sum_density<2, true, true>();
 template double PairSPHRiemann::sum_density<3, false, true>();
+
+/* ----------------------------------------------------------------------
+   volume entropy (core/volume_weights.h): the weights of this force call,
+   from each particle's entropy function A and its last density and energy
+   (kept: the setup of a run that continues one weighs as the last step did).
+   A follows the particle's dissipation: the rate the last force call
+   found (keep_entropy_rates) over the step taken since, A decreasing by at
+   most half in a step (the dissipation of one particle is negative where
+   the contact flux moves energy to its neighbour).  An ideal-gas particle
+   without A (a new simulation, new atoms, a data file) takes
+   A = (gamma - 1) e / rho^(gamma - 1) of the density it has; the ghosts
+   get A by a forward communication.  A setup advances nothing: run N then
+   run M is run N + M
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::prepare_volume_weights(int nall)
+{
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  const double *rho = atom->rho, *esph = atom->esph, *rmass = atom->rmass;
+  double **store = entropy_store->astore;
+  const double dt = update->dt;
+  const bool advance = !update->setupflag || setup_at_start();
+  for (int i = 0; i < nlocal; i++) {
+    entropy_states[i][0] = entropy_states[i][1] = 0.0;
+    if (material_of_type(type[i]).eos != EosKind::IDEAL_GAS) continue;
+    if (!(store[i][0] > 0.0)) {
+      store[i][1] = 0.0;
+      store[i][2] = rho[i];
+      if (esph[i] > 0.0) store[i][0] = entropy_function(type_gamma[type[i]], rho[i], esph[i]);
+    } else if (advance) {
+      if (!update->setupflag)
+        store[i][0] = std::max(store[i][0] + dt * store[i][1], 0.5 * store[i][0]);
+      store[i][2] = rho[i];
+    }
+    entropy_states[i][0] = store[i][0];
+    entropy_states[i][1] = store[i][2];
+  }
+  comm_payload = CommPayload::ENTROPY;
+  comm->forward_comm(this, 2);
+  // (a particle without A, every one that is not an ideal gas, is not weighted)
+  weighted.resize(nall);
+  for (int i = 0; i < nall; i++)
+    weighted[i] = weighted_particle(rmass[i], type_gamma[type[i]], entropy_states[i][0],
+                                    entropy_states[i][1], esph[i]);
+}
+
+// dA/dt = (gamma - 1) rho^(1 - gamma) times the dissipation of the pair loop, of the density
+// just summed
+void PairSPHRiemann::prepare_entropy_rates(int nall)
+{
+  const int *type = atom->type;
+  for (int i = 0; i < nall; i++) {
+    entropy_rate[i] = 0.0;
+    entropy_factor[i] = material_of_type(type[i]).eos == EosKind::IDEAL_GAS
+        ? entropy_per_energy(type_gamma[type[i]], atom->rho[i])
+        : 0.0;
+  }
+}
+
+// the rates of the owned particles, complete after the ghosts' sums, kept with the atoms for
+// the next force call (a setup that continues a run keeps the last step's)
+void PairSPHRiemann::keep_entropy_rates()
+{
+  if (force->newton_pair) {
+    comm_payload = CommPayload::ENTROPY_RATE;
+    comm->reverse_comm(this, 1);
+  }
+  if (update->setupflag && !setup_at_start()) return;
+  double **store = entropy_store->astore;
+  for (int i = 0; i < atom->nlocal; i++) store[i][1] = entropy_rate[i];
+}
