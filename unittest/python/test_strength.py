@@ -516,3 +516,23 @@ def test_muscl_head_on_collision_across_a_slipping_contact(interface):
         assert separation > 2 * 0.9
     else:
         assert abs(separation) < 2 * 0.1
+
+
+def test_slipping_contact_on_one_and_two_ranks(tmp_path):
+    """The head-on halves above in free slip on 1 and 2 MPI ranks (the contact's pairs cross
+    the ranks' boundary: the open test and the projected gradients see ghost states): the
+    same positions, velocities and stresses to round-off (1e-10 of each field's scale)."""
+    text = HALVES.replace("{interface}", "slip") + """
+fix integrate all sph/riemann tstop 6e-6
+fix stop all halt 1 v_t >= 5.999999e-6 error continue
+run 1000
+write_dump all custom {out} id x y z vx v_sigma modify sort id format float %.17g
+"""
+
+    def by_place(cols):    # create_atoms numbers the particles by rank: match them by place
+        return np.lexsort([np.floor(np.asarray(cols[k]) / 0.001) for k in ("z", "y", "x")])
+
+    one, two = one_and_two_ranks(text, tmp_path, ("x", "vx", "v_sigma"), order=by_place)
+    scale = np.abs(one).max(axis=1, keepdims=True)
+    assert np.all(np.abs(one - two) <= 1e-10 * scale)
+    assert np.abs(one[1]).max() > 0.5    # the impact happened
