@@ -318,7 +318,7 @@ void PairSPHRiemann::eval()
           image = mirror_image(own_j, si, pair.e);
           side_i = &image;
         }
-        const SolidParticle &sa = *side_i, &sb = *side_j, &sj = sb;
+        const SolidParticle &sa = *side_i, &sj = *side_j;
         [[maybe_unused]] const double *l_a = nullptr, *l_b = nullptr;
         if constexpr (RECONSTRUCT) {
           l_a = correction[wall_i ? j : i];
@@ -330,9 +330,9 @@ void PairSPHRiemann::eval()
             slip_contact_opens(i, j, wall_i, wall_j, pair.e.x, pair.e.y, pair.e.z))
           continue;
         const SolidPairTerms t = RECONSTRUCT
-            ? solid_gradient_pair_terms(sa, sb, pair, l_a, l_b, l_a + 12, l_b + 12, limiter_kind,
+            ? solid_gradient_pair_terms(sa, sj, pair, l_a, l_b, l_a + 12, l_b + 12, limiter_kind,
                                         slip)
-            : solid_contact_pair_terms(sa, sb, pair, slip);
+            : solid_contact_pair_terms(sa, sj, pair, slip);
         if (t.open) continue;
         // a pair force on i (-force on j) and the energy rates of both
         auto add_pair_terms = [&](const Vec3 &force, double de_i, double de_j) {

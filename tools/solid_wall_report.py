@@ -27,11 +27,11 @@ def errors(out, speed, length, wave_speed, density, spacing):
     plateau = -density * wave_speed * speed
     history = np.loadtxt(Path(out) / "wall_history.txt", ndmin=2)
     t, v, ke, eint = history.T
-    _, t1, c = dumps.read_last_snapshot(Path(out) / "wall_t1.dump")
+    _, _, c = dumps.read_last_snapshot(Path(out) / "wall_t1.dump")    # written at t1
     bar = c["type"] == 1
     x, vx, sigma = c["x"][bar], c["vx"][bar], c["v_sigma"][bar]
     face = x.min() - 0.5 * spacing                     # the wall's face: the bar's first layer
-    t1 = 0.5 * length / wave_speed
+    t1 = 0.5 * length / wave_speed                     # the input's L / (2 C^l)
     reach = wave_speed * t1
     behind = (x - face > 2.0 * spacing) & (x - face < 0.5 * reach)
     exact = np.where(x - face < reach, plateau, 0.0)
