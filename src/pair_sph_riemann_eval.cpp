@@ -187,6 +187,9 @@ void PairSPHRiemann::eval()
 {
   const double *pressure = states->pressure;
   const double *impedance = states->impedance;
+  // C = impedance / rho (fluids; C^l = impedance / rho with strength), stored: the
+  // two-shock solver's sides take it without a division per pair
+  [[maybe_unused]] const double *sound_speed = states->sound_speed;
   [[maybe_unused]] const double *impedance_t = states->impedance_t;
   [[maybe_unused]] const double *temperature = states->temperature;
   const double *diameter = states->diameter;
@@ -443,9 +446,9 @@ void PairSPHRiemann::eval()
             star = acoustic_contact({u_l, p_l, pi.impedance}, {u_r, p_r, pj.impedance});
         } else if constexpr (SOLVER == TWO_SHOCK) {
           const int jtype = type[j];
-          star = two_shock_contact({rho_l, u_l, p_l, pi.impedance / pi.rho, type_shock_a[itype],
+          star = two_shock_contact({rho_l, u_l, p_l, sound_speed[i], type_shock_a[itype],
                                     type_shock_b[itype], type_pressure_floor[itype]},
-                                   {rho_r, u_r, p_r, pj.impedance / pj.rho, type_shock_a[jtype],
+                                   {rho_r, u_r, p_r, sound_speed[j], type_shock_a[jtype],
                                     type_shock_b[jtype], type_pressure_floor[jtype]});
         } else {
           star = acoustic_contact({u_l, p_l, pi.impedance}, {u_r, p_r, pj.impedance});

@@ -84,6 +84,7 @@ template <int DIM, bool FIELDS, bool PLANAR, bool BODIES> void PairSPHRiemann::c
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     double *gi = gradients[i];
+    const double volume_i = rmass[i] / rho[i];    // V_i = m_i / rho_i, once per particle
     if (keep) supported_begin[ii] = static_cast<int>(supported_pairs.size());
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -112,7 +113,7 @@ template <int DIM, bool FIELDS, bool PLANAR, bool BODIES> void PairSPHRiemann::c
       const double dw = kernel_derivative<DIM>(r, h, shape);
       if (keep) supported_pairs.push_back({j, r, dw});
       const double c = -dw / (h * r);    // |W'| / (h r)
-      const double wi = rmass[j] / rho[j] * c, wj = rmass[i] / rho[i] * c;
+      const double wi = rmass[j] / rho[j] * c, wj = volume_i * c;
       const bool i_sums = !wall_i;    // a wall keeps no sums
       const bool j_sums = (newton || j < nlocal) && !wall_j;
       double *gj = gradients[j];

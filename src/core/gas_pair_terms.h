@@ -53,13 +53,12 @@ struct GasPairTerms {
 
 // The density rates of a pair into T: (14) with the contact velocity U* (CONTACT), or (6)
 // with the pair means (MEAN); dw_h = W'/h.  The pair terms of both work forms use them.
+// (inv_rho_i, inv_rho_j: 1/rho of both, which the callers need too)
 template <ContinuityForm FORM = ContinuityForm::CONTACT>
 inline void set_density_rates(const GasParticle &pi, const GasParticle &pj,
                               const ContactState &star, double dw_h, double continuity_factor,
-                              GasPairTerms &t)
+                              double inv_rho_i, double inv_rho_j, GasPairTerms &t)
 {
-  const double inv_rho_i = 1.0 / pi.rho;
-  const double inv_rho_j = 1.0 / pj.rho;
   if constexpr (FORM == ContinuityForm::MEAN) {
     const double half_factor = 0.5 * continuity_factor;    // (6) is (14) with U* -> mean U
     const double du = pi.velocity_r - pj.velocity_r;
@@ -91,7 +90,7 @@ inline GasPairTerms gas_pair_terms(const GasParticle &pi, const GasParticle &pj,
   const double inv_rho_i = 1.0 / pi.rho;
   const double inv_rho_j = 1.0 / pj.rho;
   t.force_r = 2.0 * pi.mass * pj.mass * star.pressure * inv_rho_i * inv_rho_j * dw_h;
-  set_density_rates<FORM>(pi, pj, star, dw_h, continuity_factor, t);
+  set_density_rates<FORM>(pi, pj, star, dw_h, continuity_factor, inv_rho_i, inv_rho_j, t);
   t.de_i = -t.force_r * rel_i / pi.mass;
   t.de_j = t.force_r * rel_j / pj.mass;
   return t;
@@ -158,14 +157,17 @@ inline ContactState mean_contact(const GasParticle &pi, const GasParticle &pj)
 ------------------------------------------------------------------------- */
 
 // phi of the header: the share of the contact flux in a gas pair's work
+// (the softer side's rho C^2 = Z^2 / rho found by comparing Z_i^2 rho_j with Z_j^2 rho_i,
+// and step / (step + Z^2 / rho) taken as step rho / (step rho + Z^2): one division, not three)
 inline double contact_flux_weight(const GasParticle &pi, const GasParticle &pj)
 {
   const double step = std::fabs(pi.pressure - pj.pressure);
-  const double stiffness = std::min(pi.impedance * pi.impedance / pi.rho,
-                                    pj.impedance * pj.impedance / pj.rho);    // rho C^2
-  const double sum = step + stiffness;
+  const double zi2 = pi.impedance * pi.impedance, zj2 = pj.impedance * pj.impedance;
+  const bool i_softer = zi2 * pj.rho <= zj2 * pi.rho;
+  const double scaled_step = step * (i_softer ? pi.rho : pj.rho);
+  const double sum = scaled_step + (i_softer ? zi2 : zj2);
   if (!(sum > 0.0)) return 0.0;
-  const double strength = step / sum;
+  const double strength = scaled_step / sum;
   return strength * strength;
 }
 
@@ -181,11 +183,12 @@ inline GasPairTerms volume_gas_pair_terms(const GasParticle &pi, const GasPartic
 {
   GasPairTerms t;
   t.contact = star;
-  set_density_rates<FORM>(pi, pj, star, dw / h, continuity_factor, t);
-  const double vi = pi.mass / pi.rho, vj = pj.mass / pj.rho;
+  const double inv_rho_i = 1.0 / pi.rho, inv_rho_j = 1.0 / pj.rho, dw_h = dw / h;
+  set_density_rates<FORM>(pi, pj, star, dw_h, continuity_factor, inv_rho_i, inv_rho_j, t);
+  const double vi = pi.mass * inv_rho_i, vj = pj.mass * inv_rho_j;
   const double vi2 = vi * vi * w_ij, vj2 = vj * vj * w_ji;
   const double phi = contact_flux_weight(pi, pj);
-  t.force_r = star.pressure * ((1.0 - phi) * (vi2 + vj2) + phi * 2.0 * vi * vj) * dw / h;
+  t.force_r = star.pressure * ((1.0 - phi) * (vi2 + vj2) + phi * 2.0 * vi * vj) * dw_h;
   const double theta_i = vi2 / (vi2 + vj2);
   const double u_volume = (1.0 - theta_i) * pi.velocity_r + theta_i * pj.velocity_r;
   const double u_split = u_volume + phi * (star.velocity - u_volume);

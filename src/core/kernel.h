@@ -27,6 +27,20 @@ template <int DIM> inline double kernel_inverse_norm(double h)
     return 1.0 / (pi * h * h * h);
 }
 
+// 1/N of eq. (47) from 1/h (the pair loops form 1/h once and take phi = r (1/h) and
+// 1/N with multiplications, one division per kernel value instead of two)
+template <int DIM> inline double kernel_inverse_norm_of_inverse(double inv_h)
+{
+  static_assert(DIM >= 1 && DIM <= 3, "kernel dimension must be 1, 2 or 3");
+  constexpr double pi = 3.14159265358979323846;
+  if constexpr (DIM == 1)
+    return inv_h * (1.0 / 1.5);
+  else if constexpr (DIM == 2)
+    return inv_h * inv_h * (1.0 / (0.7 * pi));
+  else
+    return inv_h * inv_h * inv_h * (1.0 / pi);
+}
+
 // Shape of eq. (47) without the normalisation: N * W(phi), phi = r/h.
 inline double cubic_spline_shape(double phi)
 {
@@ -72,6 +86,18 @@ template <int DIM> inline double wendland_inverse_norm(double h)
     return 21.0 / (16.0 * pi * h * h * h);
 }
 
+// the same from 1/h
+template <int DIM> inline double wendland_inverse_norm_of_inverse(double inv_h)
+{
+  constexpr double pi = 3.14159265358979323846;
+  if constexpr (DIM == 1)
+    return inv_h * (5.0 / 8.0);
+  else if constexpr (DIM == 2)
+    return inv_h * inv_h * (7.0 / (4.0 * pi));
+  else
+    return inv_h * inv_h * inv_h * (21.0 / (16.0 * pi));
+}
+
 // Wendland C2 shape without its normalisation, as a function of phi = r/h (support 2).
 template <int DIM> inline double wendland_shape(double phi)
 {
@@ -99,12 +125,14 @@ template <int DIM> inline double wendland_shape_derivative(double phi)
 // cubic default on the 3D gas box); called, the cubic path keeps its code
 template <int DIM> [[gnu::noinline]] double wendland_value(double r, double h)
 {
-  return wendland_shape<DIM>(r / h) * wendland_inverse_norm<DIM>(h);
+  const double inv_h = 1.0 / h;
+  return wendland_shape<DIM>(r * inv_h) * wendland_inverse_norm_of_inverse<DIM>(inv_h);
 }
 
 template <int DIM> [[gnu::noinline]] double wendland_derivative(double r, double h)
 {
-  return wendland_shape_derivative<DIM>(r / h) * wendland_inverse_norm<DIM>(h);
+  const double inv_h = 1.0 / h;
+  return wendland_shape_derivative<DIM>(r * inv_h) * wendland_inverse_norm_of_inverse<DIM>(inv_h);
 }
 
 // W_ij of eq. (47), or of the Wendland C2 kernel.
@@ -112,7 +140,8 @@ template <int DIM>
 inline double kernel_value(double r, double h, KernelShape shape = KernelShape::CUBIC)
 {
   if (shape == KernelShape::WENDLAND) return wendland_value<DIM>(r, h);
-  return cubic_spline_shape(r / h) * kernel_inverse_norm<DIM>(h);
+  const double inv_h = 1.0 / h;
+  return cubic_spline_shape(r * inv_h) * kernel_inverse_norm_of_inverse<DIM>(inv_h);
 }
 
 // W'_ij = dW/dphi of eqs. (6)-(16); grad_i W_ij = W' (r_i - r_j) / (h |r_i - r_j|), eq. (5).
@@ -120,7 +149,8 @@ template <int DIM>
 inline double kernel_derivative(double r, double h, KernelShape shape = KernelShape::CUBIC)
 {
   if (shape == KernelShape::WENDLAND) return wendland_derivative<DIM>(r, h);
-  return cubic_spline_shape_derivative(r / h) * kernel_inverse_norm<DIM>(h);
+  const double inv_h = 1.0 / h;
+  return cubic_spline_shape_derivative(r * inv_h) * kernel_inverse_norm_of_inverse<DIM>(inv_h);
 }
 
 // Support radius of the kernel in units of h.

@@ -76,16 +76,33 @@ enum class Limiter { NONE, MINMOD, VAN_LEER, MC, UNLIMITED };
 }
 
 // The limited half-step change psi(r) Delta / 2 that takes a particle's value to the
-// contact point, r = (2 delta - Delta) / Delta, in a form without a division by Delta
-// (Delta = 0: no change).  delta = grad q . dr of that particle, Delta = q_j - q_i with
-// the same orientation.
+// contact point, r = a / Delta with a = 2 delta - Delta its backward difference (Delta = 0:
+// no change).  delta = grad q . dr of that particle, Delta = q_j - q_i with the same
+// orientation.  Where a and Delta have one sign (r > 0) each limiter's psi(r) Delta / 2
+// is written in a and Delta without the ratio r: minmod's the one of a / 2 and Delta / 2
+// nearer 0, van Leer's a Delta / (a + Delta), MC's the smallest in size of a, (a + Delta)
+// / 4 and Delta; the same values as limiter_function (to round-off) with one division
+// (van Leer) or none where r takes two (the pair loop calls this four times per pair).
 [[gnu::always_inline]] inline double limited_half_slope(Limiter limiter, double delta,
                                                         double pair_difference)
 {
   if (limiter == Limiter::UNLIMITED) return 0.5 * delta;
   const double backward = 2.0 * delta - pair_difference;
   if (limiter == Limiter::NONE || !(backward * pair_difference > 0.0)) return 0.0;
-  return 0.5 * limiter_function(limiter, backward / pair_difference) * pair_difference;
+  switch (limiter) {
+    case Limiter::MINMOD:
+      return 0.5 * (std::fabs(backward) < std::fabs(pair_difference) ? backward : pair_difference);
+    case Limiter::VAN_LEER:
+      return backward * pair_difference / (backward + pair_difference);
+    case Limiter::MC: {
+      const double size =
+          std::min({std::fabs(backward), 0.25 * std::fabs(backward + pair_difference),
+                    std::fabs(pair_difference)});
+      return pair_difference > 0.0 ? size : -size;
+    }
+    default:
+      return 0.5 * limiter_function(limiter, backward / pair_difference) * pair_difference;
+  }
 }
 
 struct PairStates {

@@ -93,9 +93,10 @@ inline ContactState two_shock_contact(const ShockSide &left, const ShockSide &ri
     const double slope = slope_l + slope_r;
     if (!(slope > 0.0)) break;    // no impedance on either side
     solved = true;
-    const double du = (pl - pr) / slope;
+    const double inv_slope = 1.0 / slope;
+    const double du = (pl - pr) * inv_slope;
     u += du;
-    pressure = (slope_r * pl + slope_l * pr) / slope;
+    pressure = (slope_r * pl + slope_l * pr) * inv_slope;
     if (std::fabs(du) <= tolerance * scale) break;
   }
   if (solved) {

@@ -222,6 +222,17 @@ TEST(VolumeGasPairTerms, WeakStepsTakeASecondOrderShare)
   EXPECT_LT(contact_flux_weight(i, j), 1e-6);
 }
 
+// The softer side is the one of lower rho C^2 = Z^2 / rho, whichever has the lower
+// impedance or density: a dense cold gas against a light hot one, both ways round
+TEST(VolumeGasPairTerms, FluxWeightTakesTheSofterSide)
+{
+  const GasParticle dense = particle(1.0, 8.0, 1.0, std::sqrt(1.4 / 8.0), 0.0);       // rho C^2 1.4
+  const GasParticle light = particle(1.0, 0.125, 0.25, std::sqrt(1.4 * 2.0), 0.0);    // 0.35
+  const double strength = 0.75 / (0.75 + 1.4 * 0.25);
+  EXPECT_NEAR(contact_flux_weight(dense, light), strength * strength, 1e-15);
+  EXPECT_NEAR(contact_flux_weight(light, dense), strength * strength, 1e-15);
+}
+
 // A uniform translation does no work and exchanges nothing
 TEST(VolumeGasPairTerms, GalileanInvariant)
 {

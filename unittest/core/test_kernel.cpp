@@ -152,6 +152,25 @@ TEST(Kernel, ContinuousAtKnotsAndVanishesAtSupport)
   for (double phi = 0.0; phi < 2.0; phi += 0.01) EXPECT_LE(cubic_spline_shape_derivative(phi), 0.0);
 }
 
+// The norms from 1/h (the pair loops' one division per kernel value) are those from h
+TEST(Kernel, NormsFromTheInverseSmoothingLength)
+{
+  for (double h : {1e-6, 0.37, 1.0, 2.5e3}) {
+    EXPECT_NEAR(kernel_inverse_norm_of_inverse<1>(1.0 / h), kernel_inverse_norm<1>(h),
+                1e-15 * kernel_inverse_norm<1>(h));
+    EXPECT_NEAR(kernel_inverse_norm_of_inverse<2>(1.0 / h), kernel_inverse_norm<2>(h),
+                1e-15 * kernel_inverse_norm<2>(h));
+    EXPECT_NEAR(kernel_inverse_norm_of_inverse<3>(1.0 / h), kernel_inverse_norm<3>(h),
+                1e-15 * kernel_inverse_norm<3>(h));
+    EXPECT_NEAR(wendland_inverse_norm_of_inverse<1>(1.0 / h), wendland_inverse_norm<1>(h),
+                1e-15 * wendland_inverse_norm<1>(h));
+    EXPECT_NEAR(wendland_inverse_norm_of_inverse<2>(1.0 / h), wendland_inverse_norm<2>(h),
+                1e-15 * wendland_inverse_norm<2>(h));
+    EXPECT_NEAR(wendland_inverse_norm_of_inverse<3>(1.0 / h), wendland_inverse_norm<3>(h),
+                1e-15 * wendland_inverse_norm<3>(h));
+  }
+}
+
 TEST(Kernel, NormMatchesPaper)
 {
   const double h = 0.7;

@@ -30,6 +30,27 @@ TEST(Reconstruction, NoLimiterIsFirstOrder)
   EXPECT_EQ(s.right, 5.0);
 }
 
+// The pair loop's half slopes (minmod and MC without a division, van Leer with one) are
+// psi(r) Delta / 2 of Sweby's functions, r = (2 delta - Delta) / Delta, to round-off, over
+// both signs and twelve decades of the ratio
+TEST(Reconstruction, HalfSlopesAreTheLimiterFunctions)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> exponent(-6.0, 6.0), sign(-1.0, 1.0);
+  for (Limiter lim : limited) {
+    for (int k = 0; k < 2000; k++) {
+      const double difference = (sign(rng) < 0.0 ? -1.0 : 1.0) * std::pow(10.0, exponent(rng));
+      const double ratio = (sign(rng) < 0.0 ? -1.0 : 1.0) * std::pow(10.0, exponent(rng));
+      const double delta = 0.5 * (ratio + 1.0) * difference;    // backward = ratio Delta
+      const double r = (2.0 * delta - difference) / difference;
+      const double expected = 0.5 * limiter_function(lim, r) * difference;
+      EXPECT_NEAR(limited_half_slope(lim, delta, difference), expected,
+                  1e-14 * std::fabs(difference))
+          << "limiter " << static_cast<int>(lim) << " r " << r;
+    }
+  }
+}
+
 // Sweby's closed forms: minmod max(0, min(1, r)), van Leer 2r/(1 + r), MC
 // max(0, min(2r, (1 + r)/2, 2)), all zero for r <= 0 (an extremum).
 TEST(Reconstruction, LimiterFunctionsClosedForms)
