@@ -98,14 +98,60 @@ def splice_section(old, new, name, date):
     return head + [note, ""] + old[summary:start] + new + [""] + old[end:]
 
 
+TARGETS_TITLE = "Targets of the open issues, as the sections below measure them (collected from their tables):"
+TARGET_HEADER = "| target | measured | met |"
+
+
+def target_summary(lines):
+    """The summary table of every section's target table ("| target | measured | met |"):
+    its rows with the section they come from, and the count met and missed."""
+    rows, section = [], None
+    k = 0
+    while k < len(lines):
+        line = lines[k]
+        if line.startswith("## "):
+            section = line.split()[1].rstrip(".")
+        if line == TARGET_HEADER and section is not None:
+            k += 2    # the header and its separator
+            while k < len(lines) and lines[k].startswith("|"):
+                rows.append("| %s %s" % (section, lines[k]))
+                k += 1
+            continue
+        k += 1
+    if not rows:
+        return []
+    verdicts = [row.rstrip(" |").rsplit("|", 1)[-1].strip() for row in rows]
+    return [TARGETS_TITLE, "", "| section | target | measured | met |", "|---|---|---|---|"] + rows + [
+        "", "%d met, %d missed, %d reported without a verdict (the sections say why)." % (
+            verdicts.count("yes"), verdicts.count("no"),
+            len(verdicts) - verdicts.count("yes") - verdicts.count("no")), ""]
+
+
+def with_target_summary(lines):
+    """LINES with the target summary (target_summary) right after the "Summary:" paragraph,
+    in place of an earlier one."""
+    summary = next(k for k, line in enumerate(lines) if line.startswith("Summary:"))
+    first = next(k for k in range(summary, len(lines)) if lines[k].startswith("## "))
+    head = lines[:summary + 1]
+    between = lines[summary + 1:first]
+    if TARGETS_TITLE in between:    # drop the earlier table, up to the blank line after its count
+        start = between.index(TARGETS_TITLE)
+        end = next((k for k in range(start, len(between)) if between[k].endswith(
+            "(the sections say why).")), len(between) - 1)
+        between = between[:start] + between[end + 1:]
+    while between and between[0] == "":
+        between = between[1:]
+    return head + [""] + target_summary(lines[first:]) + between + lines[first:]
+
+
 def replace_section(name):
     """Runs ONE_SECTION[name] and puts its lines in place of its section of
     doc/validation.md (splice_section)."""
     path = REPO / "doc/validation.md"
     with tempfile.TemporaryDirectory() as tmp:
         new = ONE_SECTION[name].section(pathlib.Path(tmp))
-    text = splice_section(path.read_text().split("\n"), new, name,
-                          datetime.date.today().isoformat())
+    text = with_target_summary(splice_section(path.read_text().split("\n"), new, name,
+                                              datetime.date.today().isoformat()))
     path.write_text("\n".join(text))
     print("wrote section %s of %s" % (new[0].split()[1].rstrip("."), path))
     return 0
@@ -146,7 +192,7 @@ def main(argv=None):
     lines += blast_lines
     lines += heat_lines
     lines += solid_lines
-    (REPO / "doc/validation.md").write_text("\n".join(lines) + "\n")
+    (REPO / "doc/validation.md").write_text("\n".join(with_target_summary(lines)) + "\n")
     print("wrote", REPO / "doc/validation.md")
     return 0
 

@@ -9,7 +9,7 @@ import shutil
 import numpy as np
 
 import exact_riemann
-from riemann_sph_tools import dumps, runner as lammps, shock_tube
+from riemann_sph_tools import dumps, profile_errors, runner as lammps, shock_tube
 from validation.common import FIGURES, variant_label
 
 NOH_NS = (100, 200, 400, 800)
@@ -121,6 +121,38 @@ def shock2d(tmp):
             "method muscl volume entropy": entropy, "method paper": paper}
 
 
+# LAMMPS's shock2d problem on a line stopped at these times (shock2d_line_in_time)
+SHOCK2D_LINE_TIMES = (2.5, 5.0, 10.0, 20.0, 30.0)
+
+
+def shock2d_line_in_time(tmp):
+    """LAMMPS's shock2d problem on a line (examples/sod -var case shock2d, N = 100: spacing
+    1, as shock2d at s = 1) stopped at SHOCK2D_LINE_TIMES: the integral over [0, 100] of
+    |rho - rho_exact| (each particle weighted by its length along x), whole and by region
+    of the exact solution. Up to t = 30 no wave of the periodic line's second jump enters
+    [0, 100]."""
+    left, right = shock_tube.LEFT, shock_tube.RIGHT
+    waves = exact_riemann.wave_pattern(left, right)
+    _, head, tail = waves["left"]
+    _, shock, _ = waves["right"]
+    rows = []
+    for t_end in SHOCK2D_LINE_TIMES:
+        out = tmp / ("shock2d_line_t%g" % t_end)
+        _run("sod/in.sod", [("N", 100), ("case", "shock2d"), ("tend", t_end), ("out", out)],
+             check=True)
+        _, _, c = dumps.read_last_snapshot(out / "shock2d_N100_default_muscl.dump")
+        x, rho = c["x"], c["c_state[1]"]
+        weight = profile_errors.length_weights(x)
+        inside = (x >= 0.0) & (x <= 100.0)
+        error = np.abs(rho - exact_riemann.sample(x, t_end, 50.0, left, right)["rho"]) * weight
+        edges = [50.0 + t_end * v for v in (head, tail, waves["u_star"], shock)]
+        region = np.searchsorted(edges, x, side="right")
+        rows.append({"t": t_end, "total": float(error[inside].sum()),
+                     "parts": [float(error[inside & (region == k)].sum())
+                               for k in range(len(shock_tube.REGIONS))]})
+    return rows
+
+
 def gasbox_cost(tmp):
     """Loop time of 100 steps of the 8000-particle gas box, each method, the same run."""
     rows = {}
@@ -143,6 +175,7 @@ def section(tmp):
     sod_rows = sod(tmp)
     blast_rows, rho_shell = blast(tmp)
     s2d = shock2d(tmp)
+    in_time = shock2d_line_in_time(tmp)
     cost = gasbox_cost(tmp)
     muscl_noh = [r for r in noh_rows if r["method"] == "muscl" and "l1_rho" in r]
 
@@ -170,7 +203,7 @@ def section(tmp):
             orders[(case, method)] = order([p[1] for p in pts], [p[0] for p in pts]) \
                 if len(pts) >= 2 else None
     muscl_blast = next(r for r in blast_rows if r["method"] == "muscl" and "median" in r)
-    s2d_l1 = s2d["method muscl"]["l1_rho"]
+    s2d_l1 = s2d["method muscl"]["l1_rho_lattice"]
     lines += ["Targets (issue \"Shocks that converge\"), method muscl with the defaults:", "",
               "| target | measured | met |", "|---|---|---|",
               "| Noh L1 <= 0.035 at N = 100 | %s | %s |" % (fmt(l1.get(100)), "yes" if l1.get(100, 1) <= 0.035 else "no"),
@@ -184,7 +217,10 @@ def section(tmp):
                   fmt(orders[("sod", "muscl")], "%.2f"), "yes" if (orders[("sod", "muscl")] or 0) >= 0.6 else "no"),
               "| blast shell within 10 %% of %.2f at 400 particles (median) | %.4f | %s |" % (
                   rho_shell, muscl_blast["median"], "yes" if abs(muscl_blast["median"] / rho_shell - 1) <= 0.1 else "no"),
-              "| shock2d L1(rho)/0.75 <= 0.008 at s = 1 | %.4f | %s |" % (s2d_l1, "yes" if s2d_l1 <= 0.008 else "no"),
+              "| shock2d L1(rho)/0.75 <= 0.008 at s = 1 (against the exact solution with the "
+              "lattice's jump, the issue's measure; against exact_solution.dat in brackets) "
+              "| %.4f (%.4f) | %s |" % (s2d_l1, s2d["method muscl"]["l1_rho"],
+                                      "yes" if s2d_l1 <= 0.008 else "no"),
               "", "Why the misses: on shock2d the two particles at the contact keep a density "
               "spike and dip of one particle each, of the same height at every s (about a fifth "
               "of the L1 at s = 1, theory section 15): the number-density sum of each takes in "
@@ -193,7 +229,7 @@ def section(tmp):
               "contact, the shock and the rarefaction's ends are spread over a few particles "
               "each. The rows `muscl volume entropy` show the option that weights the summed "
               "density by each particle's entropy (core/volume_weights.h, theory section 15): "
-              "shock2d %.5f (target 0.008), Sod (1978) at N = 400 L1(rho) %.4g against "
+              "shock2d %.5f (%.5f; target 0.008), Sod (1978) at N = 400 L1(rho) %.4g against "
               "%.4g, the blast %.4g against %.4g, but Noh %.4g against %.4g at N = 400; it is not "
               "yet the default: in the 2D Sedov blast its hot central particles outgrow the "
               "example's 5-step runs, and in 2-step runs the density L1 is 11 %% higher (theory "
@@ -212,6 +248,7 @@ def section(tmp):
               "the centre until its L1 stopped falling with N; with work volume it converges "
               "(%.4g at N = 800, the plain gradient %.4g), and the 1D default keeps the plain "
               "kernel gradient." % (
+                  s2d["method muscl volume entropy"]["l1_rho_lattice"],
                   s2d["method muscl volume entropy"]["l1_rho"],
                   sod_l1("sod", "muscl volume entropy", 400), sod_l1("sod", "muscl", 400),
                   blast_l1("muscl volume entropy"), blast_l1("muscl"),
@@ -257,10 +294,36 @@ def section(tmp):
             lines.append("| %s | %s | %.4g | %.4f | %.3f | %s |" % (
                 r["method"], r["solver"], r["l1_rho"], r["median"], r["peak"], fmt(r["loop"], "%.3g")))
     lines += ["", "### LAMMPS's shock2d at s = 1", "",
-              "| style | L1 rho / 0.75 | steps | loop s | neighbours/atom |", "|---|---|---|---|---|"]
+              "L1 rho / 0.75 over -50 <= x <= 50 against the exact solution with the jump where "
+              "the lattice puts it (x = 0.5; the issue's figures: sph/idealgas 0.0155) and "
+              "against LAMMPS's exact_solution.dat (its jump at x = 0), as in "
+              "[performance](performance.md) section 4.", "",
+              "| style | L1 rho / 0.75 | against exact_solution.dat | steps | loop s | neighbours/atom |",
+              "|---|---|---|---|---|---|"]
     for name, r in s2d.items():
-        lines.append("| %s | %.4g | %d | %.3g | %s |" % (name, r["l1_rho"], r["steps"], r["loop_time"],
-                                                       fmt(r["neighbours_per_atom"], "%.1f")))
+        lines.append("| %s | %.4g | %.4g | %d | %.3g | %s |" % (
+            name, r["l1_rho_lattice"], r["l1_rho"], r["steps"], r["loop_time"],
+            fmt(r["neighbours_per_atom"], "%.1f")))
+    lines += ["", "Where that error is and whether it grows: the same problem on a line "
+              "(`examples/sod -var case shock2d -var N 100`, spacing 1 as at s = 1: L1(rho) / "
+              "0.75 at t = 20 %.4f, the 2D case's %.4f) stopped at several times; the integral "
+              "of |rho - rho_exact| over [0, 100], each particle weighted by its length along "
+              "x, whole and by region of the exact solution (the integral / 75 is L1 / 0.75 "
+              "over the window):" % (
+                  next(r["total"] for r in in_time if r["t"] == 20.0) / 75.0, s2d_l1), "",
+              "| t | integral | " + " | ".join(shock_tube.REGIONS) + " |",
+              "|---|---|" + "---|" * len(shock_tube.REGIONS)]
+    for r in in_time:
+        lines.append("| %g | %.3f | %s |" % (r["t"], r["total"],
+                                             " | ".join("%.3f" % v for v in r["parts"])))
+    first, middle, last = in_time[0], in_time[len(in_time) // 2], in_time[-1]
+    lines += ["", "From t = %g to %g (%gx the time) the integral grows %.2fx, from t = %g to %g "
+              "%.2fx: the error is not accumulated by the flow but mostly set over the first "
+              "steps, in the widths the initial jump's rarefaction corners, contact and shock "
+              "take there, and carried with them; it falls with the spacing (the L1 order of "
+              "section 4 of [performance](performance.md)), hardly with time." % (
+                  first["t"], last["t"], last["t"] / first["t"], last["total"] / first["total"],
+                  middle["t"], last["t"], last["total"] / middle["total"])]
     lines += ["", "### Cost on the 3D gas box (8000 particles, 100 steps, best of 3, one run)", "",
               "| method | loop s | particle-steps/s |", "|---|---|---|"]
     for method, t in cost.items():

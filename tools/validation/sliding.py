@@ -27,6 +27,12 @@ def section(tmp):
              "m^2/s. Target (issue \"Elastic solids that stay elastic\"): <= 0.5 m^2/s.", "",
              "Regenerate: `tools/validate` (alone: `tools/lmp -in examples/sliding/in.sliding`, "
              "`-var method muscl`).", "",
+             "| target | measured | met |", "|---|---|---|",
+             "| Fig. 11 numerical viscosity <= 0.5 m^2/s with the defaults (a liquid: method "
+             "paper) | %.3g to %.3g m^2/s (method muscl: %.3g to %.3g) | %s |" % (
+                 min(f["nu"] for f in fits), max(f["nu"] for f in fits),
+                 min(g["nu"] for g in fits_muscl), max(g["nu"] for g in fits_muscl),
+                 "yes" if max(f["nu"] for f in fits) <= 0.5 else "no"), "",
              "| t [us] | nu [m^2/s], method paper (the default for a liquid) | rms misfit / U0 | "
              "nu [m^2/s], method muscl | rms misfit / U0 |", "|---|---|---|---|---|"]
     for f, g in zip(fits, fits_muscl):

@@ -4,11 +4,12 @@ the rotating disc (Fig. 12), the rubber rings (Fig. 10), the cube at 80 and 0 de
 (Figs. 13, 15), the oscillating cantilever, Fig. 4 and the elastic fronts of the solid bar."""
 
 import json
+import re
 
 import numpy as np
 
 import sod_report
-from riemann_sph_tools import runner as lammps
+from riemann_sph_tools import REPO, runner as lammps
 from validation.common import FIGURES, run_loops
 
 CANTILEVER = [(6, "muscl", None), (12, "muscl", None), (16, "muscl", None), (12, "muscl", 1.25),
@@ -125,6 +126,19 @@ def bar_fronts(tmp):
     return rows
 
 
+def elastic_bar_row():
+    """The target row of the elastic bar against smd/ulsph, from the equal-wall-time ratios
+    tools/bench wrote into doc/performance.md (section 8); Fig. 11, a liquid, is section 10's."""
+    text = (REPO / "doc/performance.md").read_text()
+    found = re.search(r"\*\*At equal wall time\*\*: for each sph/riemann run inside "
+                      r"smd/ulsph's[^:]*: ((?:N = \d+: \d+(?:\.\d+)?(?:; )?)+)", text)
+    ratios = re.findall(r"N = (\d+): (\d+(?:\.\d+)?)", found.group(1)) if found else []
+    measured = ", ".join("%s at N = %s" % (r, n) for n, r in ratios) or "not measured"
+    met = "yes" if ratios and all(float(r) >= 2.0 for _, r in ratios) else "no"
+    return ("| elastic bar: half smd/ulsph's L1 at equal wall time (ratio >= 2) | %s "
+            "([performance](performance.md) section 8) | %s |" % (measured, met))
+
+
 def section(tmp):
     d, rub, imp, cant, bars = disc(tmp), rubber(tmp), impact(tmp), cantilever(tmp), bar_fronts(tmp)
     lz = d["muscl"][0]
@@ -165,10 +179,7 @@ def section(tmp):
              f"{c12.get('period_ratio', float('nan')):.3f} of Euler-Bernoulli, "
              f"{c12.get('amplitude_loss_per_period', float('nan')):.3f} per period ({finest_rows} rows) | "
              f"{ok(abs(c12.get('period_ratio', 9) - 1) <= 0.05 and c12.get('amplitude_loss_per_period', 1) < 0.05)} |",
-             "| Fig. 11 numerical viscosity <= 0.5 m^2/s | a liquid (G = 0): fluid path, "
-             "section 10 | - |",
-             "| elastic bar: half smd/ulsph's L1 at equal wall time | "
-             "[performance](performance.md) | see there |", ""]
+             elastic_bar_row(), ""]
 
     lines += ["**Rotating disc** (examples/disc, section 11's case): L_z/L0 and the turn of the "
               "outer half at 1.74 ms.", "",

@@ -37,3 +37,35 @@ def test_reruns_keep_one_note_per_section():
     # no run of blank lines grows in the header
     header = both[:both.index("Summary: ...")]
     assert all(not (x == "" and y == "") for x, y in zip(header, header[1:]))
+
+
+TARGETS_DOC = ["# Validation", "", "Summary: ...", "", "## 0. Zero", "",
+               "| target | measured | met |", "|---|---|---|", "| a <= 1 | 0.5 | yes |",
+               "| b <= 1 | 2 | no |", "", "text", "", "## 7. Seven", "",
+               "| target | measured | met |", "|---|---|---|", "| c reported | 3 | - |", "",
+               "| other | table |", "|---|---|", "| x | y |", ""]
+
+
+def test_the_target_summary_collects_every_target_table_under_the_summary():
+    out = validate.with_target_summary(TARGETS_DOC)
+    start = out.index(validate.TARGETS_TITLE)
+    assert out.index("Summary: ...") < start < out.index("## 0. Zero")
+    table = out[start + 2:start + 7]
+    assert table == ["| section | target | measured | met |", "|---|---|---|---|",
+                     "| 0 | a <= 1 | 0.5 | yes |", "| 0 | b <= 1 | 2 | no |",
+                     "| 7 | c reported | 3 | - |"]
+    assert "1 met, 1 missed, 1 reported without a verdict (the sections say why)." in out
+    assert "| 7 | x | y |" not in out    # only the target tables
+    # the sections themselves are untouched
+    assert out[out.index("## 0. Zero"):] == TARGETS_DOC[TARGETS_DOC.index("## 0. Zero"):]
+
+
+def test_the_target_summary_is_rebuilt_not_repeated():
+    once = validate.with_target_summary(TARGETS_DOC)
+    changed = [("| b <= 1 | 0.9 | yes |" if line == "| b <= 1 | 2 | no |" else line)
+               for line in once]
+    twice = validate.with_target_summary(changed)
+    assert twice.count(validate.TARGETS_TITLE) == 1
+    assert "| 0 | b <= 1 | 0.9 | yes |" in twice and "| 0 | b <= 1 | 2 | no |" not in twice
+    assert "2 met, 0 missed, 1 reported without a verdict (the sections say why)." in twice
+    assert validate.with_target_summary(twice) == twice
