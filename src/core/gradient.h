@@ -60,7 +60,8 @@ inline void symmetric_times(const double *s, const double *x, double *y)
 // of the velocity along e over the separation d, as that gradient estimates it
 // (AXES 2: e and d in the plane z = 0, the in-plane entries of G only)
 template <int AXES = 3>
-inline double projected_change(const double *g, const double *e, const double *d)
+[[gnu::always_inline]] inline double projected_change(const double *g, const double *e,
+                                                      const double *d)
 {
   double change = 0.0;
   for (int a = 0; a < AXES; a++) {

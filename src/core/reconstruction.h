@@ -111,8 +111,8 @@ struct PairStates {
 };
 
 // q_i^R and q_j^L of a pair (see the header)
-inline PairStates reconstruct_pair(Limiter limiter, double qi, double qj, double delta_i,
-                                   double delta_j)
+[[gnu::always_inline]] inline PairStates reconstruct_pair(Limiter limiter, double qi, double qj,
+                                                          double delta_i, double delta_j)
 {
   const double difference = qj - qi;
   return {qi + limited_half_slope(limiter, delta_i, difference),

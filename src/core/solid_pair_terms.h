@@ -144,11 +144,13 @@ inline SolidPairTerms solid_contact_pair_terms(const SolidParticle &pi, const So
 // Across a closed free-slip contact (slip: the gradient pass took the pair's relative
 // velocity along e only, ((v_j - v_i) . e) e) the central part is its projection on e, the
 // force whose work is that share of the two stress powers: no shear crosses the pair.
-inline SolidPairTerms solid_gradient_pair_terms(const SolidParticle &pi, const SolidParticle &pj,
-                                                const PairGeometry &g, const double *l_i,
-                                                const double *l_j, const double *grad_v_i,
-                                                const double *grad_v_j, Limiter limiter,
-                                                bool slip = false)
+// Always inlined, with reconstruct_pair and projected_change: gcc called all three out of
+// line from the solid pair loop, which cost the elastic bar 13 % of its loop time and the
+// 3D solid box 12 % (alternating runs; the results are bit-identical).
+[[gnu::always_inline]] inline SolidPairTerms
+solid_gradient_pair_terms(const SolidParticle &pi, const SolidParticle &pj, const PairGeometry &g,
+                          const double *l_i, const double *l_j, const double *grad_v_i,
+                          const double *grad_v_j, Limiter limiter, bool slip = false)
 {
   const Vec3 &e = g.e;
   const double vv = pi.mass * pj.mass / (pi.rho * pj.rho);
