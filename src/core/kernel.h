@@ -14,31 +14,30 @@
 
 namespace RiemannSPH {
 
-// 1/N of eq. (47): N = 1.5 h (1D), 0.7 pi h^2 (2D), pi h^3 (3D).
-template <int DIM> inline double kernel_inverse_norm(double h)
+// The normalisation 1/N of a kernel from 1/h: inv_h^DIM c[DIM - 1], with c the kernel's
+// constants in 1, 2 and 3 dimensions (the pair loops form 1/h once and take phi = r (1/h)
+// and 1/N with multiplications: one division per kernel value instead of two)
+template <int DIM> inline double inverse_norm_from_inverse(double inv_h, const double (&c)[3])
 {
   static_assert(DIM >= 1 && DIM <= 3, "kernel dimension must be 1, 2 or 3");
-  constexpr double pi = 3.14159265358979323846;
   if constexpr (DIM == 1)
-    return 1.0 / (1.5 * h);
+    return inv_h * c[0];
   else if constexpr (DIM == 2)
-    return 1.0 / (0.7 * pi * h * h);
+    return inv_h * inv_h * c[1];
   else
-    return 1.0 / (pi * h * h * h);
+    return inv_h * inv_h * inv_h * c[2];
 }
 
-// 1/N of eq. (47) from 1/h (the pair loops form 1/h once and take phi = r (1/h) and
-// 1/N with multiplications, one division per kernel value instead of two)
+// 1/N of eq. (47): N = 1.5 h (1D), 0.7 pi h^2 (2D), pi h^3 (3D).
+constexpr double cubic_norm_constants[3] = {1.0 / 1.5, 1.0 / (0.7 * 3.14159265358979323846),
+                                            1.0 / 3.14159265358979323846};
 template <int DIM> inline double kernel_inverse_norm_of_inverse(double inv_h)
 {
-  static_assert(DIM >= 1 && DIM <= 3, "kernel dimension must be 1, 2 or 3");
-  constexpr double pi = 3.14159265358979323846;
-  if constexpr (DIM == 1)
-    return inv_h * (1.0 / 1.5);
-  else if constexpr (DIM == 2)
-    return inv_h * inv_h * (1.0 / (0.7 * pi));
-  else
-    return inv_h * inv_h * inv_h * (1.0 / pi);
+  return inverse_norm_from_inverse<DIM>(inv_h, cubic_norm_constants);
+}
+template <int DIM> inline double kernel_inverse_norm(double h)
+{
+  return kernel_inverse_norm_of_inverse<DIM>(1.0 / h);
 }
 
 // Shape of eq. (47) without the normalisation: N * W(phi), phi = r/h.
@@ -74,28 +73,15 @@ enum class KernelShape { CUBIC = 0, WENDLAND = 1 };
 
 // 1/N of the Wendland C2 kernel in terms of h (support H = 2h): 5/(4H) = 5/(8h) (1D),
 // 7/(pi H^2) = 7/(4 pi h^2) (2D), 21/(2 pi H^3) = 21/(16 pi h^3) (3D).
-template <int DIM> inline double wendland_inverse_norm(double h)
-{
-  static_assert(DIM >= 1 && DIM <= 3, "kernel dimension must be 1, 2 or 3");
-  constexpr double pi = 3.14159265358979323846;
-  if constexpr (DIM == 1)
-    return 5.0 / (8.0 * h);
-  else if constexpr (DIM == 2)
-    return 7.0 / (4.0 * pi * h * h);
-  else
-    return 21.0 / (16.0 * pi * h * h * h);
-}
-
-// the same from 1/h
+constexpr double wendland_norm_constants[3] = {5.0 / 8.0, 7.0 / (4.0 * 3.14159265358979323846),
+                                               21.0 / (16.0 * 3.14159265358979323846)};
 template <int DIM> inline double wendland_inverse_norm_of_inverse(double inv_h)
 {
-  constexpr double pi = 3.14159265358979323846;
-  if constexpr (DIM == 1)
-    return inv_h * (5.0 / 8.0);
-  else if constexpr (DIM == 2)
-    return inv_h * inv_h * (7.0 / (4.0 * pi));
-  else
-    return inv_h * inv_h * inv_h * (21.0 / (16.0 * pi));
+  return inverse_norm_from_inverse<DIM>(inv_h, wendland_norm_constants);
+}
+template <int DIM> inline double wendland_inverse_norm(double h)
+{
+  return wendland_inverse_norm_of_inverse<DIM>(1.0 / h);
 }
 
 // Wendland C2 shape without its normalisation, as a function of phi = r/h (support 2).

@@ -152,22 +152,24 @@ TEST(Kernel, ContinuousAtKnotsAndVanishesAtSupport)
   for (double phi = 0.0; phi < 2.0; phi += 0.01) EXPECT_LE(cubic_spline_shape_derivative(phi), 0.0);
 }
 
-// The norms from 1/h (the pair loops' one division per kernel value) are those from h
+// The norms from 1/h (the pair loops' one division per kernel value) are the closed forms
+// of (47) and of the Wendland C2 kernel, over nine decades of h
 TEST(Kernel, NormsFromTheInverseSmoothingLength)
 {
   for (double h : {1e-6, 0.37, 1.0, 2.5e3}) {
-    EXPECT_NEAR(kernel_inverse_norm_of_inverse<1>(1.0 / h), kernel_inverse_norm<1>(h),
-                1e-15 * kernel_inverse_norm<1>(h));
-    EXPECT_NEAR(kernel_inverse_norm_of_inverse<2>(1.0 / h), kernel_inverse_norm<2>(h),
-                1e-15 * kernel_inverse_norm<2>(h));
-    EXPECT_NEAR(kernel_inverse_norm_of_inverse<3>(1.0 / h), kernel_inverse_norm<3>(h),
-                1e-15 * kernel_inverse_norm<3>(h));
-    EXPECT_NEAR(wendland_inverse_norm_of_inverse<1>(1.0 / h), wendland_inverse_norm<1>(h),
-                1e-15 * wendland_inverse_norm<1>(h));
-    EXPECT_NEAR(wendland_inverse_norm_of_inverse<2>(1.0 / h), wendland_inverse_norm<2>(h),
-                1e-15 * wendland_inverse_norm<2>(h));
-    EXPECT_NEAR(wendland_inverse_norm_of_inverse<3>(1.0 / h), wendland_inverse_norm<3>(h),
-                1e-15 * wendland_inverse_norm<3>(h));
+    const double cubic[3] = {1.0 / (1.5 * h), 1.0 / (0.7 * pi * h * h), 1.0 / (pi * h * h * h)};
+    const double wendland[3] = {5.0 / (8.0 * h), 7.0 / (4.0 * pi * h * h),
+                                21.0 / (16.0 * pi * h * h * h)};
+    const double got_cubic[3] = {kernel_inverse_norm_of_inverse<1>(1.0 / h),
+                                 kernel_inverse_norm_of_inverse<2>(1.0 / h),
+                                 kernel_inverse_norm_of_inverse<3>(1.0 / h)};
+    const double got_wendland[3] = {wendland_inverse_norm_of_inverse<1>(1.0 / h),
+                                    wendland_inverse_norm_of_inverse<2>(1.0 / h),
+                                    wendland_inverse_norm_of_inverse<3>(1.0 / h)};
+    for (int d = 0; d < 3; d++) {
+      EXPECT_NEAR(got_cubic[d], cubic[d], 1e-15 * cubic[d]) << "dimension " << d + 1;
+      EXPECT_NEAR(got_wendland[d], wendland[d], 1e-15 * wendland[d]) << "dimension " << d + 1;
+    }
   }
 }
 
