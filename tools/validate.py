@@ -59,8 +59,9 @@ def header():
                 datetime.date.today().isoformat(), cpu, os.cpu_count(), platform.platform()), "",
             "LAMMPS: {}".format(version or "see tools/setup-lammps (4 Feb 2025)"), "",
             "Summary: the targets of the open issues are tabled, measured and marked met or "
-            "missed at the top of their sections: shocks (method muscl for gases) in section 0, "
-            "elastic solids (method muscl for solids) in section 13, a piston moved by another "
+            "missed at the top of their sections (and collected in the table below): shocks "
+            "(method muscl for gases) in section 0, the numerical viscosity of Fig. 11 in "
+            "section 10, elastic solids (method muscl for solids) in section 13, a piston moved by another "
             "fix, walls of boundary particles and a dam break in section 14, near vacuum and the size-based neighbour list in section 15, Sedov-Taylor blasts in "
             "section 16. Sections 1-12 reproduce the paper's figures with its scheme "
             "(`method paper`) and say where and by how much they differ.", ""]
