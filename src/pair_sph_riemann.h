@@ -34,6 +34,11 @@
 #include <string>
 #include <vector>
 
+namespace RiemannSPH {
+struct SolidParticle;    // core/solid_pair_terms.h
+struct Vec3;             // core/strength.h
+}    // namespace RiemannSPH
+
 namespace LAMMPS_NS {
 
 // cmake -D RIEMANN_SPH_PHYSICS=gas defines RIEMANN_SPH_GAS_ONLY: the pair loop is then
@@ -237,6 +242,9 @@ class PairSPHRiemann : public Pair {
   // along e would pull (core/solid_pair_terms.h); out of line, off the pair loops' hot path
   bool slip_contact_opens(int i, int j, bool wall_i, bool wall_j, double ex, double ey,
                           double ez) const;
+  // the same of the two sides as the pair sees them (a wall side its mirror image)
+  bool slip_contact_opens(const RiemannSPH::SolidParticle &side_i,
+                          const RiemannSPH::SolidParticle &side_j, const RiemannSPH::Vec3 &e) const;
   // walls, per wall particle: the sums of (27) (2), its unit normal axis after the wall pass
   // (3, at 2; its pressure goes to 'pressure'), the moments of its wall neighbours (10)
   static constexpr int MOMENTS = 5;

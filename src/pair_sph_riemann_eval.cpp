@@ -329,9 +329,7 @@ void PairSPHRiemann::eval()
         }
         const bool slip = wall_i || wall_j || type_pair_slip[itype * (ntypes + 1) + type[j]];
         // method muscl: an open slipping contact is no pair (nor in the gradients)
-        if (RECONSTRUCT && slip &&
-            slip_contact_opens(i, j, wall_i, wall_j, pair.e.x, pair.e.y, pair.e.z))
-          continue;
+        if (RECONSTRUCT && slip && slip_contact_opens(sa, sj, pair.e)) continue;
         const SolidPairTerms t = RECONSTRUCT
             ? solid_gradient_pair_terms(sa, sj, pair, l_a, l_b, l_a + 12, l_b + 12, limiter_kind,
                                         slip)

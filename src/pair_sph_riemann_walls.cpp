@@ -148,9 +148,16 @@ template <int DIM> void PairSPHRiemann::extrapolate_wall_pressures()
 
 /* ----------------------------------------------------------------------
    solids: the open test of a slipping pair, a wall particle being the
-   mirror image of its body partner (the gradient pass and the pair loop
-   ask it of every slipping pair, the same states in both)
+   mirror image of its body partner (the gradient pass asks it of every
+   slipping pair by index; the pair loop, which has built both sides
+   already, with those sides: the same states in both)
 ------------------------------------------------------------------------- */
+
+bool PairSPHRiemann::slip_contact_opens(const SolidParticle &side_i, const SolidParticle &side_j,
+                                        const Vec3 &e) const
+{
+  return slip_contact_open(side_i, side_j, e);
+}
 
 bool PairSPHRiemann::slip_contact_opens(int i, int j, bool wall_i, bool wall_j, double ex,
                                         double ey, double ez) const
@@ -170,7 +177,7 @@ bool PairSPHRiemann::slip_contact_opens(int i, int j, bool wall_i, bool wall_j, 
   SolidParticle si = particle(i), sj = particle(j);
   if (wall_j) sj = mirror_image(si, sj, e);
   if (wall_i) si = mirror_image(sj, si, e);
-  return slip_contact_open(si, sj, e);
+  return slip_contact_opens(si, sj, e);
 }
 
 template void PairSPHRiemann::extrapolate_wall_pressures<1>();
