@@ -4,6 +4,7 @@
 ------------------------------------------------------------------------- */
 
 #include "atom_vec_sph_riemann.h"
+#include "sph_riemann_gather.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -327,22 +328,10 @@ void AtomVecSPHRiemann::pack_data(double **buf)
     for (int m = 0; m < 6; m++) mine.push_back(sdev[i][m]);
     if (has_entropy) mine.push_back(a);
   }
-  const int nprocs = comm->nprocs;
-  int count = mine.size();
-  std::vector<int> counts(nprocs), displs(nprocs);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  int total = 0;
-  if (comm->me == 0)
-    for (int p = 0; p < nprocs; p++) {
-      displs[p] = total;
-      total += counts[p];
-    }
-  std::vector<double> all(comm->me == 0 ? std::max(total, 1) : 1);
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-              0, world);
+  const std::vector<double> all = RiemannSPHGather::gather_values(world, mine, 0);
   data_tail.clear();
   if (comm->me == 0)
-    for (int n = 0; n < total;) {
+    for (std::size_t n = 0; n < all.size();) {
       const auto values = static_cast<int>(all[n + 1]);
       data_tail[static_cast<tagint>(ubuf(all[n]).i)].assign(&all[n + 2], &all[n + 2 + values]);
       n += 2 + values;

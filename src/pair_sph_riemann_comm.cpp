@@ -7,6 +7,7 @@
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_riemann.h"
+#include "sph_riemann_gather.h"
 
 #include "atom.h"
 #include "atom_vec_sph_riemann.h"
@@ -177,21 +178,12 @@ void PairSPHRiemann::take_data_entropies()
     mine.push_back(entry.second);
   }
   found.clear();
-  const int nprocs = comm->nprocs;
-  int count = mine.size();
-  std::vector<int> counts(nprocs), displs(nprocs);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  int total = 0;
-  for (int p = 0; p < nprocs; p++) {
-    displs[p] = total;
-    total += counts[p];
-  }
-  if (total == 0) return;
-  std::vector<double> all(total);
-  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-                 MPI_DOUBLE, world);
+  const std::vector<double> all =
+      RiemannSPHGather::gather_values(world, mine, RiemannSPHGather::ALL_RANKS);
+  if (all.empty()) return;
   std::unordered_map<tagint, double> entropy;
-  for (int n = 0; n < total; n += 2) entropy[static_cast<tagint>(ubuf(all[n]).i)] = all[n + 1];
+  for (std::size_t n = 0; n < all.size(); n += 2)
+    entropy[static_cast<tagint>(ubuf(all[n]).i)] = all[n + 1];
   double **store = entropy_store->astore;
   for (int i = 0; i < atom->nlocal; i++) {
     const auto it = entropy.find(atom->tag[i]);
