@@ -125,6 +125,7 @@ class PairSPHRiemann : public Pair {
   double continuity_factor;      // the factor 2 of eq. (14)
   int continuity_mean;           // 1: standard continuity (6) with pair-mean velocities
   int solver;                    // contact solution: acoustic (10)-(11), exact, or pair means
+  int dissipation_limited;       // solver acoustic for liquids: Zhang-Hu-Adams's limited P*
   double viscosity_quadratic;    // artificial viscosity (53) of solver mean: 20 in the paper
   double viscosity_linear;       //   and 0.5
   RiemannSPH::HeatModel heat;    // heat conduction: none, (40) or (46)

@@ -208,6 +208,7 @@ void PairSPHRiemann::eval()
   // reconstruction after it (pair_sph_riemann_gradients.cpp)
   [[maybe_unused]] const double *const *const correction = this->gradients;
   [[maybe_unused]] const Limiter limiter_kind = static_cast<Limiter>(limiter);
+  [[maybe_unused]] const bool low_dissipation = dissipation_limited;
   // walls: the unit normal of each wall particle at 2-4 (pair_sph_riemann_walls.cpp)
   [[maybe_unused]] const double *const *const wall_normal = fluid_walls() ? wall_sums : nullptr;
   // solids: the wall types of pair_style ... wall (mirror walls, core/solid_pair_terms.h)
@@ -448,6 +449,9 @@ void PairSPHRiemann::eval()
                                     type_shock_b[itype], type_pressure_floor[itype]},
                                    {rho_r, u_r, p_r, sound_speed[j], type_shock_a[jtype],
                                     type_shock_b[jtype], type_pressure_floor[jtype]});
+        } else if (low_dissipation) {    // dissipation limited (Zhang, Hu & Adams 2017)
+          star = low_dissipation_contact({u_l, p_l, pi.impedance}, {u_r, p_r, pj.impedance}, rho_l,
+                                         rho_r);
         } else {
           star = acoustic_contact({u_l, p_l, pi.impedance}, {u_r, p_r, pj.impedance});
         }

@@ -79,6 +79,7 @@ void PairSPHRiemann::set_defaults()
   continuity_factor = 2.0;
   continuity_mean = 0;
   solver = ACOUSTIC;
+  dissipation_limited = 0;
   viscosity_quadratic = 20.0;
   viscosity_linear = 0.5;
   heat = HeatModel::NONE;
@@ -106,6 +107,7 @@ static int keyword_choice(LAMMPS *lmp, const std::string &key, const std::string
    pair_style sph/riemann [method paper|muscl] [limiter none|minmod|vanleer|mc]
                           [kernel 1d|2d|3d] [kernel_shape cubic|wendland]
                           [solver acoustic|exact|mean|twoshock]
+                          [dissipation full|limited]
                           [viscosity A B] [growth G] [smoothing ETA]
                           [heat none|cleary|contact] [mechanics yes|no]
                           [interface bonded|slip]
@@ -139,6 +141,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
     } else if (key == "solver") {
       // the order of the choices is that of enum Solver
       solver_choice = keyword_choice(lmp, key, value, {"acoustic", "exact", "mean", "twoshock"});
+    } else if (key == "dissipation") {
+      dissipation_limited = keyword_choice(lmp, key, value, {"full", "limited"});
     } else if (key == "viscosity") {
       if (iarg + 3 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/riemann viscosity", error);

@@ -48,6 +48,7 @@ NEUTRAL = 1e-5             # |lambda| - 1 below this counts as neutral (see exce
 EPSILON = 1e-6             # relative displacement of each degree of freedom
 
 
+PAIR_DEFAULT = "limiter none"    # the linear first-order variant of method muscl
 GAS = ("", "gas")          # (materials file, material): "" is an ideal gas of --gamma
 
 
@@ -372,7 +373,7 @@ def main(argv=None):
     ap.add_argument("--hex", action="store_true", help="2D hexagonal, 3D fcc lattices")
     ap.add_argument("--method", nargs="+", default=["muscl"])
     ap.add_argument("--scheme", nargs="+", default=["kdk"])
-    ap.add_argument("--pair", default="limiter none")
+    ap.add_argument("--pair", default=PAIR_DEFAULT)
     ap.add_argument("--gamma", type=float, nargs="+", default=[1.4])
     ap.add_argument("--material", nargs=2, metavar=("FILE", "NAME"),
                     help="a solid or liquid of a potentials/ file instead of the ideal gas")
@@ -383,7 +384,9 @@ def main(argv=None):
     for dim in a.dim:
         n = a.n or {1: 32, 2: 16, 3: 8}[dim]
         for method, scheme, gamma in itertools.product(a.method, a.scheme, a.gamma):
-            pair = a.pair if method == "muscl" else ""
+            # the default --pair belongs to method muscl (its linear first-order variant); an
+            # explicit one applies to either method
+            pair = a.pair if method == "muscl" or a.pair != PAIR_DEFAULT else ""
             r = analyse(dim, n, a.hex, method, scheme, pair, gamma, material)
             name = {1: "line", 2: "hex" if a.hex else "square", 3: "fcc" if a.hex else "cubic"}
             what = material[1] if material[0] else "gamma %.4g" % gamma

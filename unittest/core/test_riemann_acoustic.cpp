@@ -60,3 +60,49 @@ TEST(AcousticContact, PressureStepAtRest)
   EXPECT_NEAR(s.velocity, 2e4 / (zi + zj), 1e-14);
   EXPECT_NEAR(s.pressure, (1e4 * zi + 3e4 * zj) / (zi + zj), 1e-9);
 }
+
+// The low-dissipation contact (Zhang, Hu & Adams 2017): a compression of c_bar / kappa or
+// more is the acoustic solution; an expansion keeps only the impedance-weighted mean pressure;
+// in between the dissipative part of P* scales linearly.  U* is that of (10)-(11) throughout.
+TEST(LowDissipationContact, FullInStrongCompression)
+{
+  const double rho = 1000.0, c = 20.0, z = rho * c;
+  const AcousticSide l{10.0, 2e3, z}, r{-5.0, 1e3, z};    // closing at 15 > c / 3
+  const ContactState a = acoustic_contact(l, r), s = low_dissipation_contact(l, r, rho, rho);
+  EXPECT_DOUBLE_EQ(s.velocity, a.velocity);
+  EXPECT_NEAR(s.pressure, a.pressure, 1e-12 * a.pressure);
+}
+
+TEST(LowDissipationContact, NoDissipationInExpansion)
+{
+  const double zl = 1000.0 * 20.0, zr = 1100.0 * 25.0;
+  const AcousticSide l{-2.0, 2e3, zl}, r{3.0, 1e3, zr};    // opening
+  const ContactState a = acoustic_contact(l, r);
+  const ContactState s = low_dissipation_contact(l, r, 1000.0, 1100.0);
+  EXPECT_DOUBLE_EQ(s.velocity, a.velocity);
+  EXPECT_NEAR(s.pressure, (1e3 * zl + 2e3 * zr) / (zl + zr), 1e-12 * 2e3);
+}
+
+TEST(LowDissipationContact, LinearInWeakCompression)
+{
+  // equal states: c_bar = C, eta = kappa dU / C
+  const double rho = 2700.0, c = 5200.0, z = rho * c, du = 100.0;
+  const AcousticSide l{0.5 * du, 1e6, z}, r{-0.5 * du, 1e6, z};
+  const double eta = LOW_DISSIPATION_KAPPA * du / c;
+  EXPECT_NEAR(low_dissipation_factor(l, r, rho, rho, LOW_DISSIPATION_KAPPA), eta, 1e-15);
+  const ContactState s = low_dissipation_contact(l, r, rho, rho);
+  EXPECT_NEAR(s.pressure, 1e6 + eta * z * du / 2.0, 1e-9 * 1e6);
+  EXPECT_NEAR(s.velocity, 0.0, 1e-14);
+}
+
+// Zhang, Hu & Adams's mean sound speed of two materials:
+// 1 / c_bar = (rho_L + rho_R) (Z_L + Z_R) / (2 (Z_L^2 + Z_R^2))
+TEST(LowDissipationContact, MeanSoundSpeedOfTwoMaterials)
+{
+  const double rl = 1000.0, cl = 20.0, rr = 3000.0, cr = 60.0;
+  const double zl = rl * cl, zr = rr * cr;
+  const double cbar = 2.0 * (zl * zl + zr * zr) / ((rl + rr) * (zl + zr));
+  const double du = 0.1 * cbar;    // eta = 0.3
+  const AcousticSide l{du, 0.0, zl}, r{0.0, 0.0, zr};
+  EXPECT_NEAR(low_dissipation_factor(l, r, rl, rr, 3.0), 0.3, 1e-14);
+}

@@ -24,8 +24,8 @@ from conftest import run_example
 import dambreak_report
 
 
-def front(tmp_path, n, nprocs=1):
-    done = run_example("dam-break/in.dambreak", tmp_path, "N", str(n), nprocs=nprocs)
+def front(tmp_path, n, nprocs=1, extra=()):
+    done = run_example("dam-break/in.dambreak", tmp_path, "N", str(n), *extra, nprocs=nprocs)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     return dambreak_report.read_front(tmp_path / f"front_N{n}_default.txt")
 
@@ -47,3 +47,19 @@ def test_dam_break_on_two_ranks_is_that_of_one(tmp_path):
     two = front(tmp_path / "two", 10, nprocs=2)
     assert len(one[0]) == len(two[0])
     assert np.max(np.abs(one[1] - two[1])) == pytest.approx(0.0, abs=1e-10)
+
+
+def test_limited_dissipation_front_converges_at_coarse_resolution(tmp_path):
+    """With dissipation limited (the low-dissipation contact of Zhang, Hu & Adams 2017) the
+    thin tongue at the front is no longer braked by the paper's first-order contact damping:
+    the front at T = 3 moves by less than 5 % from 10 to 20 particles across (the resolution
+    study of doc/validation.md section 14: 2.8 % from 10 to 20, 1.1 % from 20 to 40; the
+    default moves by 17 %), while the wall holds and no surge outruns Ritter's bound."""
+    ends = []
+    for n in (10, 20):
+        t, z, lowest = front(tmp_path / str(n), n, extra=("extra", "dissipation limited"))
+        assert t[-1] >= 3.0
+        assert lowest.min() > 0.0
+        assert np.all(z <= 1.0 + 2.0 * t + 1e-12)
+        ends.append(np.interp(3.0, t, z))
+    assert ends[1] == pytest.approx(ends[0], rel=0.05), ends

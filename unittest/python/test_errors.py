@@ -231,6 +231,21 @@ def test_exact_solver_needs_ideal_gas():
                      "solver exact needs ideal_gas materials", "rubber")
 
 
+def test_limited_dissipation_belongs_to_liquids_under_method_paper():
+    # the low-dissipation contact (Zhang, Hu & Adams 2017) of weakly compressible liquids: a
+    # gas's shock tube oscillates with it, method muscl reconstructs instead, solids' contacts
+    # are those of (23)-(28)
+    expect_run_error("method paper dissipation limited", "gas-gamma1.4", "",
+                     "dissipation limited is the low-dissipation contact of weakly compressible "
+                     "liquids", "atom type 1 is the ideal gas 'gas-gamma1.4'")
+    expect_run_error("method muscl dissipation limited", "aluminium-fluid", "",
+                     "dissipation limited applies to method paper's contacts")
+    expect_run_error("dissipation limited", "aluminium-elastic", "",
+                     "dissipation limited applies to method paper's contacts")
+    expect_error(BOX + "pair_style sph/riemann dissipation low",
+                 "dissipation must be full or limited, not 'low'")
+
+
 def test_heat_without_thermal_parameters():
     expect_run_error("heat contact", "gas-gamma1.4", "",
                      "heat contact needs cv and lambda", "gas-gamma1.4")

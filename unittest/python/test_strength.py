@@ -402,6 +402,29 @@ def test_sliding_half_spaces_spread_like_a_viscous_fluid(tmp_path):
     assert fits[1]["nu"] == pytest.approx(fits[0]["nu"], rel=0.15)
 
 
+def test_limited_dissipation_takes_the_numerical_viscosity_away(tmp_path):
+    """Fig. 11 with the low-dissipation contact (dissipation limited, Zhang, Hu & Adams 2017):
+    it scales the contact's damping Z (U_L - U_R) / 2 by eta = min(3 max(U_L - U_R, 0) / C0, 1).
+    On this square lattice (h = D) the pairs across a shear are the diagonal ones, which close
+    at most at 2 U0 / sqrt(2) = 354 m/s, so eta <= 3 x 354 / 5200 = 0.20, and the opening ones
+    carry none: the numerical viscosity falls below 0.20 of the paper's full contact at every
+    frame, within the issue's 0.5 m^2/s, and the profile still fits the first Stokes problem to
+    2 % of U0."""
+    import json
+    full_dir, limited_dir = tmp_path / "full", tmp_path / "limited"
+    full_dir.mkdir()
+    limited_dir.mkdir()
+    assert run_example("sliding/in.sliding", full_dir).returncode == 0
+    done = run_example("sliding/in.sliding", limited_dir, "extra", "dissipation limited")
+    assert done.returncode == 0, done.stdout[-3000:]
+    full = json.loads((full_dir / "sliding.json").read_text())
+    limited = json.loads((limited_dir / "sliding.json").read_text())
+    for f, g in zip(full, limited):
+        assert g["nu"] < 3 * 2 * 250.0 / np.sqrt(2) / 5200.0 * f["nu"], (f, g)
+        assert g["nu"] <= 0.5, g
+        assert g["rms_residual"] < 0.02, g
+
+
 FREE_DISC = """
 units si
 dimension 2
