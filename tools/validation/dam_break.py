@@ -11,9 +11,10 @@ from validation.common import run_loops, save_figure
 
 RESOLUTIONS = (10, 20, 40, 80)
 MUSCL_RESOLUTIONS = (20, 40)    # method muscl (not the default for a liquid), for comparison
+LIMITED_RESOLUTIONS = (10, 20, 40)    # the paper's scheme with dissipation limited (section 10)
 
 
-def plot(fronts, name="dam_break_front.png"):
+def plot(fronts, limited=None, name="dam_break_front.png"):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -22,6 +23,8 @@ def plot(fronts, name="dam_break_front.png"):
     fig, ax = plt.subplots(figsize=(6, 4.2))
     for n, (t, z) in sorted(fronts.items()):
         ax.plot(t, z, label=f"sph/riemann, {n} across")
+    for n, (t, z) in sorted((limited or {}).items()):
+        ax.plot(t, z, "--", label=f"dissipation limited, {n} across")
     td, zd, source = dambreak_report.measured()
     labels = {"mm1": "Martin & Moyce, a = 1.125 in", "mm2": "Martin & Moyce, a = 2.25 in",
               "ko": "Koshizuka & Oka"}
@@ -57,17 +60,28 @@ def section(tmp):
              "| method | N | mm1 mean | mm1 largest | mm2 mean | mm2 largest | ko mean | "
              "ko largest | Z/a at T = 2 | Z/a at T = 3 | speed | lowest | steps | loop s |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    fronts, rows = {}, {}
+    fronts, rows, limited_fronts, limited_rows = {}, {}, {}, {}
     cases = [("default", n) for n in RESOLUTIONS] + [("muscl", n) for n in MUSCL_RESOLUTIONS]
-    for method, n in cases:
-        out = tmp / f"dambreak_{method}_{n}"
-        done, loop, steps = run_loops("dam-break/in.dambreak", N=n, method=method, out=out)
+    cases += [("limited", n) for n in LIMITED_RESOLUTIONS]
+    for label, n in cases:
+        out = tmp / f"dambreak_{label}_{n}"
+        # 'limited': the default (the paper's scheme) with dissipation limited
+        method = "default" if label == "limited" else label
+        extra = {"extra": "dissipation limited"} if label == "limited" else {}
+        done, loop, steps = run_loops("dam-break/in.dambreak", N=n, method=method, out=out,
+                                      **extra)
         path = out / f"dambreak_N{n}_{method}.json"
         if done.returncode != 0 or not path.exists():
-            lines.append(f"| {method} | {n} | stopped | | | | | | | | | | {steps} | |")
+            lines.append(f"| {label} | {n} | stopped | | | | | | | | | | {steps} | |")
             continue
         e = json.loads(path.read_text())
-        if method != "default":
+        e["loop"] = loop
+        if label == "limited":
+            limited_rows[n] = e
+            t, z, _ = dambreak_report.read_front(out / f"front_N{n}_default.txt")
+            limited_fronts[n] = (t, z)
+        if label != "default":
+            method = label
             lines.append(f"| {method} | {n} | {e['mm1_mean']:+.3f} | {e['mm1_largest']:+.3f} | "
                          f"{e['mm2_mean']:+.3f} | {e['mm2_largest']:+.3f} | "
                          f"{e['ko_mean']:+.3f} | {e['ko_largest']:+.3f} | {e['Z_at_T2']:.3f} | "
@@ -82,7 +96,7 @@ def section(tmp):
                      f"{e['ko_largest']:+.3f} | {e['Z_at_T2']:.3f} | {e['Z_at_T3']:.3f} | "
                      f"{e['speed_max']:.2f} | {e['lowest_water']:+.2f} | {steps} | {loop:.3g} |")
     if fronts:
-        lines += ["", "![dam break front](figures/%s)" % plot(fronts).name, ""]
+        lines += ["", "![dam break front](figures/%s)" % plot(fronts, limited_fronts).name, ""]
     if all(n in rows for n in (20, 40, 80)):
         z = [rows[n]["Z_at_T3"] for n in (20, 40, 80)]
         ratio = (z[2] - z[1]) / (z[1] - z[0])
@@ -108,6 +122,21 @@ def section(tmp):
                   "reaches at 80, at about the same loop time." %
                   (100.0 * (z[2] / z[0] - 1.0), z[1] - z[0], z[2] - z[1], order, limit,
                    100.0 * e80["mm2_mean"], 100.0 * e80["ko_mean"]), ""]
+    if all(n in limited_rows for n in (10, 20, 40)) and 80 in rows:
+        z = [limited_rows[n]["Z_at_T3"] for n in (10, 20, 40)]
+        lines += ["With `dissipation limited` (section 10: the paper's contact damps only pairs "
+                  "that close at a good fraction of C0) the front converges at a coarse "
+                  "resolution: at T = 3 Z/a = %.3f, %.3f, %.3f at 10, 20, 40 across (%.1f %% "
+                  "from 20 to 40), ahead of the paper's full contact at 80 across (%.3f) and near "
+                  "the converged front its resolution study points to, at %.2g of its loop time "
+                  "at 40 across against 80. Against the measurements it runs %+.0f %% (Martin & "
+                  "Moyce's larger column) and %+.0f %% (Koshizuka & Oka) ahead at 40 across: "
+                  "the gate and the floor's friction again. It is not the default for a liquid, "
+                  "for the column at rest above."
+                  % (z[0], z[1], z[2], 100.0 * (z[2] / z[1] - 1.0), rows[80]["Z_at_T3"],
+                     limited_rows[40]["loop"] / rows[80]["loop"],
+                     100.0 * limited_rows[40]["mm2_mean"], 100.0 * limited_rows[40]["ko_mean"]),
+                  ""]
     lines += ["Regenerate: `tools/validate` (one case: `tools/lmp -in examples/dam-break/"
-              "in.dambreak -var N 40`).", ""]
+              "in.dambreak -var N 40`, `-var extra \"dissipation limited\"`).", ""]
     return lines

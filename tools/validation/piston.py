@@ -70,21 +70,40 @@ def hydrostatic(tmp):
              "the drift of the centre of mass in spacings (fix wall/reflect: -4, a 20 % "
              "compaction). test_hydrostatic.py asserts speed < 1 %, |drift| < 0.25, slope "
              "within 5 %.", "",
-             "method default is the paper's scheme (the default for a liquid).", "",
+             "method default is the paper's scheme (the default for a liquid); `limited`: "
+             "the same with `dissipation limited` (the low-dissipation contact of Zhang, Hu & "
+             "Adams 2017, section 10), also run for 2 x 10^4 steps.", "",
              "| method | walls | speed max | rho L1 | rho max | top row | slope | centre drift "
              "| steps | wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
     res = {}
-    for walls in ("set", "extrapolate"):
-        for method in ("default", "muscl"):
-            res[(method, walls)] = e = hydrostatic_case(tmp, method, walls)
-            if "stopped" in e:
-                lines.append(f"| {method} | {walls} | stopped: {e['stopped'][:110]} | | | | | "
-                             "| | |")
-                continue
-            lines.append(f"| {method} | {walls} | {e['speed_max']:.2g} | {e['rho_l1']:.3f} | "
-                         f"{e['rho_max']:.3f} | {e['rho_top']:+.3f} | {e['slope']:.4f} | "
-                         f"{e['centre_drift']:+.3f} | {e['steps']} | {e['loop']:.2f} |")
-    res = {m: r for (m, w), r in res.items() if w == "set" and "stopped" not in r}
+    cases = [(method, walls, 10000) for walls in ("set", "extrapolate")
+             for method in ("default", "muscl", "limited")]
+    cases += [("limited", walls, 20000) for walls in ("set", "extrapolate")]
+    for method, walls, steps in cases:
+        res[(method, walls, steps)] = e = hydrostatic_case(tmp, method, walls, steps)
+        if "stopped" in e:
+            lines.append(f"| {method} | {walls} | stopped: {e['stopped'][:110]} | | | | | "
+                         f"| {steps} | |")
+            continue
+        lines.append(f"| {method} | {walls} | {e['speed_max']:.2g} | {e['rho_l1']:.3f} | "
+                     f"{e['rho_max']:.3f} | {e['rho_top']:+.3f} | {e['slope']:.4f} | "
+                     f"{e['centre_drift']:+.3f} | {e['steps']} | {e['loop']:.2f} |")
+    limited = [r for (m, w, n), r in res.items() if m == "limited" and n == 10000]
+    default = [r for (m, w, n), r in res.items() if m == "default"]
+    if all("stopped" not in r for r in limited + default):
+        lines += ["", "With `dissipation limited` the column keeps its density (bulk L1 %.4f to "
+                  "%.4f of the range against %.4f to %.4f) but not its rest: the start's "
+                  "imbalance rings on as sloshing of %.1f to %.1f %% of sqrt(2 g H) after 10^4 "
+                  "steps (test_hydrostatic.py asks below 1 %%), which the paper's full contact "
+                  "damps to %.1f to %.1f %%; %s. That is why it is not the default for liquids."
+                  % (min(r["rho_l1"] for r in limited), max(r["rho_l1"] for r in limited),
+                     min(r["rho_l1"] for r in default), max(r["rho_l1"] for r in default),
+                     100 * min(r["speed_max"] for r in limited),
+                     100 * max(r["speed_max"] for r in limited),
+                     100 * min(r["speed_max"] for r in default),
+                     100 * max(r["speed_max"] for r in default), long_run_text(res)), ""]
+    res = {m: r for (m, w, n), r in res.items()
+           if w == "set" and n == 10000 and "stopped" not in r}
     if "muscl" in res and "default" in res:
         m, p = res["muscl"], res["default"]
         lines += ["", "Method muscl's summed density leaves a zig-zag between neighbouring rows "
@@ -103,14 +122,34 @@ def hydrostatic(tmp):
     return lines
 
 
-def hydrostatic_case(tmp, method, walls):
+def long_run_text(res):
+    """What the 2 x 10^4-step runs of dissipation limited show, from their rows."""
+    parts = []
+    for (m, walls, n), r in res.items():
+        if m != "limited" or n != 20000:
+            continue
+        if "stopped" in r:
+            parts.append(f"with walls `{walls}` the run of 2 x 10^4 steps stops ("
+                         f"{r['stopped'].split(':', 1)[-1].split('(')[0].strip()}): a particle "
+                         "leaves the box, over a side wall whose top is level with the water's "
+                         "surface")
+        else:
+            parts.append(f"with walls `{walls}` it is {100 * r['speed_max']:.1f} % after "
+                         "2 x 10^4 steps")
+    return "; ".join(parts)
+
+
+def hydrostatic_case(tmp, method, walls, steps=10000):
     """The errors of one water column (tools/hydrostatic_report.py) with its steps and loop
-    time, or {'stopped': the error line}."""
-    out = tmp / f"hydrostatic_{method}_{walls}"
-    done = lammps.run_example("hydrostatic/in.hydrostatic",
-                              {"method": method, "walls": walls, "out": out}, check=False)
+    time, or {'stopped': the error line}; method 'limited': the default with dissipation
+    limited."""
+    out = tmp / f"hydrostatic_{method}_{walls}_{steps}"
+    variables = {"method": method, "walls": walls, "out": out, "steps": steps}
+    if method == "limited":
+        variables.update(method="default", extra="dissipation limited")
+    done = lammps.run_example("hydrostatic/in.hydrostatic", variables, check=False)
     loops = lammps.loops(done.stdout)
-    path = out / f"hydrostatic_{method}_{walls}.json"
+    path = out / f"hydrostatic_{variables['method']}_{walls}.json"
     if done.returncode != 0 or not path.exists():
         return {"stopped": lammps.error_line(done.stdout)}
     e = json.loads(path.read_text())

@@ -7,17 +7,22 @@ import os
 from validation.common import FIGURES, run_example
 
 
-def run(tmp, method):
-    out = tmp / ("sliding_" + method)
+def run(tmp, method, extra=""):
+    out = tmp / ("sliding_" + method + ("_" + extra.split()[-1] if extra else ""))
     out.mkdir()
-    run_example("sliding/in.sliding", out=out, method=method)
+    run_example("sliding/in.sliding", out=out, method=method, **({"extra": extra} if extra else {}))
     return out, json.loads((out / "sliding.json").read_text())
+
+
+def span(fits):
+    return min(f["nu"] for f in fits), max(f["nu"] for f in fits)
 
 
 def section(tmp):
     out, fits = run(tmp, "paper")
     os.replace(out / "sliding.png", FIGURES / "sliding.png")
     _, fits_muscl = run(tmp, "muscl")
+    _, fits_limited = run(tmp, "paper", "dissipation limited")
     lines = ["## 10. Numerical viscosity: sliding half-spaces (paper Fig. 11)", "",
              "EOS (54) with rho0 = 2700 kg/m^3, C0 = 5200 m/s, no shear modulus (a liquid), 20 x 20 "
              "particles of 3.85 mm, the halves at -/+ 250 m/s along x (periodic in x, free "
@@ -26,18 +31,21 @@ def section(tmp):
              "t))) gives the numerical viscosity (tools/viscosity_fit.py). The paper reports 7 "
              "m^2/s. Target (issue \"Elastic solids that stay elastic\"): <= 0.5 m^2/s.", "",
              "Regenerate: `tools/validate` (alone: `tools/lmp -in examples/sliding/in.sliding`, "
-             "`-var method muscl`).", "",
+             "`-var method muscl`, `-var extra \"dissipation limited\"`).", "",
              "| target | measured | met |", "|---|---|---|",
              "| Fig. 11 numerical viscosity <= 0.5 m^2/s with the defaults (a liquid: method "
              "paper) | %.3g to %.3g m^2/s (method muscl: %.3g to %.3g) | %s |" % (
-                 min(f["nu"] for f in fits), max(f["nu"] for f in fits),
-                 min(g["nu"] for g in fits_muscl), max(g["nu"] for g in fits_muscl),
-                 "yes" if max(f["nu"] for f in fits) <= 0.5 else "no"), "",
+                 *span(fits), *span(fits_muscl), "yes" if span(fits)[1] <= 0.5 else "no"),
+             "| Fig. 11 numerical viscosity <= 0.5 m^2/s with `dissipation limited` (method "
+             "paper, not the default: section 14) | %.3g to %.3g m^2/s | %s |" % (
+                 *span(fits_limited), "yes" if span(fits_limited)[1] <= 0.5 else "no"), "",
              "| t [us] | nu [m^2/s], method paper (the default for a liquid) | rms misfit / U0 | "
-             "nu [m^2/s], method muscl | rms misfit / U0 |", "|---|---|---|---|---|"]
-    for f, g in zip(fits, fits_muscl):
+             "nu [m^2/s], method muscl | rms misfit / U0 | nu [m^2/s], dissipation limited | "
+             "rms misfit / U0 |", "|---|---|---|---|---|---|---|"]
+    for f, g, h in zip(fits, fits_muscl, fits_limited):
         lines.append(f"| {f['t'] * 1e6:.0f} | {f['nu']:.3g} | {f['rms_residual']:.2%} | "
-                     f"{g['nu']:.3g} | {g['rms_residual']:.2%} |")
+                     f"{g['nu']:.3g} | {g['rms_residual']:.2%} | {h['nu']:.3g} | "
+                     f"{h['rms_residual']:.2%} |")
     worst = max(g["nu"] for g in fits_muscl)
     lines += ["", f"Our numerical viscosity, {fits[0]['nu']:.2g} m^2/s, is about a third of the "
               "paper's. It is of the order of C0 D/8 = 5200 x 0.00385/8 = 2.5 m^2/s: the shear "
@@ -48,6 +56,13 @@ def section(tmp):
               "reconstructs the normal velocities to the contact point, so a linear shear gives "
               f"no jump there: at most {worst:.2g} m^2/s "
               f"({'within' if worst <= 0.5 else 'above'} the 0.5 target), falling with time as "
-              "the initial step's start-up fades.", "",
+              "the initial step's start-up fades. `dissipation limited` (Zhang, Hu & Adams "
+              "2017: the damping term of the paper's P* scaled by min(3 max(U_L - U_R, 0) / "
+              "c_bar, 1)) keeps the paper's scheme and damps only pairs that close at a good "
+              "fraction of C0, while the pairs of this shear close at 354 m/s at most: its "
+              "numerical viscosity is %.0f to %.0f times lower than the paper's full contact "
+              "(test_strength.py asserts below 0.2 of it, the bound 3 x 354 / 5200 of its "
+              "factor)." % (min(f["nu"] / h["nu"] for f, h in zip(fits, fits_limited)),
+                            max(f["nu"] / h["nu"] for f, h in zip(fits, fits_limited))), "",
               "![sliding](figures/sliding.png)", ""]
     return lines
