@@ -42,9 +42,10 @@ def test_dam_break_front_against_the_measurements(tmp_path):
     assert np.all(np.abs(ratio - 1.0) <= 0.17), (td[pick], ratio)
 
 
-def test_dam_break_on_two_ranks_is_that_of_one(tmp_path):
-    one = front(tmp_path / "one", 10)
-    two = front(tmp_path / "two", 10, nprocs=2)
+@pytest.mark.parametrize("extra", [(), ("extra", "dissipation limited")])
+def test_dam_break_on_two_ranks_is_that_of_one(tmp_path, extra):
+    one = front(tmp_path / "one", 10, extra=extra)
+    two = front(tmp_path / "two", 10, nprocs=2, extra=extra)
     assert len(one[0]) == len(two[0])
     assert np.max(np.abs(one[1] - two[1])) == pytest.approx(0.0, abs=1e-10)
 
