@@ -93,9 +93,11 @@ def hydrostatic(tmp):
     if all("stopped" not in r for r in limited + default):
         lines += ["", "With `dissipation limited` the column keeps its density (bulk L1 %.4f to "
                   "%.4f of the range against %.4f to %.4f) but not its rest: the start's "
-                  "imbalance rings on as sloshing of %.1f to %.1f %% of sqrt(2 g H) after 10^4 "
-                  "steps (test_hydrostatic.py asks below 1 %%), which the paper's full contact "
-                  "damps to %.1f to %.1f %%; %s. That is why it is not the default for liquids."
+                  "imbalance sets the particle columns next to the side walls sliding up and down "
+                  "along them, which no pair damps any more, "
+                  "%.1f to %.1f %% of sqrt(2 g H) after 10^4 steps (test_hydrostatic.py asks "
+                  "below 1 %%), where the paper's full contact damps the column to %.1f to "
+                  "%.1f %%; %s. That is why it is not the default for liquids."
                   % (min(r["rho_l1"] for r in limited), max(r["rho_l1"] for r in limited),
                      min(r["rho_l1"] for r in default), max(r["rho_l1"] for r in default),
                      100 * min(r["speed_max"] for r in limited),
