@@ -23,6 +23,17 @@ ROUNDOFF = 1e-11
 VELOCITY_CHANGE = 0.5
 
 
+def assert_run_conserves(lmp, steps=STEPS):
+    """Runs STEPS steps of the scene set up in LMP: momentum and kinetic plus internal
+    energy stay at their values to ROUNDOFF."""
+    lmp.command("run 0")
+    _, p0, e0, pscale = totals(lmp)
+    lmp.command(f"run {steps}")
+    _, p1, e1, _ = totals(lmp)
+    np.testing.assert_allclose(p1, p0, rtol=0, atol=ROUNDOFF * pscale)
+    assert abs(e1 - e0) <= ROUNDOFF * e0
+
+
 @pytest.mark.parametrize("transport", ["particle", "contact"])
 @pytest.mark.parametrize("scheme", ["euler", "kdk"])
 @pytest.mark.parametrize("newton", ["on", "off"])
@@ -52,12 +63,7 @@ def test_volume_entropy_conserves_momentum_energy(lmp, newton):
     round-off; its entropies vary from particle to particle by the dissipation of the random
     field, so the weights are not all 1."""
     commands(lmp, gas_box_commands(newton=newton, scheme="kdk", extra_pair="volume entropy"))
-    lmp.command("run 0")
-    _, p0, e0, pscale = totals(lmp)
-    lmp.command(f"run {STEPS}")
-    _, p1, e1, _ = totals(lmp)
-    np.testing.assert_allclose(p1, p0, rtol=0, atol=ROUNDOFF * pscale)
-    assert abs(e1 - e0) <= ROUNDOFF * e0
+    assert_run_conserves(lmp)
 
 
 @pytest.mark.parametrize("dissipation", ["full", "limited"])
@@ -73,12 +79,7 @@ def test_liquid_box_conserves_momentum_energy(lmp, dissipation):
             .replace(f"mass {AIR_RHO * 0.01 ** 3}", f"mass {1000 * 0.01 ** 3}"))
     assert "water-c20" in text and "sph/rho 1000" in text and "mass 0.001" in text
     commands(lmp, text)
-    lmp.command("run 0")
-    _, p0, e0, pscale = totals(lmp)
-    lmp.command(f"run {STEPS}")
-    _, p1, e1, _ = totals(lmp)
-    np.testing.assert_allclose(p1, p0, rtol=0, atol=ROUNDOFF * pscale)
-    assert abs(e1 - e0) <= ROUNDOFF * e0
+    assert_run_conserves(lmp)
 
 
 def test_paper_energy_update_is_not_conservative(lmp):
