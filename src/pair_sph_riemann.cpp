@@ -185,9 +185,9 @@ void PairSPHRiemann::init_style()
     error->all(FLERR,
                "Pair style sph/riemann: materials with strength (G) need solver acoustic "
                "and mechanics yes");
-  // dissipation limited: the low-dissipation contact of weakly compressible liquids; in an ideal
-  // gas it leaves rarefactions and contacts undamped and a shock tube oscillates
-  // (doc/validation.md section 10)
+  // dissipation limited: the low-dissipation contact of weakly compressible liquids
+  // (doc/pair_sph_riemann.md); in an ideal gas it leaves rarefactions and contacts undamped
+  // and a shock tube oscillates
   if (dissipation_limited) {
     if (method != METHOD_PAPER || !mechanics_on || solver != ACOUSTIC || strength_on)
       error->all(FLERR,
