@@ -26,7 +26,10 @@ struct ContactState {
 
 // Eqs. (10)-(11).  Impedances must be >= 0.  Where both vanish (cold gas at
 // zero pressure) no wave can carry information and the pair means are used.
-inline ContactState acoustic_contact(const AcousticSide &left, const AcousticSide &right)
+// DAMPING scales the damping term Z_L Z_R (U_R - U_L) / (Z_L + Z_R) of P* (1: the paper;
+// the low-dissipation contact below passes its factor eta).
+inline ContactState acoustic_contact(const AcousticSide &left, const AcousticSide &right,
+                                     double damping = 1.0)
 {
   const double zsum = left.impedance + right.impedance;
   if (!(zsum > 0.0))
@@ -36,7 +39,7 @@ inline ContactState acoustic_contact(const AcousticSide &left, const AcousticSid
                     right.pressure + left.pressure) *
       inv;
   const double p = (right.pressure * left.impedance + left.pressure * right.impedance -
-                    left.impedance * right.impedance * (right.velocity - left.velocity)) *
+                    damping * left.impedance * right.impedance * (right.velocity - left.velocity)) *
       inv;
   return {u, p};
 }
@@ -65,17 +68,9 @@ inline ContactState low_dissipation_contact(const AcousticSide &left, const Acou
                                             double left_density, double right_density,
                                             double kappa = LOW_DISSIPATION_KAPPA)
 {
-  const double zsum = left.impedance + right.impedance;
-  if (!(zsum > 0.0)) return acoustic_contact(left, right);
-  const double inv = 1.0 / zsum;
-  const double eta = low_dissipation_factor(left, right, left_density, right_density, kappa);
-  const double u = (right.velocity * right.impedance + left.velocity * left.impedance -
-                    right.pressure + left.pressure) *
-      inv;
-  const double p = (right.pressure * left.impedance + left.pressure * right.impedance -
-                    eta * left.impedance * right.impedance * (right.velocity - left.velocity)) *
-      inv;
-  return {u, p};
+  if (!(left.impedance + right.impedance > 0.0)) return acoustic_contact(left, right);
+  return acoustic_contact(left, right,
+                          low_dissipation_factor(left, right, left_density, right_density, kappa));
 }
 
 }    // namespace RiemannSPH
