@@ -173,6 +173,14 @@ void PairSPHRiemann::init_style()
     type_cv[itype] = mat.heat_capacity;
     type_shear[itype] = mat.shear_modulus;
     type_lambda[itype] = mat.conductivity;
+    // dissipation limited leaves a gas's rarefactions and contacts undamped: its shock tubes
+    // oscillate
+    if (dissipation_limited && mat.eos == EosKind::IDEAL_GAS)
+      error->all(FLERR,
+                 "Pair style sph/riemann: dissipation limited is the low-dissipation contact of "
+                 "weakly compressible liquids (Zhang, Hu & Adams 2017); atom type {} is the ideal "
+                 "gas '{}', whose shock tubes it leaves oscillating",
+                 itype, mat.name);
     if (solver == EXACT && mat.eos != EosKind::IDEAL_GAS)
       error->all(FLERR,
                  "Pair style sph/riemann: solver exact needs ideal_gas materials; atom type {} is "
@@ -186,22 +194,13 @@ void PairSPHRiemann::init_style()
                "Pair style sph/riemann: materials with strength (G) need solver acoustic "
                "and mechanics yes");
   // dissipation limited: the low-dissipation contact of weakly compressible liquids
-  // (doc/pair_sph_riemann.md); in an ideal gas it leaves rarefactions and contacts undamped
-  // and a shock tube oscillates
-  if (dissipation_limited) {
-    if (method != METHOD_PAPER || !mechanics_on || solver != ACOUSTIC || strength_on)
-      error->all(FLERR,
-                 "Pair style sph/riemann: dissipation limited applies to method paper's contacts "
-                 "with solver acoustic in fluids (no shear modulus) with mechanics yes (method "
-                 "muscl's reconstruction already takes the dissipation of smooth flows away)");
-    for (int itype = 1; itype <= atom->ntypes; itype++)
-      if (material_of_type(itype).eos == EosKind::IDEAL_GAS)
-        error->all(FLERR,
-                   "Pair style sph/riemann: dissipation limited is the low-dissipation contact of "
-                   "weakly compressible liquids (Zhang, Hu & Adams 2017); atom type {} is the "
-                   "ideal gas '{}', whose shock tubes it leaves oscillating",
-                   itype, material_of_type(itype).name);
-  }
+  // (doc/pair_sph_riemann.md; the material loop above refuses ideal gases)
+  if (dissipation_limited &&
+      (method != METHOD_PAPER || !mechanics_on || solver != ACOUSTIC || strength_on))
+    error->all(FLERR,
+               "Pair style sph/riemann: dissipation limited applies to method paper's contacts "
+               "with solver acoustic in fluids (no shear modulus) with mechanics yes (method "
+               "muscl's reconstruction already takes the dissipation of smooth flows away)");
   if (!STRENGTH_AND_HEAT_COMPILED && (strength_on || heat != HeatModel::NONE || !mechanics_on))
     error->all(FLERR,
                "Pair style sph/riemann: this build has the strength/heat paths compiled out "
