@@ -61,6 +61,7 @@ def section(tmp):
              "ko largest | Z/a at T = 2 | Z/a at T = 3 | speed | lowest | steps | loop s |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     fronts, rows, limited_fronts, limited_rows = {}, {}, {}, {}
+    kept = {"default": (rows, fronts), "limited": (limited_rows, limited_fronts)}
     cases = [("default", n) for n in RESOLUTIONS] + [("muscl", n) for n in MUSCL_RESOLUTIONS]
     cases += [("limited", n) for n in LIMITED_RESOLUTIONS]
     for label, n in cases:
@@ -76,25 +77,14 @@ def section(tmp):
             continue
         e = json.loads(path.read_text())
         e["loop"] = loop
-        if label == "limited":
-            limited_rows[n] = e
-            t, z, _ = dambreak_report.read_front(out / f"front_N{n}_default.txt")
-            limited_fronts[n] = (t, z)
-        if label != "default":
-            method = label
-            lines.append(f"| {method} | {n} | {e['mm1_mean']:+.3f} | {e['mm1_largest']:+.3f} | "
-                         f"{e['mm2_mean']:+.3f} | {e['mm2_largest']:+.3f} | "
-                         f"{e['ko_mean']:+.3f} | {e['ko_largest']:+.3f} | {e['Z_at_T2']:.3f} | "
-                         f"{e['Z_at_T3']:.3f} | {e['speed_max']:.2f} | "
-                         f"{e['lowest_water']:+.2f} | {steps} | {loop:.3g} |")
-            continue
-        rows[n] = e
-        t, z, _ = dambreak_report.read_front(out / f"front_N{n}_default.txt")
-        fronts[n] = (t, z)
-        lines.append(f"| {method} | {n} | {e['mm1_mean']:+.3f} | {e['mm1_largest']:+.3f} | "
+        lines.append(f"| {label} | {n} | {e['mm1_mean']:+.3f} | {e['mm1_largest']:+.3f} | "
                      f"{e['mm2_mean']:+.3f} | {e['mm2_largest']:+.3f} | {e['ko_mean']:+.3f} | "
                      f"{e['ko_largest']:+.3f} | {e['Z_at_T2']:.3f} | {e['Z_at_T3']:.3f} | "
                      f"{e['speed_max']:.2f} | {e['lowest_water']:+.2f} | {steps} | {loop:.3g} |")
+        if label in kept:    # the rows the prose and the figure use
+            table, front_table = kept[label]
+            table[n] = e
+            front_table[n] = dambreak_report.read_front(out / f"front_N{n}_default.txt")[:2]
     if fronts:
         lines += ["", "![dam break front](figures/%s)" % plot(fronts, limited_fronts).name, ""]
     if all(n in rows for n in (20, 40, 80)):
