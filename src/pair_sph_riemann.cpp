@@ -55,8 +55,9 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     gradient_columns(6), cut_global(0.0), nmax(0),
     states(std::make_unique<SPHRiemannParticleStates>(lmp)), strain_rate(nullptr),
     stress_rates(nullptr), transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr),
-    entropy_store(nullptr), entropy_states(nullptr), entropy_factor(nullptr), entropy_rate(nullptr),
-    density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
+    entropy_store(nullptr), integrated_groupbit(0), entropy_states(nullptr),
+    entropy_factor(nullptr), entropy_rate(nullptr), density_sums(nullptr), wall_sums(nullptr),
+    list_state(nullptr)
 {
   set_defaults();
   strength_on = 0;
@@ -141,6 +142,9 @@ void PairSPHRiemann::init_style()
       entropy_store = dynamic_cast<FixStoreAtom *>(
           modify->add_fix(entropy_store_id + " all STORE/ATOM 3 0 0 1"));
     take_data_entropies();
+    integrated_groupbit = 0;
+    for (const auto *fix : modify->get_fix_by_style("^sph/riemann"))
+      integrated_groupbit |= fix->groupbit;
   }
 
   type_gamma.assign(atom->ntypes + 1, 0.0);

@@ -193,6 +193,7 @@ class PairSPHRiemann : public Pair {
   // dA/dE and the sums of dA/dt of the pair loop, the weights
   class FixStoreAtom *entropy_store;
   std::string entropy_store_id;
+  int integrated_groupbit;    // the groups fix sph/riemann integrates: only they are weighted
   double **entropy_states;
   double *entropy_factor, *entropy_rate;
   std::vector<RiemannSPH::WeightedParticle> weighted;

@@ -120,13 +120,15 @@ template double PairSPHRiemann::sum_density<3, false, true>();
    without A (a new simulation, new atoms, a data file) takes
    A = (gamma - 1) e / rho^(gamma - 1) of the density it has; the ghosts
    get A by a forward communication.  A setup advances nothing: run N then
-   run M is run N + M
+   run M is run N + M.  A particle that fix sph/riemann does not integrate
+   (a wall, a piston of fix move) has no A and is not weighted: its energy
+   does not take the dissipation that A would follow
 ------------------------------------------------------------------------- */
 
 void PairSPHRiemann::prepare_volume_weights(int nall)
 {
   const int nlocal = atom->nlocal;
-  const int *type = atom->type;
+  const int *type = atom->type, *mask = atom->mask;
   const double *rho = atom->rho, *esph = atom->esph, *rmass = atom->rmass;
   double **store = entropy_store->astore;
   const double dt = update->dt;
@@ -134,6 +136,7 @@ void PairSPHRiemann::prepare_volume_weights(int nall)
   for (int i = 0; i < nlocal; i++) {
     entropy_states[i][0] = entropy_states[i][1] = 0.0;
     if (material_of_type(type[i]).eos != EosKind::IDEAL_GAS) continue;
+    if (!(mask[i] & integrated_groupbit)) continue;
     if (!(store[i][0] > 0.0)) {
       store[i][1] = 0.0;
       store[i][2] = rho[i];

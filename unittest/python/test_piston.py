@@ -10,7 +10,10 @@ from the start-up (entropy) layer at the piston face, which the plateau excludes
 - piston setforce: the piston particles are in fix sph/riemann's group (their state
   follows the gas) and fix setforce holds their velocity;
 - piston move: fix move carries them outside the group with a fixed step; were their
-  velocity not passed to the pair (vest), the gas would see a wall at rest and no shock.
+  velocity not passed to the pair (vest), the gas would see a wall at rest and no shock;
+- piston move with volume entropy: the particles outside the group have no entropy function
+  and are not weighted (their energy does not take the dissipation A would follow: with it,
+  the piston's outermost particle grew past the run's neighbour reach at step 50).
 """
 
 import json
@@ -20,9 +23,10 @@ import pytest
 from conftest import run_example
 
 
-@pytest.mark.parametrize("piston", ["setforce", "move"])
-def test_piston_shock_matches_the_exact_solution(tmp_path, piston):
-    done = run_example("piston/in.piston", tmp_path, "piston", piston)
+@pytest.mark.parametrize("piston, extra", [("setforce", ""), ("move", ""),
+                                           ("move", "volume entropy")])
+def test_piston_shock_matches_the_exact_solution(tmp_path, piston, extra):
+    done = run_example("piston/in.piston", tmp_path, "piston", piston, "extra", extra)
     assert done.returncode == 0, done.stdout[-3000:]
     r = json.loads((tmp_path / f"piston_N400_{piston}_muscl.json").read_text())
     assert r["rho_plateau"] == pytest.approx(r["rho1"], rel=0.01)
