@@ -89,10 +89,10 @@ class PairSPHRiemann : public Pair {
   int transport() const { return transport_contact; }
   enum Method { METHOD_PAPER = 0, METHOD_MUSCL = 1 };
   int method_in_use() const { return method; }
-  // method muscl for fluids: the density is summed over the neighbours
-  // (pair_sph_riemann_density.cpp), the fix does not integrate it; solids, whose bodies
-  // have free surfaces, integrate d rho/dt = -rho div v
-  bool density_summation() const { return method == METHOD_MUSCL && !strength_on; }
+  // method muscl for gases: the density is summed over the neighbours
+  // (pair_sph_riemann_density.cpp), the fix does not integrate it; liquids and solids, whose
+  // bodies have free surfaces, integrate it ((14), d rho/dt = -rho div v)
+  bool density_summation() const { return method == METHOD_MUSCL && !strength_on && gas_scene; }
   // method muscl for materials with a shear modulus (core/solid_gradient_terms.h)
   bool solid_muscl() const { return method == METHOD_MUSCL && strength_on; }
   void transport_correction(int i, double *correction) const;
@@ -118,6 +118,7 @@ class PairSPHRiemann : public Pair {
   double smoothing_choice, growth_choice, artificial_stress_choice;
   // in effect for this run
   int method;                    // METHOD_PAPER or METHOD_MUSCL
+  int gas_scene;                 // every material is an ideal gas
   int limiter;                   // RiemannSPH::Limiter of the reconstruction (method muscl)
   int kernel_dim;                // 1, 2 or 3; 0 = domain dimension
   double growth;                 // allowed diameter growth within one run

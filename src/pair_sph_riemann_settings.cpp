@@ -54,6 +54,13 @@ static constexpr double MUSCL_WENDLAND_SMOOTHING_3D = 1.4;
 // transverse modes: the paper's 1 (Fig. 4 as accurate as the paper's scheme)
 static constexpr double SOLID_MUSCL_SMOOTHING[4] = {0.0, 1.0, 1.5, 1.5};
 
+// method muscl for liquids (fluid scenes that are not all ideal gases): the paper's h = D.
+// Their density is integrated by (14), whose contact velocity keeps a lattice at rest as the
+// paper's scheme does (no summed density: no windows of eta); measured on Fig. 11, the water
+// column at rest and the dam break (doc/validation.md sections 10 and 14): at 1.2 the sliding
+// half-spaces' viscosity rises from 0.28-0.47 to 0.34-0.57 m^2/s and the fronts are the same
+static constexpr double LIQUID_MUSCL_SMOOTHING = 1.0;
+
 // method muscl for solids: epsilon of the artificial stress (core/artificial_stress.h), the
 // value of Gray, Monaghan & Swift (2001) for all their solids, from Monaghan's (2000)
 // dispersion analysis with n = 4
@@ -70,6 +77,7 @@ void PairSPHRiemann::set_defaults()
   smoothing_choice = 0.0;             // not given
   artificial_stress_choice = -1.0;    // not given
   method = METHOD_PAPER;
+  gas_scene = 1;
   limiter = static_cast<int>(Limiter::NONE);
   kernel_dim = 0;
   kernel_shape = KernelShape::CUBIC;    // resolve_method sets the one in use
@@ -299,20 +307,23 @@ void PairSPHRiemann::resolve_method()
   auto given_or = [](int choice, int fallback) {
     return choice != NOT_GIVEN ? choice : fallback;
   };
-  const bool paper_keywords = solver_choice == MEAN || transport_contact;
-  // the summed density of method muscl loses part of its support at a free surface: the
-  // default for liquids (which have free surfaces) stays the paper's until the boundary
-  // work (doc/pair_sph_riemann.md, Restrictions); solids integrate their density
-  bool all_gases = true;
-  for (int itype = 1; itype <= atom->ntypes; itype++)
-    if (material_of_type(itype).eos != EosKind::IDEAL_GAS) all_gases = false;
-  method = given_or(method_choice,
-                    mechanics_on && !paper_keywords && (all_gases || strength_on) ? METHOD_MUSCL
-                                                                                  : METHOD_PAPER);
+  const bool paper_keywords = solver_choice == MEAN || transport_contact || dissipation_limited;
+  // method muscl sums the density of gas scenes; liquids (which have free surfaces, where the
+  // summed density loses part of its support) and solids integrate it
+  bool any_gas = false;
+  gas_scene = 1;
+  for (int itype = 1; itype <= atom->ntypes; itype++) {
+    if (material_of_type(itype).eos == EosKind::IDEAL_GAS)
+      any_gas = true;
+    else
+      gas_scene = 0;
+  }
+  method = given_or(method_choice, mechanics_on && !paper_keywords ? METHOD_MUSCL : METHOD_PAPER);
   const int dim = kernel_dim ? kernel_dim : domain->dimension;
-  // the kernel of every pass: Wendland C2 for method muscl's fluids in 3D (at
+  const bool liquid_muscl = method == METHOD_MUSCL && !strength_on && !gas_scene;
+  // the kernel of every pass: Wendland C2 for method muscl's gases in 3D (at
   // MUSCL_WENDLAND_SMOOTHING_3D), kernel (47) for everything else
-  const bool wendland_default = method == METHOD_MUSCL && !strength_on && dim == 3;
+  const bool wendland_default = method == METHOD_MUSCL && !strength_on && gas_scene && dim == 3;
   kernel_shape = static_cast<KernelShape>(
       given_or(kernel_shape_choice,
                static_cast<int>(wendland_default ? KernelShape::WENDLAND : KernelShape::CUBIC)));
@@ -327,26 +338,36 @@ void PairSPHRiemann::resolve_method()
       error->all(FLERR,
                  "Pair style sph/riemann: transport contact belongs to method paper (method "
                  "muscl keeps the density consistent by its continuity form)");
-    if (continuity_choice == 0)
+    if (continuity_choice == 0 && !liquid_muscl)
       error->all(FLERR,
-                 "Pair style sph/riemann: method muscl uses the continuity form (6) with the "
-                 "particle velocities (continuity mean); continuity contact (14) belongs to method "
-                 "paper");
+                 "Pair style sph/riemann: method muscl for {} uses the continuity form (6) with "
+                 "the particle velocities (continuity mean); continuity contact (14) belongs to "
+                 "method paper and to method muscl's liquids",
+                 strength_on ? "solids" : "gases");
     if (strength_on && solver_choice != NOT_GIVEN && solver_choice != ACOUSTIC)
       error->all(FLERR,
                  "Pair style sph/riemann: method muscl for materials with a shear modulus G "
                  "dissipates by the acoustic breakup (23)-(24): solver acoustic, not {}",
                  solver_choice == EXACT ? "exact" : "twoshock");
-    solver = given_or(solver_choice, strength_on ? ACOUSTIC : TWO_SHOCK);
-    continuity_mean = 1;
+    // the two-shock solver where a gas may be shocked from cold (rho C -> 0), else the
+    // acoustic breakup (23)-(24) of solids and liquids
+    solver = given_or(solver_choice, !strength_on && any_gas ? TWO_SHOCK : ACOUSTIC);
+    // liquids: the paper's continuity (14) with the contact velocity of the reconstructed
+    // states, whose pressure term holds the integrated density to the particles' spacing
+    continuity_mean = liquid_muscl ? given_or(continuity_choice, 0) : 1;
     if (strength_on && work_choice != NOT_GIVEN)
       error->all(FLERR,
                  "Pair style sph/riemann: work {} applies to fluid scenes (with a material of "
                  "shear modulus G every pair takes method muscl's solid path)",
                  work_choice ? "volume" : "contact");
-    // fluids: the work of each pair shared by the particles' own volume changes, which the
+    if (liquid_muscl && work_choice == 1)
+      error->all(FLERR,
+                 "Pair style sph/riemann: work volume shares a pair's work by the volume changes "
+                 "of the summed density, that of gas scenes; here a material is not an ideal gas "
+                 "(method muscl integrates a liquid's density by (14): work contact)");
+    // gases: the work of each pair shared by the particles' own volume changes, which the
     // summed density follows (core/gas_pair_terms.h); work contact: the paper's (15)-(16)
-    work_volume = strength_on ? 0 : given_or(work_choice, 1);
+    work_volume = strength_on || liquid_muscl ? 0 : given_or(work_choice, 1);
     // the summed density's volumes: the number density, or weighted by each particle's
     // entropy (core/volume_weights.h), whose pair force and work shares are those of work volume
     volume_entropy = given_or(volume_choice, 0);
@@ -374,9 +395,10 @@ void PairSPHRiemann::resolve_method()
     const double fluid_smoothing = (dim == 3 && kernel_shape == KernelShape::WENDLAND)
         ? MUSCL_WENDLAND_SMOOTHING_3D
         : MUSCL_SMOOTHING[dim];
-    smoothing = smoothing_choice > 0.0
-        ? smoothing_choice
-        : (strength_on ? SOLID_MUSCL_SMOOTHING[dim] : fluid_smoothing);
+    smoothing = smoothing_choice > 0.0 ? smoothing_choice
+        : strength_on                  ? SOLID_MUSCL_SMOOTHING[dim]
+        : liquid_muscl                 ? LIQUID_MUSCL_SMOOTHING
+                                       : fluid_smoothing;
   } else {
     if (limiter_choice != NOT_GIVEN && limiter_choice != static_cast<int>(Limiter::NONE))
       error->all(FLERR,

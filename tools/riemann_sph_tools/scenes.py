@@ -73,6 +73,19 @@ fix integrate all sph/riemann scheme {scheme} energy {energy}
 """
 
 
+def liquid_box_commands(material="water-c20", **options):
+    """The box of gas_box_commands filled with water of potentials/liquids.materials
+    (rho0 = 1000 kg/m^3, e = 0) instead of air (speed: pass Mach 0.1 of C0 = 20 m/s, 2 m/s)."""
+    dx = options.get("dx", 0.01)
+    text = gas_box_commands(**options)
+    for old, new in (("parshikov-medin.materials gas-gamma1.4", f"liquids.materials {material}"),
+                     (f"sph/rho {AIR_RHO}\n", "sph/rho 1000\n"), (f"sph/e {AIR_E}\n", "sph/e 0\n"),
+                     (f"mass {AIR_RHO * dx ** 3}\n", f"mass {1000 * dx ** 3}\n")):
+        assert old in text, old
+        text = text.replace(old, new)
+    return text
+
+
 # ----------------------------------------------------------------------------
 # two air particles at rest with a pressure step (unittest/python/test_pair_contact.py,
 # tools/validate section 3)

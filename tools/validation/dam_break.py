@@ -9,12 +9,19 @@ import math
 import dambreak_report
 from validation.common import run_loops, save_figure
 
-RESOLUTIONS = (10, 20, 40, 80)
-MUSCL_RESOLUTIONS = (20, 40)    # method muscl (not the default for a liquid), for comparison
+RESOLUTIONS = (10, 20, 40, 80)    # the default (method muscl) and the paper's scheme
 LIMITED_RESOLUTIONS = (10, 20, 40)    # the paper's scheme with dissipation limited (section 10)
 
 
-def plot(fronts, limited=None, name="dam_break_front.png"):
+def richardson(z):
+    """Observed order and extrapolated limit of three fronts at resolutions doubling."""
+    ratio = (z[2] - z[1]) / (z[1] - z[0]) if z[1] != z[0] else float("nan")
+    if not 0.0 < ratio < 1.0:
+        return float("nan"), z[2]
+    return -math.log(ratio) / math.log(2.0), z[2] + (z[2] - z[1]) * ratio / (1.0 - ratio)
+
+
+def plot(fronts, paper=None, name="dam_break_front.png"):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -22,9 +29,9 @@ def plot(fronts, limited=None, name="dam_break_front.png"):
 
     fig, ax = plt.subplots(figsize=(6, 4.2))
     for n, (t, z) in sorted(fronts.items()):
-        ax.plot(t, z, label=f"sph/riemann, {n} across")
-    for n, (t, z) in sorted((limited or {}).items()):
-        ax.plot(t, z, "--", label=f"dissipation limited, {n} across")
+        ax.plot(t, z, label=f"default (method muscl), {n} across")
+    for n, (t, z) in sorted((paper or {}).items()):
+        ax.plot(t, z, "--", label=f"method paper, {n} across")
     td, zd, source = dambreak_report.measured()
     labels = {"mm1": "Martin & Moyce, a = 1.125 in", "mm2": "Martin & Moyce, a = 2.25 in",
               "ko": "Koshizuka & Oka"}
@@ -60,13 +67,13 @@ def section(tmp):
              "| method | N | mm1 mean | mm1 largest | mm2 mean | mm2 largest | ko mean | "
              "ko largest | Z/a at T = 2 | Z/a at T = 3 | speed | lowest | steps | loop s |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    fronts, rows, limited_fronts, limited_rows = {}, {}, {}, {}
-    kept = {"default": (rows, fronts), "limited": (limited_rows, limited_fronts)}
-    cases = [("default", n) for n in RESOLUTIONS] + [("muscl", n) for n in MUSCL_RESOLUTIONS]
+    rows = {"default": {}, "paper": {}, "limited": {}}
+    fronts = {"default": {}, "paper": {}}
+    cases = [(label, n) for label in ("default", "paper") for n in RESOLUTIONS]
     cases += [("limited", n) for n in LIMITED_RESOLUTIONS]
     for label, n in cases:
         out = tmp / f"dambreak_{label}_{n}"
-        # 'limited': the default (the paper's scheme) with dissipation limited
+        # 'limited': dissipation limited, which selects the paper's scheme
         method = "default" if label == "limited" else label
         extra = {"extra": "dissipation limited"} if label == "limited" else {}
         done, loop, steps = run_loops("dam-break/in.dambreak", N=n, method=method, out=out,
@@ -81,52 +88,51 @@ def section(tmp):
                      f"{e['mm2_mean']:+.3f} | {e['mm2_largest']:+.3f} | {e['ko_mean']:+.3f} | "
                      f"{e['ko_largest']:+.3f} | {e['Z_at_T2']:.3f} | {e['Z_at_T3']:.3f} | "
                      f"{e['speed_max']:.2f} | {e['lowest_water']:+.2f} | {steps} | {loop:.3g} |")
-        if label in kept:    # the rows the prose and the figure use
-            table, front_table = kept[label]
-            table[n] = e
-            front_table[n] = dambreak_report.read_front(out / f"front_N{n}_default.txt")[:2]
-    if fronts:
-        lines += ["", "![dam break front](figures/%s)" % plot(fronts, limited_fronts).name, ""]
-    if all(n in rows for n in (20, 40, 80)):
-        z = [rows[n]["Z_at_T3"] for n in (20, 40, 80)]
-        ratio = (z[2] - z[1]) / (z[1] - z[0])
-        order = -math.log(ratio) / math.log(2.0) if 0.0 < ratio < 1.0 else float("nan")
-        limit = z[2] + (z[2] - z[1]) * ratio / (1.0 - ratio) if 0.0 < ratio < 1.0 else z[2]
-        e80 = rows[80]
-        lines += ["The front has not converged at 80 particles across: at T = 3 it moves by "
-                  "%.0f %% from 20 to 80 (the tolerance test_dam_break.py gives the comparison "
-                  "at 20 across) and its increments from 20 to 40 and 40 to 80 (%.2f, %.2f) fall "
-                  "at an order of %.1f, which would put the converged front near Z/a = %.1f at "
-                  "T = 3 (Richardson). The paper's first-order contact dissipation (the default "
-                  "for a liquid) brakes the thin tongue at the front, a few particles thick. At "
-                  "80 across the front runs ahead of the measured ones (mean %+.0f %% against "
-                  "Martin & Moyce's larger column, %+.0f %% against Koshizuka & Oka): the "
-                  "measurements carry the lifting of the gate at early times and the floor's "
-                  "friction, which an inviscid computation leaves out. Before the wall "
-                  "took the water's velocity mirrored in its normal axis, the wall particles' "
-                  "own velocity (at rest) let each pair at an angle to the floor see the water's "
-                  "flow along it as a jump, and the front was 19 %% slow at 20 particles across "
-                  "and 12 %% at 40 (the mean against mm2). Method muscl (not the default for a "
-                  "liquid: its summed density puts a free surface in tension, section 14's "
-                  "water column) reaches at 40 particles across the front the paper's scheme "
-                  "reaches at 80, at about the same loop time." %
-                  (100.0 * (z[2] / z[0] - 1.0), z[1] - z[0], z[2] - z[1], order, limit,
-                   100.0 * e80["mm2_mean"], 100.0 * e80["ko_mean"]), ""]
-    if all(n in limited_rows for n in (10, 20, 40)) and 80 in rows:
-        z = [limited_rows[n]["Z_at_T3"] for n in (10, 20, 40)]
+        rows[label][n] = e
+        if label in fronts:
+            fronts[label][n] = dambreak_report.read_front(out / f"front_N{n}_{method}.txt")[:2]
+    if fronts["default"]:
+        lines += ["", "![dam break front](figures/%s)" % plot(fronts["default"],
+                                                              fronts["paper"]).name, ""]
+    d, p, lim = rows["default"], rows["paper"], rows["limited"]
+    if all(n in d and n in p for n in RESOLUTIONS):
+        zd = [d[n]["Z_at_T3"] for n in RESOLUTIONS]
+        zp = [p[n]["Z_at_T3"] for n in RESOLUTIONS]
+        order_d, limit_d = richardson(zd[1:])
+        order_p, limit_p = richardson(zp[1:])
+        lines += ["The default (method muscl: the contact states reconstructed, the density "
+                  "integrated by (14)) converges: at T = 3 Z/a = %.3f, %.3f, %.3f, %.3f at 10, "
+                  "20, 40, 80 across, the increments from 20 to 40 and 40 to 80 (%.3f, %.3f) "
+                  "fall at an observed order of %.2f towards Z/a = %.2f (Richardson; "
+                  "test_dam_break.py asserts an order of at least 0.5 from 10, 20, 40). The "
+                  "paper's scheme has not converged at 80 across: %.3f, %.3f, %.3f, %.3f, "
+                  "moving by %.0f %% from 20 to 80 (the tolerance test_dam_break.py gives its "
+                  "comparison at 20 across), order %.2f towards %.2f: its first-order contact "
+                  "dissipation brakes the thin tongue at the front, a few particles thick. "
+                  "The default at 20 across (%.3f) is ahead of the paper's scheme at 80 at "
+                  "%.2g of its loop time. Both run ahead of the measured ones at their finest "
+                  "(default at 80: mean %+.0f %% against Martin & Moyce's larger column, %+.0f "
+                  "%% against Koshizuka & Oka): the measurements carry the lifting of the gate "
+                  "at early times and the floor's friction, which an inviscid computation leaves "
+                  "out. Before the wall took the water's velocity mirrored in its normal axis, "
+                  "the wall particles' own velocity (at rest) let each pair at an angle to the "
+                  "floor see the water's flow along it as a jump, and the paper's front was 19 %% "
+                  "slow at 20 particles across and 12 %% at 40 (the mean against mm2)." %
+                  (*zd, zd[2] - zd[1], zd[3] - zd[2], order_d, limit_d, *zp,
+                   100.0 * (zp[3] / zp[1] - 1.0), order_p, limit_p, zd[1],
+                   d[20]["loop"] / p[80]["loop"], 100.0 * d[80]["mm2_mean"],
+                   100.0 * d[80]["ko_mean"]), ""]
+    if all(n in lim for n in LIMITED_RESOLUTIONS) and 40 in d:
+        z = [lim[n]["Z_at_T3"] for n in LIMITED_RESOLUTIONS]
         lines += ["With `dissipation limited` (section 10: the paper's contact damps only pairs "
-                  "that close at a good fraction of C0) the front converges at a coarse "
-                  "resolution: at T = 3 Z/a = %.3f, %.3f, %.3f at 10, 20, 40 across (%.1f %% "
-                  "from 20 to 40), ahead of the paper's full contact at 80 across (%.3f) and near "
-                  "the converged front its resolution study points to, at %.2g of its loop time "
-                  "at 40 across against 80. Against the measurements it runs %+.0f %% (Martin & "
-                  "Moyce's larger column) and %+.0f %% (Koshizuka & Oka) ahead at 40 across: "
-                  "the gate and the floor's friction again. It is not the default for a liquid, "
-                  "for the column at rest above."
-                  % (z[0], z[1], z[2], 100.0 * (z[2] / z[1] - 1.0), rows[80]["Z_at_T3"],
-                     limited_rows[40]["loop"] / rows[80]["loop"],
-                     100.0 * limited_rows[40]["mm2_mean"], 100.0 * limited_rows[40]["ko_mean"]),
-                  ""]
-    lines += ["Regenerate: `tools/validate` (one case: `tools/lmp -in examples/dam-break/"
-              "in.dambreak -var N 40`, `-var extra \"dissipation limited\"`).", ""]
+                  "that close at a good fraction of C0) the paper's scheme converges at a coarse "
+                  "resolution too: at T = 3 Z/a = %.3f, %.3f, %.3f at 10, 20, 40 across (%.1f %% "
+                  "from 20 to 40; the default at 40: %.3f), and runs %+.0f %% (Martin & Moyce's "
+                  "larger column) and %+.0f %% (Koshizuka & Oka) ahead of the measurements at "
+                  "40 across. Its column at rest above does not stay at rest."
+                  % (z[0], z[1], z[2], 100.0 * (z[2] / z[1] - 1.0), d[40]["Z_at_T3"],
+                     100.0 * lim[40]["mm2_mean"], 100.0 * lim[40]["ko_mean"]), ""]
+    lines += ["Regenerate: `tools/validate --only piston` (one case: `tools/lmp -in "
+              "examples/dam-break/in.dambreak -var N 40`, `-var method paper`, `-var extra "
+              "\"dissipation limited\"`).", ""]
     return lines

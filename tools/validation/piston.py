@@ -70,14 +70,16 @@ def hydrostatic(tmp):
              "the drift of the centre of mass in spacings (fix wall/reflect: -4, a 20 % "
              "compaction). test_hydrostatic.py asserts speed < 1 %, |drift| < 0.25, slope "
              "within 5 %.", "",
-             "method default is the paper's scheme (the default for a liquid); `limited`: "
-             "the same with `dissipation limited` (the low-dissipation contact of Zhang, Hu & "
-             "Adams 2017, section 10), also run for 2 x 10^4 steps.", "",
+             "method default is method muscl (for a liquid: the density integrated by (14), "
+             "the contact states reconstructed; the default since 2026-12-24); `paper`: the "
+             "paper's scheme (the default for liquids before); `limited`: the paper's scheme "
+             "with `dissipation limited` (the low-dissipation contact of Zhang, Hu & Adams "
+             "2017, section 10), also run for 2 x 10^4 steps.", "",
              "| method | walls | speed max | rho L1 | rho max | top row | slope | centre drift "
              "| steps | wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
     res = {}
     cases = [(method, walls, 10000) for walls in ("set", "extrapolate")
-             for method in ("default", "muscl", "limited")]
+             for method in ("default", "paper", "limited")]
     cases += [("limited", walls, 20000) for walls in ("set", "extrapolate")]
     for method, walls, steps in cases:
         res[(method, walls, steps)] = e = hydrostatic_case(tmp, method, walls, steps)
@@ -89,38 +91,43 @@ def hydrostatic(tmp):
                      f"{e['rho_max']:.3f} | {e['rho_top']:+.3f} | {e['slope']:.4f} | "
                      f"{e['centre_drift']:+.3f} | {e['steps']} | {e['loop']:.2f} |")
     limited = [r for (m, w, n), r in res.items() if m == "limited" and n == 10000]
-    default = [r for (m, w, n), r in res.items() if m == "default"]
-    if all("stopped" not in r for r in limited + default):
+    paper = [r for (m, w, n), r in res.items() if m == "paper"]
+    if all("stopped" not in r for r in limited + paper):
         lines += ["", "With `dissipation limited` the column keeps its density (bulk L1 %.4f to "
                   "%.4f of the range against %.4f to %.4f) but not its rest: the start's "
                   "imbalance sets the particle columns next to the side walls sliding up and down "
                   "along them, which no pair damps any more, "
                   "%.1f to %.1f %% of sqrt(2 g H) after 10^4 steps (test_hydrostatic.py asks "
                   "below 1 %%), where the paper's full contact damps the column to %.1f to "
-                  "%.1f %%; %s. That is why it is not the default for liquids."
+                  "%.1f %%; %s."
                   % (min(r["rho_l1"] for r in limited), max(r["rho_l1"] for r in limited),
-                     min(r["rho_l1"] for r in default), max(r["rho_l1"] for r in default),
+                     min(r["rho_l1"] for r in paper), max(r["rho_l1"] for r in paper),
                      100 * min(r["speed_max"] for r in limited),
                      100 * max(r["speed_max"] for r in limited),
-                     100 * min(r["speed_max"] for r in default),
-                     100 * max(r["speed_max"] for r in default), long_run_text(res)), ""]
-    res = {m: r for (m, w, n), r in res.items()
-           if w == "set" and n == 10000 and "stopped" not in r}
-    if "muscl" in res and "default" in res:
-        m, p = res["muscl"], res["default"]
-        lines += ["", "Method muscl's summed density leaves a zig-zag between neighbouring rows "
-                  "and columns (the bulk's L1 %.3f and largest %.3f of the hydrostatic range; "
-                  "the mode that also grows behind the Noh shock, section 0) and the free "
-                  "surface's deficit: the top row lacks the neighbours above it and sits %.2f "
-                  "hydrostatic ranges off, in tension. The default for a liquid, the paper's "
-                  "scheme, whose continuity equation keeps the bulk to L1 %.3f of the range, "
-                  "is the better choice here; its column's centre moves by %+.3f "
-                  "spacings (with walls `set`; the rows `extrapolate` show the walls that need "
-                  "nothing of the exact state)."
-                  % (m["rho_l1"], m["rho_max"], m["rho_top"], p["rho_l1"], p["centre_drift"]),
-                  ""]
-    lines += ["Regenerate: `tools/validate` (one case: `tools/lmp -in examples/hydrostatic/"
-              "in.hydrostatic -var method muscl -var walls extrapolate`).", ""]
+                     100 * min(r["speed_max"] for r in paper),
+                     100 * max(r["speed_max"] for r in paper), long_run_text(res)), ""]
+    res = {(m, w): r for (m, w, n), r in res.items() if n == 10000 and "stopped" not in r}
+    if all((m, w) in res for m in ("default", "paper") for w in ("set", "extrapolate")):
+        d, p = res["default", "set"], res["paper", "set"]
+        de, pe = res["default", "extrapolate"], res["paper", "extrapolate"]
+        lines += ["", "The default damps only the part of a contact's jump that the particles' "
+                  "linear profiles do not carry, yet the column stays at rest: %.2g %% of sqrt(2 "
+                  "g H) with walls `set` (the paper's scheme %.2g %%), %.2g %% with walls "
+                  "`extrapolate` (%.2g %%). The start's imbalance is a smooth field, which "
+                  "neither damps, while the lattice-scale sliding of the particle columns along "
+                  "the walls that `dissipation limited` lets grow is a jump between neighbours, "
+                  "which the limiter hands back to the full contact. Its density stays within "
+                  "L1 %.4f of the range (paper %.4f) with walls `set` and %.4f (%.4f) with "
+                  "`extrapolate`, whose first-order wall pairs leave the water next to the "
+                  "walls %.3f of the range off at most (%.3f); the top row sits %+.3f of the "
+                  "range off (%+.3f) and the centre moves by %+.3f spacings (%+.3f)."
+                  % (100 * d["speed_max"], 100 * p["speed_max"], 100 * de["speed_max"],
+                     100 * pe["speed_max"], d["rho_l1"], p["rho_l1"], de["rho_l1"],
+                     pe["rho_l1"], de["rho_max"], pe["rho_max"], d["rho_top"], p["rho_top"],
+                     d["centre_drift"], p["centre_drift"]), ""]
+    lines += ["Regenerate: `tools/validate --only piston` (one case: `tools/lmp -in "
+              "examples/hydrostatic/in.hydrostatic -var method paper -var walls extrapolate`).",
+              ""]
     return lines
 
 
@@ -143,8 +150,8 @@ def long_run_text(res):
 
 def hydrostatic_case(tmp, method, walls, steps=10000):
     """The errors of one water column (tools/hydrostatic_report.py) with its steps and loop
-    time, or {'stopped': the error line}; method 'limited': the default with dissipation
-    limited."""
+    time, or {'stopped': the error line}; method 'limited': dissipation limited, which
+    selects the paper's scheme when no method is given."""
     out = tmp / f"hydrostatic_{method}_{walls}_{steps}"
     variables = {"method": method, "walls": walls, "out": out, "steps": steps}
     if method == "limited":

@@ -25,7 +25,7 @@ for var in ("LAMMPS_PLUGIN_PATH", "LAMMPS_BINARY_DIR"):
 from riemann_sph_tools import dumps, runner  # noqa: E402
 from riemann_sph_tools.runner import clean_environment  # noqa: E402,F401
 from riemann_sph_tools.scenes import (AIR_E, AIR_RHO, commands, gas_box_commands,  # noqa: E402,F401
-                                      new_lammps, per_atom, totals)
+                                      liquid_box_commands, new_lammps, per_atom, totals)
 
 LMP = str(runner.lmp_binary())
 

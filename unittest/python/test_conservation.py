@@ -13,7 +13,7 @@ keeps its mass, nothing in the plugin writes rmass.)
 import numpy as np
 import pytest
 
-from conftest import AIR_E, AIR_RHO, commands, gas_box_commands, per_atom, totals
+from conftest import commands, gas_box_commands, liquid_box_commands, per_atom, totals
 
 STEPS = 1000
 ROUNDOFF = 1e-11
@@ -66,19 +66,15 @@ def test_volume_entropy_conserves_momentum_energy(lmp, newton):
     assert_run_conserves(lmp)
 
 
-@pytest.mark.parametrize("dissipation", ["full", "limited"])
-def test_liquid_box_conserves_momentum_energy(lmp, dissipation):
-    """The same box of water (water-c20: P = (rho - rho0) C0^2, C0 = 20 m/s; the paper's scheme,
-    the default for a liquid) with random velocities of Mach 0.1: the low-dissipation contact
-    (dissipation limited) changes P* of each pair, which stays one value shared by both
-    particles' force and work, so momentum and kinetic plus internal energy stay conserved to
-    round-off."""
-    text = gas_box_commands(speed=2.0, extra_pair=f"dissipation {dissipation}")
-    text = (text.replace("parshikov-medin.materials gas-gamma1.4", "liquids.materials water-c20")
-            .replace(f"sph/rho {AIR_RHO}", "sph/rho 1000").replace(f"sph/e {AIR_E}", "sph/e 0")
-            .replace(f"mass {AIR_RHO * 0.01 ** 3}", f"mass {1000 * 0.01 ** 3}"))
-    assert "water-c20" in text and "sph/rho 1000" in text and "mass 0.001" in text
-    commands(lmp, text)
+@pytest.mark.parametrize("pair", ["", "method paper", "dissipation limited"])
+def test_liquid_box_conserves_momentum_energy(lmp, pair):
+    """The same box of water (water-c20: P = (rho - rho0) C0^2, C0 = 20 m/s) with random
+    velocities of Mach 0.1, with the default (method muscl: the paper's pair terms (14)-(16) on
+    the reconstructed states, by kick-drift-kick), the paper's scheme, and the low-dissipation
+    contact (dissipation limited, method paper), which changes P* of each pair: in each P* and
+    U* are one value per pair, shared by both particles' force and work, so momentum and
+    kinetic plus internal energy stay conserved to round-off."""
+    commands(lmp, liquid_box_commands(speed=2.0, extra_pair=pair))
     assert_run_conserves(lmp)
 
 

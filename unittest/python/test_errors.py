@@ -305,6 +305,15 @@ def test_artificial_stress_belongs_to_solids_under_method_muscl():
                      "artificial_stress 0.3 applies to method muscl")
 
 
+def test_continuity_contact_belongs_to_liquids_under_method_muscl():
+    # method muscl sums a gas's density and integrates a solid's by -rho div v; a liquid's
+    # follows (14) with the reconstructed contact velocity
+    expect_run_error("method muscl continuity contact", "gas-gamma1.4", "",
+                     "method muscl for gases uses the continuity form (6)")
+    expect_run_error("method muscl continuity contact", "aluminium-elastic", "",
+                     "method muscl for solids uses the continuity form (6)")
+
+
 def test_volume_entropy_belongs_to_gases_under_method_muscl():
     # the entropy weights of the summed density (core/volume_weights.h) enter the volumes whose
     # changes work volume shares the work by
@@ -323,6 +332,12 @@ def test_work_belongs_to_fluids_under_method_muscl():
     expect_run_error("method paper work volume", "gas-gamma1.4", "",
                      "work volume belongs to method muscl")
     expect_run_error("work contact", "aluminium-elastic", "", "work contact applies to fluid")
+    # method muscl integrates a liquid's density by (14): no summed density whose volumes
+    # work volume or volume entropy could use
+    expect_run_error("work volume", "aluminium-fluid", "",
+                     "work volume shares a pair's work by the volume changes of the summed "
+                     "density", "here a material is not an ideal gas")
+    expect_run_error("volume entropy", "aluminium-fluid", "", "volume entropy weights the volumes")
     expect_error(BOX + "pair_style sph/riemann work godunov",
                  "work must be contact or volume, not 'godunov'")
 

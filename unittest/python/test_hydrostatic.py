@@ -1,8 +1,9 @@
 """A water column at rest under gravity between walls of boundary particles
 (examples/hydrostatic: three layers outside the fix group, at rest, with the hydrostatic state
 set in them once, or with the pressure extrapolated into them from the water at every step by
-pair_style ... wall, eq. (27) of Adami, Hu & Adams 2012), 10^4 steps, with the default (the
-paper's scheme for a liquid) and method muscl.  Against the exact state at rest,
+pair_style ... wall, eq. (27) of Adami, Hu & Adams 2012), 10^4 steps, with the default
+(method muscl for a liquid: the density integrated by (14), the contact states reconstructed)
+and the paper's scheme.  Against the exact state at rest,
 rho = rho0 (1 + g (H - y) / C0^2):
 - it stays at rest: no speed above 1 % of sqrt(2 g H), the front speed it would reach if the
   walls let it go;
@@ -19,8 +20,8 @@ import pytest
 from conftest import run_example
 
 
-@pytest.mark.parametrize("method,walls", [("default", "set"), ("muscl", "set"),
-                                          ("default", "extrapolate")])
+@pytest.mark.parametrize("method,walls", [("default", "set"), ("paper", "set"),
+                                          ("default", "extrapolate"), ("paper", "extrapolate")])
 def test_water_column_stays_hydrostatic(method, walls, tmp_path):
     done = run_example("hydrostatic/in.hydrostatic", tmp_path, "method", method, "walls", walls)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]

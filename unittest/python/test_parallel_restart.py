@@ -9,7 +9,8 @@ neighbour order after a restart), so they agree to a few ulps per step; over
 import numpy as np
 import pytest
 
-from conftest import commands, gas_box_commands, new_lammps, one_and_two_ranks, per_atom
+from conftest import (commands, gas_box_commands, liquid_box_commands, new_lammps,
+                      one_and_two_ranks, per_atom)
 
 ROUNDOFF = 1e-10
 FIELDS = ("x", "v", "rho", "esph")
@@ -89,6 +90,31 @@ def test_restart_continues_the_run(tmp_path, scheme, extra):
     b.command(f"neighbor {0.003} bin")
     b.command("neigh_modify every 1 delay 0 check yes")
     b.command(f"fix integrate all sph/riemann scheme {scheme}")
+    b.command("run 100")
+    continued = state(b)
+    b.close()
+    assert_same_state(uninterrupted, continued)
+
+
+def test_liquid_restart_continues_the_run(tmp_path):
+    """Method muscl for a liquid (the density integrated by (14), kick-drift-kick, the default)
+    restarts exactly: the restart file carries the integrated density and the step."""
+    restart = tmp_path / "water.restart"
+    a = new_lammps()
+    commands(a, liquid_box_commands(speed=2.0, scheme="kdk"))
+    a.command("run 100")
+    a.command(f"write_restart {restart}")
+    a.command("run 100")
+    uninterrupted = state(a)
+    a.close()
+
+    b = new_lammps()
+    b.command(f"read_restart {restart}")
+    b.command("pair_style sph/riemann")
+    b.command("pair_coeff * * liquids.materials water-c20")
+    b.command(f"neighbor {0.003} bin")
+    b.command("neigh_modify every 1 delay 0 check yes")
+    b.command("fix integrate all sph/riemann scheme kdk")
     b.command("run 100")
     continued = state(b)
     b.close()

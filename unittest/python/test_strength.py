@@ -389,17 +389,36 @@ def test_rubber_impact_conserves_and_stays_whole(tmp_path):
 
 
 def test_sliding_half_spaces_spread_like_a_viscous_fluid(tmp_path):
-    """Fig. 11 (examples/sliding): with no physical viscosity the velocity still
-    spreads across the contact, and it does so like the first Stokes problem, with
-    one numerical viscosity: the erf profile fits to 1 % of U0 at 32 us, and the
-    fitted nu agrees between 32 and 70 us to 15 % (later the free surfaces of the
-    20-row slab bend the profile)."""
+    """Fig. 11 (examples/sliding) with the paper's scheme: with no physical viscosity the
+    velocity still spreads across the contact, and it does so like the first Stokes problem,
+    with one numerical viscosity (the first-order contact damps every velocity jump between
+    neighbours alike): the erf profile fits to 1 % of U0 at 32 us, and the fitted nu agrees
+    between 32 and 70 us to 15 % (later the free surfaces of the 20-row slab bend the
+    profile)."""
     import json
-    done = run_example("sliding/in.sliding", tmp_path)
+    done = run_example("sliding/in.sliding", tmp_path, "method", "paper")
     assert done.returncode == 0, done.stdout[-3000:]
     fits = json.loads((tmp_path / "sliding.json").read_text())
     assert fits[0]["rms_residual"] < 0.01
     assert fits[1]["nu"] == pytest.approx(fits[0]["nu"], rel=0.15)
+
+
+def test_default_sliding_half_spaces_keep_their_shear(tmp_path):
+    """Fig. 11 with the defaults (method muscl for a liquid: the contact states reconstructed
+    from each particle's velocity gradient, limited by van Leer): the contact damps only the
+    part of a jump that the linear profiles do not carry, so the numerical viscosity is within
+    the issue's 0.5 m^2/s at every frame (measured 0.47, 0.33, 0.28 at 32, 70, 99 us against
+    the paper's 2.4-2.7), and it does not grow as the layer widens over more particles (a
+    limited second-order scheme dissipates less where the profile is better resolved); the
+    profile still fits the first Stokes problem to 1 % of U0 (measured 0.15 % or less)."""
+    import json
+    done = run_example("sliding/in.sliding", tmp_path)
+    assert done.returncode == 0, done.stdout[-3000:]
+    fits = json.loads((tmp_path / "sliding.json").read_text())
+    for f in fits:
+        assert f["nu"] <= 0.5, fits
+        assert f["rms_residual"] < 0.01, fits
+    assert all(b["nu"] <= a["nu"] for a, b in zip(fits, fits[1:])), fits
 
 
 def test_limited_dissipation_takes_the_numerical_viscosity_away(tmp_path):
@@ -414,7 +433,7 @@ def test_limited_dissipation_takes_the_numerical_viscosity_away(tmp_path):
     full_dir, limited_dir = tmp_path / "full", tmp_path / "limited"
     full_dir.mkdir()
     limited_dir.mkdir()
-    assert run_example("sliding/in.sliding", full_dir).returncode == 0
+    assert run_example("sliding/in.sliding", full_dir, "method", "paper").returncode == 0
     done = run_example("sliding/in.sliding", limited_dir, "extra", "dissipation limited")
     assert done.returncode == 0, done.stdout[-3000:]
     full = json.loads((full_dir / "sliding.json").read_text())
