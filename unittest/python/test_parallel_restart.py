@@ -74,9 +74,17 @@ write_dump all custom {out} id x y z vx vy vz c_state[1] c_state[2] proc modify 
 def test_restart_continues_the_run(tmp_path, scheme, extra):
     """With volume entropy the restart file carries each particle's entropy function and
     its rate (the pair's fix STORE/ATOM), which the pair given again picks up."""
+    assert_restart_continues(tmp_path, gas_box_commands(scheme=scheme, extra_pair=extra),
+                             f"pair_style sph/riemann {extra}",
+                             "pair_coeff * * parshikov-medin.materials gas-gamma1.4", scheme)
+
+
+def assert_restart_continues(tmp_path, text, pair_style, pair_coeff, scheme):
+    """TEXT run 100, write_restart, run 100 is the same state as read_restart, PAIR_STYLE and
+    PAIR_COEFF given again, run 100."""
     restart = tmp_path / "state.restart"
     a = new_lammps()
-    commands(a, gas_box_commands(scheme=scheme, extra_pair=extra))
+    commands(a, text)
     a.command("run 100")
     a.command(f"write_restart {restart}")
     a.command("run 100")
@@ -85,8 +93,8 @@ def test_restart_continues_the_run(tmp_path, scheme, extra):
 
     b = new_lammps()
     b.command(f"read_restart {restart}")
-    b.command(f"pair_style sph/riemann {extra}")
-    b.command("pair_coeff * * parshikov-medin.materials gas-gamma1.4")
+    b.command(pair_style)
+    b.command(pair_coeff)
     b.command(f"neighbor {0.003} bin")
     b.command("neigh_modify every 1 delay 0 check yes")
     b.command(f"fix integrate all sph/riemann scheme {scheme}")
@@ -99,26 +107,9 @@ def test_restart_continues_the_run(tmp_path, scheme, extra):
 def test_liquid_restart_continues_the_run(tmp_path):
     """Method muscl for a liquid (the density integrated by (14), kick-drift-kick, the default)
     restarts exactly: the restart file carries the integrated density and the step."""
-    restart = tmp_path / "water.restart"
-    a = new_lammps()
-    commands(a, liquid_box_commands(speed=2.0, scheme="kdk"))
-    a.command("run 100")
-    a.command(f"write_restart {restart}")
-    a.command("run 100")
-    uninterrupted = state(a)
-    a.close()
-
-    b = new_lammps()
-    b.command(f"read_restart {restart}")
-    b.command("pair_style sph/riemann")
-    b.command("pair_coeff * * liquids.materials water-c20")
-    b.command(f"neighbor {0.003} bin")
-    b.command("neigh_modify every 1 delay 0 check yes")
-    b.command("fix integrate all sph/riemann scheme kdk")
-    b.command("run 100")
-    continued = state(b)
-    b.close()
-    assert_same_state(uninterrupted, continued)
+    assert_restart_continues(tmp_path, liquid_box_commands(speed=2.0, scheme="kdk"),
+                             "pair_style sph/riemann", "pair_coeff * * liquids.materials water-c20",
+                             "kdk")
 
 
 @pytest.mark.parametrize("extra", ["", "volume entropy"])
