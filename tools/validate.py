@@ -25,7 +25,9 @@ plots them and writes its part of the document):
     column at rest between walls of boundary particles, and a dam break against measured
     fronts;
 15. vacuum: near vacuum (Toro's double rarefaction) and the size-based neighbour list;
-16. sedov: Sedov-Taylor blasts in 2D and 3D against the similarity solution.
+16. sedov: Sedov-Taylor blasts in 2D and 3D against the similarity solution;
+17. wave: a standing sound wave in a liquid against linear acoustics, with LAMMPS's
+    sph/taitwater.
 
 Run through tools/validate (which builds the plugin and sets the environment of
 tools/env.sh); `tools/validate --only NAME` (muscl, stability, blast, heat, ..., sedov) runs one section and
@@ -44,7 +46,7 @@ import tempfile
 from riemann_sph_tools import REPO, runner as lammps
 from validation import (blast, conservation, contact, fig4, heat, impact, lammps_shock_tube,
                         muscl, piston, plate, rubber, sedov, sliding, sod, solids,
-                        stability, vacuum)
+                        stability, vacuum, wave)
 from validation.common import FIGURES
 
 
@@ -63,14 +65,14 @@ def header():
             "(method muscl for gases) in section 0, the numerical viscosity of Fig. 11 in "
             "section 10, elastic solids (method muscl for solids) in section 13, a piston moved by another "
             "fix, walls of boundary particles and a dam break in section 14, near vacuum and the size-based neighbour list in section 15, Sedov-Taylor blasts in "
-            "section 16. Sections 1-12 reproduce the paper's figures with its scheme "
+            "section 16, sound in a liquid in section 17. Sections 1-12 reproduce the paper's figures with its scheme "
             "(`method paper`) and say where and by how much they differ.", ""]
 
 
 # the sections that run alone: module name -> module (their section(tmp) writes the section)
 ONE_SECTION = {m.__name__.split(".")[-1]: m for m in (
     muscl, stability, blast, heat, fig4, rubber, sliding, plate, impact, solids, piston, vacuum,
-    sedov)}
+    sedov, wave)}
 
 
 def splice_section(old, new, name, date):
@@ -79,7 +81,9 @@ def splice_section(old, new, name, date):
     the "Summary:" line) a note that section N was run again alone on DATE, replacing an
     earlier note of that section."""
     number = new[0].split()[1].rstrip(".")    # "## 16. ..." -> "16"
-    start = next(k for k, line in enumerate(old) if line.startswith("## %s. " % number))
+    # a section the document does not have yet goes at its end
+    start = next((k for k, line in enumerate(old) if line.startswith("## %s. " % number)),
+                 len(old))
     end = next((k for k in range(start + 1, len(old)) if old[k].startswith("## ")), len(old))
     while new and new[-1] == "":
         new = new[:-1]
@@ -187,6 +191,7 @@ def main(argv=None):
         solid_lines += piston.section(tmp)
         solid_lines += vacuum.section(tmp)
         solid_lines += sedov.section(tmp)
+        solid_lines += wave.section(tmp)
     lines += contact.section()
     lines += conservation.section()
     lines += stability.section()

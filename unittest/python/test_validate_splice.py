@@ -69,3 +69,9 @@ def test_the_target_summary_is_rebuilt_not_repeated():
     assert "| 0 | b <= 1 | 0.9 | yes |" in twice and "| 0 | b <= 1 | 2 | no |" not in twice
     assert "2 met, 0 missed, 1 reported without a verdict (the sections say why)." in twice
     assert validate.with_target_summary(twice) == twice
+
+
+def test_a_new_section_goes_at_the_end():
+    out = validate.splice_section(DOC, ["## 4. Four", "", "new four"], "four", "d")
+    assert out.index("new four") > out.index("## 4. Four") > out.index("old three")
+    assert "old one" in out and "old two" in out and out[-1] == ""
