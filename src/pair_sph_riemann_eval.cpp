@@ -83,6 +83,15 @@ template <int DIM, int SOLVER> void PairSPHRiemann::eval_continuity_dispatch(int
 {
   if (reconstruct()) {
     // method muscl in a 2d simulation: the in-plane loop (PLANAR in eval)
+    if (!continuity_mean) {
+      if (in_plane())
+        newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::CONTACT, SOLVER, true, DIM == 2>()
+               : eval_heat_dispatch<DIM, 0, ContinuityForm::CONTACT, SOLVER, true, DIM == 2>();
+      else
+        newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::CONTACT, SOLVER, true>()
+               : eval_heat_dispatch<DIM, 0, ContinuityForm::CONTACT, SOLVER, true>();
+      return;
+    }
     if (in_plane())
       newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, SOLVER, true, DIM == 2>()
              : eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, SOLVER, true, DIM == 2>();
@@ -433,6 +442,16 @@ void PairSPHRiemann::eval()
             rho_l = d.left;
             rho_r = d.right;
           }
+        } else if (RECONSTRUCT && wall_pair) {
+          // a fluid-wall pair: the wall's extrapolated pressure continues the fluid's field,
+          // so both sides take the fluid particle's pressure gradient to the contact point
+          const double *g = correction[type_wall[itype] ? j : i] + 9;
+          const double change = dot(g[0], g[1], g[2], dx, dy, dz);
+          const PairStates p =
+              positive_pair_states(limiter_kind, p_l, p_r, change, change,
+                                   type_pressure_floor[itype], type_pressure_floor[type[j]]);
+          p_l = p.left;
+          p_r = p.right;
         }
         ContactState star;
         if constexpr (SOLVER == MEAN) {

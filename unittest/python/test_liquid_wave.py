@@ -6,7 +6,7 @@ u = U sin(2 pi x / L) cos(2 pi C0 t / L), at t = 2 L / C0:
   64 particles per wavelength (1.5: second order less room for the pre-asymptotic range;
   measured 3.0, validation section 17);
 - the paper's first-order contact damps the wave: its L1 is at least 10x the default's at
-  n = 64 (measured 0.235 against 0.00085, 280x) and still falls with n (order > 0).
+  n = 64 (measured 0.235 against 0.0019, 120x) and still falls with n (order > 0).
 """
 
 import json
