@@ -118,8 +118,9 @@ def hydrostatic(tmp):
                   "the walls that `dissipation limited` lets grow is a jump between neighbours, "
                   "which the limiter hands back to the full contact. Its density stays within "
                   "L1 %.4f of the range (paper %.4f) with walls `set` and %.4f (%.4f) with "
-                  "`extrapolate`, whose first-order wall pairs leave the water next to the "
-                  "walls %.3f of the range off at most (%.3f); the top row sits %+.3f of the "
+                  "`extrapolate` (its wall pairs take the water's pressure gradient on both "
+                  "sides, theory section 18), %.3f of the range off at most there (%.3f); the "
+                  "top row sits %+.3f of the "
                   "range off (%+.3f) and the centre moves by %+.3f spacings (%+.3f)."
                   % (100 * d["speed_max"], 100 * p["speed_max"], 100 * de["speed_max"],
                      100 * pe["speed_max"], d["rho_l1"], p["rho_l1"], de["rho_l1"],
