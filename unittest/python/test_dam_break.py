@@ -13,9 +13,9 @@ water at every step, with the water's velocity mirrored in the wall), to T = t s
   towards a limit with an observed order of at least 0.5 (measured 1.2; the limiter turns
   first order at the thin tongue's free surface, so first order is what theory promises
   there, and 0.5 leaves room for the irregular tongue). The converged inviscid front runs
-  ahead of the measured ones, which carry the gate's opening and the bed's friction (by 16-20 %
-  at the largest over 1 <= T <= 3 with the default at 20-80 across), so the measurements bound
-  no resolution error of the default;
+  ahead of the measured ones, which carry the gate's opening and the bed's friction (by 15-21 %
+  at the largest over 1 <= T <= 3 with the default at 20-80 across, doc/validation.md section
+  14), so the measurements bound no resolution error of the default;
 - on 2 MPI ranks the front is that of 1 rank to round-off (the wall pass communicates the
   wall's sums, pressures and normals).
 """
