@@ -31,6 +31,7 @@
 #include "neigh_list.h"
 
 #include <cmath>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace RiemannSPH;
@@ -78,26 +79,25 @@ template <int DIM> void PairSPHRiemann::eval_dispatch()
 // the contact solvers: continuity (14) with U* (ContinuityForm::CONTACT), with the pair mean
 // (ContinuityForm::MEAN), or (14) with the particles moved by their contact velocities
 // (ContinuityForm::CONTACT_TRANSPORT, pair_style ... transport contact); method muscl: the
-// reconstructed contact states with the mean form (resolve_method allows no other)
+// reconstructed contact states with the mean form (gases) or with (14) (liquids; continuity
+// mean gives the mean form)
 template <int DIM, int SOLVER> void PairSPHRiemann::eval_continuity_dispatch(int newton)
 {
   if (reconstruct()) {
     // method muscl in a 2d simulation: the in-plane loop (PLANAR in eval)
-    if (!continuity_mean) {
+    auto reconstructed = [&](auto form) {
+      constexpr ContinuityForm FORM = decltype(form)::value;
       if (in_plane())
-        newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::CONTACT, SOLVER, true, DIM == 2>()
-               : eval_heat_dispatch<DIM, 0, ContinuityForm::CONTACT, SOLVER, true, DIM == 2>();
+        newton ? eval_heat_dispatch<DIM, 1, FORM, SOLVER, true, DIM == 2>()
+               : eval_heat_dispatch<DIM, 0, FORM, SOLVER, true, DIM == 2>();
       else
-        newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::CONTACT, SOLVER, true>()
-               : eval_heat_dispatch<DIM, 0, ContinuityForm::CONTACT, SOLVER, true>();
-      return;
-    }
-    if (in_plane())
-      newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, SOLVER, true, DIM == 2>()
-             : eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, SOLVER, true, DIM == 2>();
+        newton ? eval_heat_dispatch<DIM, 1, FORM, SOLVER, true>()
+               : eval_heat_dispatch<DIM, 0, FORM, SOLVER, true>();
+    };
+    if (continuity_mean)
+      reconstructed(std::integral_constant<ContinuityForm, ContinuityForm::MEAN>{});
     else
-      newton ? eval_heat_dispatch<DIM, 1, ContinuityForm::MEAN, SOLVER, true>()
-             : eval_heat_dispatch<DIM, 0, ContinuityForm::MEAN, SOLVER, true>();
+      reconstructed(std::integral_constant<ContinuityForm, ContinuityForm::CONTACT>{});
     return;
   }
   const ContinuityForm mode = transport_contact
