@@ -412,7 +412,8 @@ void PairSPHRiemann::eval()
                              dot(vj[0], vj[1], vj[2], ex, ey, ez)};
         // the two sides of the contact: the particles' own states (first order, the
         // paper) or the limited linear reconstruction at the pair midpoint (method muscl;
-        // a fluid-wall pair stays first order: the wall has no fluid gradients)
+        // a fluid-wall pair keeps first-order velocities, the wall having no fluid gradients,
+        // and reconstructs the pressure with the fluid particle's gradient, below)
         double rho_l = pi.rho, u_l = pi.velocity_r, p_l = pi.pressure;
         double rho_r = pj.rho, u_r = pj.velocity_r, p_r = pj.pressure;
         if (RECONSTRUCT && !wall_pair) {
