@@ -27,11 +27,13 @@ doc/performance.md with its figures doc/figures/perf_*.png:
 8. an elastic bar (examples/elastic-bar) against LAMMPS's pair_style smd/ulsph:
    throughput, neighbours, and error against cost at several resolutions;
 9. OPENMP: LAMMPS's lj/cut on 1 and 2 ranks against lj/cut/omp on 1 and 2
-   threads, whether a threaded sph/riemann would pay on this machine.
+   threads, whether a threaded sph/riemann would pay on this machine;
+10. a liquid: the standing sound wave of examples/liquid-wave against LAMMPS's
+   pair_style sph/taitwater: throughput and error against cost.
 
 Each section is a module of tools/benchmarks/ that runs, analyses, plots and writes its own
 part of the document (gasbox, sod, shock, pareto, boxes, specialisation, flop_count, bar,
-openmp; common: what they share; document: the summary, the setup, the targets and the
+openmp, liquid; common: what they share; document: the summary, the setup, the targets and the
 command lines); the LAMMPS runner and its output parser, the dump reader, the shock-tube
 measure and the provenance are the library's (tools/riemann_sph_tools/). This file is the
 entry point.
@@ -67,6 +69,7 @@ from benchmarks.common import DOC, FIGURES, MODES, Runner
 from benchmarks.document import Extra, write_document
 from benchmarks.flop_count import count_flops
 from benchmarks.gasbox import bench_gasbox, plot_breakdown, plot_gasbox
+from benchmarks.liquid import bench_liquid, plot_liquid
 from benchmarks.openmp import bench_openmp
 from benchmarks.pareto import bench_pareto, plot_pareto
 from benchmarks.shock import bench_shock, plot_shock
@@ -142,6 +145,7 @@ def main(argv=None):
             flop_counts, flop_skip = count_flops(runner)
             bar = bench_bar(runner, mode)
             openmp = bench_openmp(runner, mode, lammps_source)
+            liquid = bench_liquid(runner, mode)
             extra = Extra(
                 scenes=scenes, variants=variants, variant_build=variant_build,
                 variant_sha=variant_sha, gas_only_refusal=refusal,
@@ -152,7 +156,7 @@ def main(argv=None):
                                for k, d in (("full", runner.plugin_dir),
                                             ("gas", gas_runner.plugin_dir))},
                 flop_counts=flop_counts, flop_skip=flop_skip, cpu=flops.cpu_facts(),
-                compiler=compiler_description(), bar=bar, openmp=openmp)
+                compiler=compiler_description(), bar=bar, openmp=openmp, liquid=liquid)
         except LammpsError as err:
             print("tools/bench: a LAMMPS run failed; %s is left unchanged.\n%s"
                   % (DOC.relative_to(REPO), err), file=sys.stderr)
@@ -177,13 +181,15 @@ def main(argv=None):
                "shock": FIGURES / "perf_shocktube.png",
                "pareto": FIGURES / "perf_pareto.png",
                "scenes": FIGURES / "perf_scenes.png",
-               "bar": FIGURES / "perf_elastic_bar.png"}
+               "bar": FIGURES / "perf_elastic_bar.png",
+               "liquid": FIGURES / "perf_liquid_wave.png"}
     plot_gasbox(gas, prov, figures["gasbox"])
     plot_breakdown(gas, prov, figures["breakdown"])
     plot_shock(idealgas, riemann, prov, figures["shock"])
     plot_pareto(points, prov, figures["pareto"])
     plot_scenes(gas, extra.scenes, prov, figures["scenes"])
     plot_bar(extra.bar, prov, figures["bar"])
+    plot_liquid(extra.liquid, prov, figures["liquid"])
     write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, DOC, workdir,
                    lammps_source, extra)
     if not args.quiet:

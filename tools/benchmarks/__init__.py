@@ -10,6 +10,7 @@ cases, analyses and plots them and writes its part of the document.
     flop_count      7. flops per pair against the machine's peak
     bar             8. the elastic bar against smd/ulsph
     openmp          9. lj/cut on MPI ranks against lj/cut/omp on threads
+    liquid         10. a sound wave in water against sph/taitwater
     common          what they share (inputs, targets, modes, the repeating runner, formats)
     document        the summary, setup, targets and command lines of the document
 

@@ -60,18 +60,20 @@ class Mode:
     variant_rounds: int = 5             # alternating full / gas-only rounds
     variant_work: float = 3.0e6         # particle-steps per gas-box run of the comparison
     bar_sizes: tuple = (50, 100, 200, 400)  # particles along the elastic bar
-    bar_repeats: int = 3
+    bar_repeats: int = 3                    # also per liquid-wave case
+    liquid_sizes: tuple = (32, 64, 128, 256)    # particles per wavelength of the liquid wave
 
 
 MODES = {
     "quick": Mode("quick", (10, 22, 46), 1.0e6, (200, 800, 3200), 1, 3, 1, (2.0, 1.0), 1,
                   scene_sizes=(22,), solid_work=0.5e6, heat_work=1.0e6, scene_repeats=1,
-                  variant_rounds=2, variant_work=0.5e6, bar_sizes=(50, 100), bar_repeats=1),
+                  variant_rounds=2, variant_work=0.5e6, bar_sizes=(50, 100), bar_repeats=1,
+                  liquid_sizes=(32, 64)),
     "default": Mode("default", (10, 22, 46), 6.0e6, (200, 800, 3200), 3, 3, 3,
                     (4.0, 2.0, 1.0, 0.5, 0.25), 3),
     "full": Mode("full", (10, 22, 46, 100), 6.0e6, (200, 800, 3200, 12800), 3, 3, 3,
                  (4.0, 2.0, 1.0, 0.5, 0.25, 0.125), 3, scene_sizes=(10, 22, 46, 100),
-                 bar_sizes=(50, 100, 200, 400, 800)),
+                 bar_sizes=(50, 100, 200, 400, 800), liquid_sizes=(32, 64, 128, 256, 512)),
 }
 
 

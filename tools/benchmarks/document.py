@@ -9,6 +9,7 @@ from pathlib import Path
 from riemann_sph_tools import REPO, shock_tube as st
 from riemann_sph_tools.markdown import md_table
 from benchmarks.bar import bar_section
+from benchmarks.liquid import LABEL as LIQUID_LABEL, liquid_section
 from benchmarks.boxes import scenes_section
 from benchmarks.common import (BACKGROUND_LIMIT, SCENES, TARGET_ERROR_RATIO, TARGET_IDEALGAS_RATIO,
                                TARGET_SPECIALISATION, TARGET_SPEEDUP, fmt_num, fmt_rate, verdict)
@@ -38,12 +39,14 @@ class Extra:
     compiler: str            # compiler and Release flags of the main build
     bar: list                # BarPoint
     openmp: dict = None      # section 9: key of OPENMP_CASES -> Run
+    liquid: list = dataclasses.field(default_factory=list)    # section 10: LiquidPoint
 
     def runs(self):
         rs = [r for scene in self.scenes.values() for r in scene.values()]
         rs += list((self.openmp or {}).values())
         rs += [r for v in self.variants for r in (v.full, v.gas)]
         rs += [p.run for p in self.bar]
+        rs += [p.run for p in self.liquid]
         return rs
 
 
@@ -104,6 +107,7 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
     variant_lines = variant_section(extra, mode, stamp_md)
     flop_lines, fractions = flops_section(extra, gas, extra.scenes, stamp_md)
     bar_lines, bar_result = bar_section(extra.bar, figures["bar"], stamp_md, mode)
+    liquid_lines, liquid_ratios = liquid_section(extra.liquid, figures["liquid"], stamp_md)
     a_met, a_ratio, a_tts, a_text = shock_analysis(idealgas, riemann)
     b_met, b_n, b_s, b_text = speedup_analysis(gas)
     pareto_lines, c_met, c_text = pareto_section(points, figures["pareto"], stamp_md,
@@ -211,6 +215,19 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
                               "less" if b.run.loop_time >= a.run.loop_time else "more",
                               a.l1 / b.l1))
 
+    if liquid_ratios:
+        def span(rs):
+            lo, hi = min(r for _, r in rs), max(r for _, r in rs)
+            return "%.2gx" % lo if "%.2g" % lo == "%.2g" % hi else "%.2g-%.2gx" % (lo, hi)
+
+        parts = ["%s with %s" % (span(rs), LIQUID_LABEL[style].split(" ", 1)[1])
+                 for style, rs in liquid_ratios.items() if rs]
+        if parts:
+            summary.append("On a standing sound wave in water (section 10), at equal wall "
+                           "time LAMMPS's sph/taitwater's L1 error is %s of sph/riemann's "
+                           "(below 1: sph/taitwater is the more accurate there)."
+                           % " and ".join(parts))
+
     out = []
     out.append("# Performance of sph/riemann")
     out.append("")
@@ -268,6 +285,7 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
     out.extend(bar_lines)
     omp_lines, e_text, _ = openmp_lines(extra.openmp, gas, stamp_md)
     out.extend(omp_lines)
+    out.extend(liquid_lines)
 
     # --- targets
     out.append("## Targets")
@@ -311,7 +329,8 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
     cases += ([extra.scenes[k][n] for k in ("solid", "heat") if k in extra.scenes
                for n in sorted(extra.scenes[k])]
               + [r for v in extra.variants for r in (v.full, v.gas)]
-              + [p.run for p in sorted(extra.bar, key=lambda p: (p.n, p.style))])
+              + [p.run for p in sorted(extra.bar, key=lambda p: (p.n, p.style))]
+              + [p.run for p in sorted(extra.liquid, key=lambda p: (p.n, p.style))])
     out.extend(display_command(r, workdir) for r in cases)
     out.append("```")
     out.append("")
