@@ -218,7 +218,7 @@ def write_document(prov, gas, sod, idealgas, riemann, points, skipped, figures, 
     if liquid_ratios:
         def span(rs):
             lo, hi = min(r for _, r in rs), max(r for _, r in rs)
-            return "%.2gx" % lo if "%.2g" % lo == "%.2g" % hi else "%.2g-%.2gx" % (lo, hi)
+            return "%.3gx" % lo if "%.3g" % lo == "%.3g" % hi else "%.3g-%.3gx" % (lo, hi)
 
         parts = ["%s with %s" % (span(rs), LIQUID_LABEL[style].split(" ", 1)[1])
                  for style, rs in liquid_ratios.items() if rs]
