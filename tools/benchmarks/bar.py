@@ -9,7 +9,7 @@ import convergence
 from riemann_sph_tools import REPO, dumps
 from riemann_sph_tools.markdown import md_table
 from riemann_sph_tools.runner import LammpsError, Run
-from benchmarks.common import LOAD_HEADER, figure_footer, fmt_rate, load_cells
+from benchmarks.common import LOAD_HEADER, figure_footer, fmt_rate, load_cells, style_points
 
 
 # the elastic bar against smd/ulsph (section 8), as examples/elastic-bar
@@ -272,20 +272,16 @@ def bar_section(points, figure, stamp_md, mode):
         out.append("```")
         out.append("")
     rows = []
-    for style, label, *_ in BAR_STYLES:
-        for n in ns:
-            p = by.get((style, n))
-            if p is None:
-                continue
-            r = p.run
-            rows.append([label, n, r.atoms, r.steps, "%.4g" % (p.final_time * 1e6),
-                         " / ".join("%.4g" % t for t in r.loop_times), "%.4g" % r.loop_time,
-                         fmt_rate(r.particle_steps_per_s), "%.3g" % (r.cutoff / p.dx),
-                         "%.1f" % r.ave_neighs, "%.2f" % p.neighbours,
-                         "%.1f" % p.ns_per_neighbour_pair, "%.4f" % p.l1,
-                         "%+.3f" % (100 * p.plateau), "%+.2f" % p.front,
-                         "%+.2f" % (p.front * p.dx * 1e3)]
-                        + load_cells(r))
+    for label, n, p in style_points(by, BAR_STYLES, ns):
+        r = p.run
+        rows.append([label, n, r.atoms, r.steps, "%.4g" % (p.final_time * 1e6),
+                     " / ".join("%.4g" % t for t in r.loop_times), "%.4g" % r.loop_time,
+                     fmt_rate(r.particle_steps_per_s), "%.3g" % (r.cutoff / p.dx),
+                     "%.1f" % r.ave_neighs, "%.2f" % p.neighbours,
+                     "%.1f" % p.ns_per_neighbour_pair, "%.4f" % p.l1,
+                     "%+.3f" % (100 * p.plateau), "%+.2f" % p.front,
+                     "%+.2f" % (p.front * p.dx * 1e3)]
+                    + load_cells(r))
     out.append(md_table(["style", "N", "particles", "steps", "t (us)", "loop times (s)",
                          "min loop time (s)", "particle-steps/s", "list cutoff / dx",
                          "Ave neighs/atom", "kernel neighbours", "ns Pair per kernel pair",

@@ -220,6 +220,20 @@ def figure_footer(fig, prov):
     fig.text(0.01, 0.005, prov.stamp(), fontsize=6.5, color="0.35", ha="left", va="bottom")
 
 
+def figure_lines(alt, figure, stamp_md):
+    """The document's lines of a section's figure: the image and its stamp."""
+    return ["![%s](figures/%s)" % (alt, figure.name), "", "*Figure: %s*" % stamp_md, ""]
+
+
+def style_points(by, styles, ns):
+    """(label, n, point) of BY[(style, n)] for each style (key, label, ...) of STYLES and each
+    n of NS, in that order, skipping the cases not measured."""
+    for style, label, *_ in styles:
+        for n in ns:
+            if (style, n) in by:
+                yield label, n, by[(style, n)]
+
+
 def box_table(runs):
     """The throughput table of a box scene: a row per (N, ranks) run."""
     rows = []

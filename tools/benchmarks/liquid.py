@@ -11,7 +11,8 @@ import convergence
 from riemann_sph_tools import REPO
 from riemann_sph_tools.markdown import md_table
 from riemann_sph_tools.runner import LammpsError, Run
-from benchmarks.common import LOAD_HEADER, figure_footer, fmt_rate, load_cells
+from benchmarks.common import (LOAD_HEADER, figure_footer, figure_lines, fmt_rate,
+                               load_cells, style_points)
 
 WAVE_INPUT = REPO / "examples" / "liquid-wave" / "in.wave"
 TAIT_INPUT = REPO / "examples" / "liquid-wave" / "in.wave.taitwater"
@@ -120,16 +121,12 @@ def liquid_section(points, figure, stamp_md):
             "dx, `fix sph`, a fixed step 0.1 h / C0, Monaghan's artificial viscosity alpha = 1 "
             "(the value of LAMMPS's examples/PACKAGES/sph/water_collapse) and 0.1.", ""]
     rows = []
-    for style, label, *_ in LIQUID_STYLES:
-        for n in ns:
-            p = by.get((style, n))
-            if p is None:
-                continue
-            r = p.run
-            rows.append([label, n, r.atoms, r.steps,
-                         " / ".join("%.4g" % t for t in r.loop_times), "%.4g" % r.loop_time,
-                         fmt_rate(r.particle_steps_per_s), "%.1f" % r.ave_neighs,
-                         "%.3g" % p.l1] + load_cells(r))
+    for label, n, p in style_points(by, LIQUID_STYLES, ns):
+        r = p.run
+        rows.append([label, n, r.atoms, r.steps,
+                     " / ".join("%.4g" % t for t in r.loop_times), "%.4g" % r.loop_time,
+                     fmt_rate(r.particle_steps_per_s), "%.1f" % r.ave_neighs,
+                     "%.3g" % p.l1] + load_cells(r))
     out.append(md_table(["style", "n", "particles", "steps", "loop times (s)",
                          "min loop time (s)", "particle-steps/s", "Ave neighs/atom", "L1"]
                         + LOAD_HEADER, rows))
@@ -149,8 +146,5 @@ def liquid_section(points, figure, stamp_md):
                   "; ".join("%s %s" % (LABEL[style], ", ".join("%.2f" % o for o in v))
                             for style, v in orders.items())))
     out.append("")
-    out.append("![liquid wave](figures/%s)" % figure.name)
-    out.append("")
-    out.append("*Figure: %s*" % stamp_md)
-    out.append("")
+    out += figure_lines("liquid wave", figure, stamp_md)
     return out, ratios
