@@ -416,18 +416,25 @@ void PairSPHRiemann::eval()
         // and reconstructs the pressure with the fluid particle's gradient, below)
         double rho_l = pi.rho, u_l = pi.velocity_r, p_l = pi.pressure;
         double rho_r = pj.rho, u_r = pj.velocity_r, p_r = pj.pressure;
-        if (RECONSTRUCT && !wall_pair) {
-          const double *gi = correction[i], *gj = correction[j];
+        if (RECONSTRUCT) {
+          // a fluid-wall pair: the wall's extrapolated pressure continues the fluid's field,
+          // so both sides take the fluid particle's gradients (of which only the pressure's
+          // is used: the velocities and the density stay first order)
+          const int fluid = wall_pair && type_wall[itype] ? j : i;    // of a fluid-wall pair
+          const double *gi = correction[wall_pair ? fluid : i];
+          const double *gj = correction[wall_pair ? fluid : j];
           auto along = [&](const double *g) {
             return dot(g[0], g[1], g[2], dx, dy, dz);
           };
-          // e . (grad v) dr: the change of U^R over the pair
-          const double ev[3] = {ex, ey, ez}, d[3] = {dx, dy, dz};
-          const PairStates u =
-              reconstruct_pair(limiter_kind, u_l, u_r, projected_change<AXES>(gi + 12, ev, d),
-                               projected_change<AXES>(gj + 12, ev, d));
-          u_l = u.left;
-          u_r = u.right;
+          if (!wall_pair) {
+            // e . (grad v) dr: the change of U^R over the pair
+            const double ev[3] = {ex, ey, ez}, d[3] = {dx, dy, dz};
+            const PairStates u =
+                reconstruct_pair(limiter_kind, u_l, u_r, projected_change<AXES>(gi + 12, ev, d),
+                                 projected_change<AXES>(gj + 12, ev, d));
+            u_l = u.left;
+            u_r = u.right;
+          }
           // pressure and density within the positivity bound (core/reconstruction.h): each
           // particle's linear profile stays above the EOS's floor at the contact point and
           // at its mirror image, so a free surface's one-sided gradient cannot lift the
@@ -438,21 +445,13 @@ void PairSPHRiemann::eval()
           p_l = p.left;
           p_r = p.right;
           if constexpr (SOLVER == EXACT) {
-            const PairStates d = positive_pair_states(limiter_kind, rho_l, rho_r, along(gi + 6),
-                                                      along(gj + 6), 0.0, 0.0);
-            rho_l = d.left;
-            rho_r = d.right;
+            if (!wall_pair) {
+              const PairStates d = positive_pair_states(limiter_kind, rho_l, rho_r, along(gi + 6),
+                                                        along(gj + 6), 0.0, 0.0);
+              rho_l = d.left;
+              rho_r = d.right;
+            }
           }
-        } else if (RECONSTRUCT && wall_pair) {
-          // a fluid-wall pair: the wall's extrapolated pressure continues the fluid's field,
-          // so both sides take the fluid particle's pressure gradient to the contact point
-          const double *g = correction[type_wall[itype] ? j : i] + 9;
-          const double change = dot(g[0], g[1], g[2], dx, dy, dz);
-          const PairStates p =
-              positive_pair_states(limiter_kind, p_l, p_r, change, change,
-                                   type_pressure_floor[itype], type_pressure_floor[type[j]]);
-          p_l = p.left;
-          p_r = p.right;
         }
         ContactState star;
         if constexpr (SOLVER == MEAN) {
