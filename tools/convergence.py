@@ -5,9 +5,10 @@ Sign convention: the order p is defined by err ~ C N^-p, so a method whose
 error halves when the particle number N doubles has p = 1 (errors that fall
 with N give positive orders).
 
-    from convergence import fit_order, observed_orders
+    from convergence import error_at_cost, fit_order, observed_orders
     fit_order([100, 200, 400], [4e-2, 2e-2, 1e-2])        # -> 1.0
     observed_orders([100, 200, 400], [4e-2, 2e-2, 1e-2])  # -> [1.0, 1.0]
+    error_at_cost([1.0, 4.0], [1e-1, 1e-3], 2.0)          # -> 1e-2 (log-log)
 
 Command line::
 
@@ -49,6 +50,21 @@ def observed_orders(ns, errs):
     ns, errs = _validated(ns, errs, 2)
     orders = -np.diff(np.log(errs)) / np.diff(np.log(ns))
     return [float(p) for p in orders]
+
+
+def error_at_cost(costs, errors, cost):
+    """The error at COST on the curve through the points (costs, errors), interpolated
+    linearly in log error against log cost (the measure of an "error at equal wall time");
+    None where COST lies outside the range of COSTS or fewer than two points are given."""
+    if len(costs) < 2:
+        return None
+    order = np.argsort(costs)
+    logc = np.log(np.asarray(costs, dtype=float)[order])
+    loge = np.log(np.asarray(errors, dtype=float)[order])
+    t = np.log(cost)
+    if not logc[0] <= t <= logc[-1]:
+        return None
+    return float(np.exp(np.interp(t, logc, loge)))
 
 
 def main(argv=None):

@@ -195,17 +195,12 @@ def bar_orders(points, attr):
 def bar_equal_time(points):
     """sph/riemann points inside smd/ulsph's loop-time range: ulsph's L1 at that loop time
     (log-log interpolation) / riemann's. Returns [(point, l1_ulsph or None, ratio or None)]."""
-    import numpy as np
-    ul = sorted((p for p in points if p.style == "ulsph"), key=lambda p: p.run.loop_time)
+    ul = [p for p in points if p.style == "ulsph"]
+    costs, errors = [p.run.loop_time for p in ul], [p.l1 for p in ul]
     out = []
     for p in sorted((p for p in points if p.style == "riemann"), key=lambda p: p.n):
-        t = math.log(p.run.loop_time)
-        if len(ul) >= 2 and math.log(ul[0].run.loop_time) <= t <= math.log(ul[-1].run.loop_time):
-            l1 = float(np.exp(np.interp(t, [math.log(q.run.loop_time) for q in ul],
-                                        [math.log(q.l1) for q in ul])))
-            out.append((p, l1, l1 / p.l1))
-        else:
-            out.append((p, None, None))
+        l1 = convergence.error_at_cost(costs, errors, p.run.loop_time)
+        out.append((p, l1, l1 / p.l1 if l1 is not None else None))
     return out
 
 

@@ -4,7 +4,6 @@ LAMMPS: throughput and error against cost at several resolutions."""
 
 import dataclasses
 import json
-import math
 
 import convergence
 
@@ -59,15 +58,12 @@ def bench_liquid(runner, mode):
 def equal_time(points, style):
     """sph/riemann's points inside STYLE's loop-time range: STYLE's L1 at that loop time
     (log-log interpolation) over sph/riemann's, as [(point, ratio)]."""
-    import numpy as np
-    other = sorted((p for p in points if p.style == style), key=lambda p: p.run.loop_time)
+    other = [p for p in points if p.style == style]
+    costs, errors = [p.run.loop_time for p in other], [p.l1 for p in other]
     out = []
     for p in sorted((p for p in points if p.style == "riemann"), key=lambda p: p.n):
-        t = math.log(p.run.loop_time)
-        if len(other) >= 2 and math.log(other[0].run.loop_time) <= t <= math.log(
-                other[-1].run.loop_time):
-            l1 = float(np.exp(np.interp(t, [math.log(q.run.loop_time) for q in other],
-                                        [math.log(q.l1) for q in other])))
+        l1 = convergence.error_at_cost(costs, errors, p.run.loop_time)
+        if l1 is not None:
             out.append((p, l1 / p.l1))
     return out
 

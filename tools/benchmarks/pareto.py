@@ -142,25 +142,14 @@ def equal_time_ratios(points):
     error of sph/idealgas at that loop time, interpolated linearly in log L1 against log T,
     and the ratio idealgas / riemann. Returns method -> list of (point, l1_idealgas, ratio);
     points outside the range are listed with None."""
-    import numpy as np
-    ideal = sorted((p for p in points if p.method == "idealgas"), key=lambda p: p.run.loop_time)
+    ideal = [p for p in points if p.method == "idealgas"]
+    costs, errors = [p.run.loop_time for p in ideal], [p.l1 for p in ideal]
     out = {m.key: [] for m in METHODS if m.riemann}
-    if len(ideal) < 2:
-        for p in points:
-            if METHOD[p.method].riemann:
-                out[p.method].append((p, None, None))
-        return out
-    logt = np.log([p.run.loop_time for p in ideal])
-    loge = np.log([p.l1 for p in ideal])
     for p in sorted(points, key=lambda p: -p.spacing):
         if not METHOD[p.method].riemann:
             continue
-        t = math.log(p.run.loop_time)
-        if logt[0] <= t <= logt[-1]:
-            l1_ideal = float(np.exp(np.interp(t, logt, loge)))
-            out[p.method].append((p, l1_ideal, l1_ideal / p.l1))
-        else:
-            out[p.method].append((p, None, None))
+        l1_ideal = convergence.error_at_cost(costs, errors, p.run.loop_time)
+        out[p.method].append((p, l1_ideal, l1_ideal / p.l1 if l1_ideal is not None else None))
     return out
 
 

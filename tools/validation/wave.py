@@ -3,8 +3,8 @@ against linear acoustics, with the default (method muscl), the paper's scheme an
 sph/taitwater (the SPH package's weakly compressible SPH) in the same LAMMPS."""
 
 import json
-import math
 
+import convergence
 from validation.common import run_loops, save_figure
 
 RESOLUTIONS = (16, 32, 64, 128, 256)
@@ -18,21 +18,16 @@ VARIANTS = [("default (method muscl)", "liquid-wave/in.wave", {}, "default"),
 TARGET_ORDER = 1.5    # a second-order scheme in smooth flow, less the pre-asymptotic range
 
 
-def order(l1, n, k):
-    """The observed order of L1 from resolution n[k] to n[k + 1]."""
-    return math.log(l1[k] / l1[k + 1]) / math.log(n[k + 1] / n[k])
-
-
 def at_equal_time(rows, label, other):
     """OTHER's L1 at each of LABEL's loop times (log-log interpolation inside OTHER's range)
     over LABEL's L1, as {n: ratio}."""
-    mine, theirs = rows[label], sorted(rows[other].values(), key=lambda r: r["loop"])
+    theirs = rows[other].values()
+    costs, errors = [r["loop"] for r in theirs], [r["l1"] for r in theirs]
     ratios = {}
-    for n, r in mine.items():
-        for a, b in zip(theirs, theirs[1:]):
-            if a["loop"] <= r["loop"] <= b["loop"] and a["loop"] > 0.0:
-                w = math.log(r["loop"] / a["loop"]) / math.log(b["loop"] / a["loop"])
-                ratios[n] = math.exp((1 - w) * math.log(a["l1"]) + w * math.log(b["l1"])) / r["l1"]
+    for n, r in rows[label].items():
+        l1 = convergence.error_at_cost(costs, errors, r["loop"])
+        if l1 is not None:
+            ratios[n] = l1 / r["l1"]
     return ratios
 
 
@@ -73,7 +68,7 @@ def section(tmp):
     default, paper = rows[VARIANTS[0][0]], rows[VARIANTS[1][0]]
     ns = [n for n in RESOLUTIONS if n in default]
     l1 = [default[n]["l1"] for n in ns]
-    orders = [order(l1, ns, k) for k in range(len(ns) - 1)]
+    orders = convergence.observed_orders(ns, l1)
     lines = ["## 17. Sound in a liquid: a standing acoustic wave (`examples/liquid-wave`)", "",
              "water-c20 (rho0 = 1000 kg/m^3, C0 = 20 m/s, P = (rho - rho0) C0^2) at rest on a "
              "periodic 2D strip one wavelength L = 0.1 m long (n particles along it, 4 rows "
@@ -91,12 +86,14 @@ def section(tmp):
              "No issue sets a target here; test_liquid_wave.py asserts the default's order "
              "of at least %.1f from n = 32 to 64 (a second-order scheme in smooth flow, with "
              "room for the pre-asymptotic range): measured %.2f from n = %d to %d." % (
-                 TARGET_ORDER, order(l1, ns, 1), ns[1], ns[2]), "",
+                 TARGET_ORDER, orders[1], ns[1], ns[2]), "",
              "| scheme | n | L1 | order | steps | loop s |", "|---|---|---|---|---|---|"]
     for label, runs in rows.items():
         keys = sorted(runs)
+        steps = convergence.observed_orders(keys, [runs[m]["l1"] for m in keys]) \
+            if len(keys) > 1 else []
         for k, n in enumerate(keys):
-            o = order([runs[m]["l1"] for m in keys], keys, k - 1) if k > 0 else None
+            o = steps[k - 1] if k > 0 else None
             lines.append("| %s | %d | %.3g | %s | %d | %.3g |" % (
                 label, n, runs[n]["l1"], "%.2f" % o if o is not None else "-", runs[n]["steps"],
                 runs[n]["loop"]))
@@ -112,7 +109,7 @@ def section(tmp):
 
     def last_order(runs):
         keys = sorted(runs)[-2:]
-        return order([runs[n]["l1"] for n in keys], keys, 0)
+        return convergence.observed_orders(keys, [runs[n]["l1"] for n in keys])[0]
 
     best01 = min(tait01, key=lambda n: tait01[n]["l1"])
     lines += ["The default's L1 falls at orders %s from n = %d on: the limited reconstruction "
