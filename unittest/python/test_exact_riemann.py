@@ -335,6 +335,17 @@ def test_convergence_orders():
         convergence.fit_order([100], [1.0])
 
 
+def test_error_at_cost_is_log_log_inside_the_range():
+    # a power law err = cost^-2 is a straight line in log-log: exact at any cost inside,
+    # whatever order the points come in; outside the range, or from one point, no value
+    costs, errors = [4.0, 1.0, 16.0], [4.0 ** -2, 1.0, 16.0 ** -2]
+    assert convergence.error_at_cost(costs, errors, 2.0) == pytest.approx(0.25, rel=1e-12)
+    assert convergence.error_at_cost(costs, errors, 16.0) == pytest.approx(16.0 ** -2, rel=1e-12)
+    assert convergence.error_at_cost(costs, errors, 0.5) is None
+    assert convergence.error_at_cost(costs, errors, 17.0) is None
+    assert convergence.error_at_cost([1.0], [1.0], 1.0) is None
+
+
 def _write_dump(path, snapshots):
     header = "ITEM: ATOMS id x vx c_state[1] c_state[2]"
     with open(path, "w") as fh:
