@@ -117,6 +117,7 @@ FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
   // a particle about to outgrow its radius in the size-based list forces a rebuild
   force_reneighbor = 1;
   next_reneighbor = -1;
+  reach_wanted = 0.0;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -535,5 +536,7 @@ void FixSPHRiemann::setup_pre_exchange()
 
 void FixSPHRiemann::pre_exchange()
 {
+  if (reach_wanted > 0.0 && next_reneighbor == update->ntimestep) pair->enlarge_reach(reach_wanted);
+  reach_wanted = 0.0;
   pair->set_list_radii(false);
 }

@@ -68,6 +68,7 @@ class FixSPHRiemann : public Fix {
   int energy_paper;                   // 1: E += dt dE/dt as printed; 0: energy-consistent update
   double dtmax;                       // upper bound on the adaptive time step (0 = none)
   double tstop;                       // adaptive steps land exactly on this time (0 = none)
+  double reach_wanted;    // > 0: the pair's cutoff is enlarged for this diameter at the next build
   int have_prediction;    // KDK: 'stored' holds the predicted state of the last force call
   // KDK: [0] density, [1] energy, [2-7] deviatoric stress (half step or prediction)
   static constexpr int STORED_COLUMNS = 8;

@@ -4,7 +4,7 @@
    fix sph/riemann: the adaptive time step, eq. (B.17) (with the heat
    limit of core/heat_exchange.h), over the atoms of the group: each rank's
    limit, one reduction per step at the end of the step (with the size-based
-   list's rebuild request), and the step it sets (at most dtmax, landing on
+   list's rebuild request and the largest diameter foreseen), and the step it sets (at most dtmax, landing on
    tstop).
 ------------------------------------------------------------------------- */
 
@@ -32,14 +32,22 @@ using namespace LAMMPS_NS;
 
 void FixSPHRiemann::end_of_step()
 {
-  // one reduction for both: the stable step (min) and whether some rank wants the list
-  // rebuilt before the next step (-1 there, the min of -1 and 0)
-  double local[2] = {adapt ? local_stable_timestep() : BIG,
-                     pair->list_rebuild_wanted(update->dt) ? -1.0 : 0.0};
-  double all[2];
-  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MIN, world);
+  // one reduction for all three: the stable step (min), whether some rank wants the list
+  // rebuilt before the next step (-1 there, the min of -1 and 0) and the largest diameter a
+  // particle may reach by then (the min of its negatives)
+  double local[3] = {adapt ? local_stable_timestep() : BIG,
+                     pair->list_rebuild_wanted(update->dt) ? -1.0 : 0.0,
+                     -pair->foreseen_largest_diameter(update->dt)};
+  double all[3];
+  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_MIN, world);
   if (adapt) set_timestep(all[0]);
   if (all[1] < 0.0) next_reneighbor = update->ntimestep + 1;
+  // the bins and ghosts have no room for it: enlarged before the next step's list build
+  // (pre_exchange)
+  if (-all[2] > pair->diameter_limit()) {
+    reach_wanted = -all[2];
+    next_reneighbor = update->ntimestep + 1;
+  }
 }
 
 /* ----------------------------------------------------------------------

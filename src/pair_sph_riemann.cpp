@@ -375,14 +375,14 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
 {
   states->update_diameters<DIM>(nall);
   const double *diameter = states->diameter;
-  const double dlimit = cut_global / (kernel_support * smoothing);
+  const double dlimit = diameter_limit();
   for (int i = 0; i < nall; i++) {
     if (diameter[i] > dlimit)
       error->one(FLERR,
                  "Pair style sph/riemann: atom {} has diameter {} at step {}, more than the {} the "
-                 "neighbour cutoff was sized for at the start of this run (growth {}): split the "
-                 "run into shorter runs (run N every M NULL sizes it again every M steps) or "
-                 "raise pair_style growth",
+                 "neighbour cutoff has room for (growth {}): it grew faster within one step than "
+                 "its density rate foretold; raise pair_style growth or lower the Courant "
+                 "factor",
                  atom->tag[i], diameter[i], update->ntimestep, dlimit, growth);
   }
   const double *radius = atom->radius;

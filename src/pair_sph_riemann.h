@@ -77,6 +77,11 @@ class PairSPHRiemann : public Pair {
   // fixed point and the setup's list has room for them; a continuing run keeps its state
   bool setup_at_start() const;
   bool list_rebuild_wanted(double dt) const;
+  // the one cutoff of the bins and ghosts: the diameter it has room for, the largest an owned
+  // particle may reach by the next force call, and its enlargement within a run
+  double diameter_limit() const;
+  double foreseen_largest_diameter(double dt) const;
+  void enlarge_reach(double dmax);
   double particle_pressure(int i) const;
   int plane_stress() const { return plane_stress_on; }
   // pair_style ... wall: the atom type's particles are walls (core/wall_pressure.h)
@@ -121,7 +126,8 @@ class PairSPHRiemann : public Pair {
   int gas_scene;                 // every material is an ideal gas
   int limiter;                   // RiemannSPH::Limiter of the reconstruction (method muscl)
   int kernel_dim;                // 1, 2 or 3; 0 = domain dimension
-  double growth;                 // allowed diameter growth within one run
+  double growth;                 // room for the largest diameter to grow before the cutoff
+                                 // is enlarged (core/neighbour_reach.h)
   double smoothing;              // h = smoothing * (D_i + D_j) / 2; 1 in the paper (48)
   double continuity_factor;      // the factor 2 of eq. (14)
   int continuity_mean;           // 1: standard continuity (6) with pair-mean velocities
@@ -261,6 +267,7 @@ class PairSPHRiemann : public Pair {
   double **list_state;
   void start_list_state();
   double moved_since_build(int i) const;
+  double growth_in_one_step(int i, double dt) const;
   void finish_list_state();
   template <int DIM> void compute_diameters(int nall);
   void coincident_atoms_error(int i, int j) const;

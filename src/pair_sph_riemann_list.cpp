@@ -6,7 +6,9 @@
    before a build, the state the list checks keep of it (its position at
    the build and its half-support at the last two force calls), and
    whether it may outgrow its listed radius within the next step (fix
-   sph/riemann then asks LAMMPS for a rebuild).
+   sph/riemann then asks LAMMPS for a rebuild); and the one cutoff of the
+   bins and the ghost shell, enlarged within a run when the largest
+   particle may outgrow it.
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_riemann.h"
@@ -14,6 +16,9 @@
 #include "core/neighbour_reach.h"
 
 #include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
 #include "neighbor.h"
 #include "update.h"
 
@@ -86,15 +91,21 @@ void PairSPHRiemann::set_list_radii(bool setup)
 // the growth its density rate predicts, or that of the last step (a summed density), past
 // the slack the skin leaves it at the next force call (its displacement since the build and
 // twice that of one more step: the rule of compute_diameters' check)
+// the relative growth of owned particle i's diameter to expect in one step of length dt: by its
+// density rate, or by that of the last step (a summed density)
+double PairSPHRiemann::growth_in_one_step(int i, double dt) const
+{
+  const double *state = list_state[i];
+  const double observed = state[3] > 0.0 ? state[4] / state[3] - 1.0 : 0.0;
+  return std::max(predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt), observed);
+}
+
 bool PairSPHRiemann::list_rebuild_wanted(double dt) const
 {
   const double *radius = atom->radius;
   const double *const *v = atom->v;
   for (int i = 0; i < atom->nlocal; i++) {
-    const double *state = list_state[i];
-    const double observed = state[3] > 0.0 ? state[4] / state[3] - 1.0 : 0.0;
-    const double growth =
-        std::max(predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt), observed);
+    const double growth = growth_in_one_step(i, dt);
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     const double moved = moved_since_build(i) + 2.0 * speed * dt;
     if (list_rebuild_needed(half_support(smoothing, particle_diameter(i)), radius[i], growth,
@@ -102,4 +113,69 @@ bool PairSPHRiemann::list_rebuild_wanted(double dt) const
       return true;
   }
   return false;
+}
+
+/* ----------------------------------------------------------------------
+   the one cutoff of the bins and the ghost shell (core/neighbour_reach.h):
+   the largest diameter it has room for, the largest an owned particle may
+   have at the next force call, and its enlargement within a run
+------------------------------------------------------------------------- */
+
+double PairSPHRiemann::diameter_limit() const
+{
+  return cut_global / (kernel_support * smoothing);
+}
+
+double PairSPHRiemann::foreseen_largest_diameter(double dt) const
+{
+  const double *diameter = states->diameter;
+  double largest = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    largest = std::max(largest, foreseen_diameter(diameter[i], growth_in_one_step(i, dt)));
+  return largest;
+}
+
+// called by fix sph/riemann before the exchange of a step it asked a list build for: the
+// cutoff gives the largest particle (diameter dmax) the room of 'growth' again.  LAMMPS sizes
+// its bins, stencils and ghost shell from the cutoff when a run starts (Neighbor::init,
+// Comm::setup, Neighbor::setup_bins); they are redone here in that order, as fix tune/kspace
+// redoes them for a new Coulomb cutoff, with this style's neighbour request, the only one
+void PairSPHRiemann::enlarge_reach(double dmax)
+{
+  if (neighbor->old_nrequest != 1)
+    error->all(FLERR,
+               "Pair style sph/riemann: some particle may outgrow the diameter {} the neighbour "
+               "cutoff has room for at step {}, and the cutoff cannot be enlarged within a run "
+               "while other styles hold neighbour lists ({} lists): split the run into shorter "
+               "runs (run N every M NULL sizes it again every M steps) or raise pair_style "
+               "growth",
+               diameter_limit(), update->ntimestep, neighbor->old_nrequest);
+  const double old_cut = cut_global;
+  const double wanted = kernel_support * smoothing * growth * dmax;
+  // LAMMPS stops at a bin larger than 100 times the box (Neighbor::setup_bins): say why first
+  if (neighbor->style == Neighbor::BIN && !neighbor->binsizeflag)
+    for (int d = 0; d < domain->dimension; d++)
+      if (0.5 * (wanted + neighbor->skin) > 100.0 * domain->prd[d])
+        error->all(FLERR,
+                   "Pair style sph/riemann: particles of diameter {} at step {} need a neighbour "
+                   "cutoff of {}, more than 200 times the box's length along {} ({}), beyond which "
+                   "LAMMPS cannot bin it: widen the box along {}",
+                   dmax, update->ntimestep, wanted, "xyz"[d], domain -> prd[d], "xyz"[d]);
+  cut_global = wanted;
+  cutforce = cut_global;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = 1; j <= atom->ntypes; j++) cutsq[i][j] = cut_global * cut_global;
+  neighbor->add_request(this, NeighConst::REQ_SIZE);    // the same as init_style's: kept
+  const bigint builds = neighbor->ncalls, dangerous = neighbor->ndanger;
+  neighbor->init();
+  neighbor->ncalls = builds;    // Neighbor::init zeroes the run's statistics
+  neighbor->ndanger = dangerous;
+  comm->setup();
+  neighbor->setup_bins();
+  // each enlargement gives the room of 'growth' again: log_G of the total growth lines
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "Pair sph/riemann: neighbour cutoff enlarged from {:.6g} to {:.6g} at step {} "
+                   "(largest diameter {:.6g}, growth {})\n",
+                   old_cut, cut_global, update->ntimestep, dmax, growth);
 }

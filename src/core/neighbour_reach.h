@@ -20,6 +20,13 @@
    density is summed rather than integrated, the growth of the last step
    predicts it as well).  A
    particle that outgrows R by more than the skin's slack stops the run.
+
+   The list's bins and the ghost shell are sized by one cutoff for all,
+   2 eta D_max g (g: pair_style growth): room for the largest particle to
+   grow by g.  One step before some particle could pass it (its diameter
+   grown by the same margin as above), the cutoff is enlarged to give the
+   largest particle that room again, so that a rarefaction to near vacuum
+   runs in one run.
 ------------------------------------------------------------------------- */
 
 #ifndef RIEMANN_SPH_CORE_NEIGHBOUR_REACH_H
@@ -66,6 +73,13 @@ inline bool list_rebuild_needed(double half_support_now, double listed_radius, d
 {
   const double margin = std::max(0.5 * list_allowance, 2.0 * growth);
   return half_support_now * (1.0 + margin) > listed_radius + std::max(0.0, slack);
+}
+
+// the diameter a particle may reach by the next force call, for the one cutoff of the bins and
+// ghosts: grown by the margin of list_rebuild_needed
+inline double foreseen_diameter(double diameter, double growth)
+{
+  return diameter * (1.0 + std::max(0.5 * list_allowance, 2.0 * growth));
 }
 
 // the list may miss pairs of this particle: it outgrew the radius it was listed with by more

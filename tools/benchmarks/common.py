@@ -27,8 +27,8 @@ TARGET_SPEEDUP = 1.8              # 2 ranks vs 1 rank on the gas box
 SPEEDUP_PARTICLES = 1.0e5         # ... at (about) this many particles
 RANKS = (1, 2)
 GAS_MIN_STEPS = 20
-# in.gasbox at N = 10 stops after about 3500 steps ("atom ... has diameter ... more than the
-# ... neighbour cutoff was sized for ... (growth 1.25)"): stay well below
+# in.gasbox at N = 10 outgrows the reach of ghosts and bins it starts with after about 3500
+# steps (the pair style then enlarges it within the run): stay well below
 GAS_MAX_STEPS = 2000
 BYTES_PER_PARTICLE_GUESS = 2500   # to skip gas boxes that would not fit in memory
 BACKGROUND_LIMIT = 0.25           # other processes' load (cores) that marks a run as shared

@@ -122,10 +122,10 @@ def section(gas, skipped, figures, mode, stamp_md):
     out.append("`examples/gas-box/in.gasbox -var n N -var steps S`: a periodic box of air "
                "(N^3 particles on a jittered cubic lattice, 20 m/s random velocities), S = "
                "max(%d, min(%d, %s / N^3)) steps, on 1 and 2 MPI ranks, 1-rank and 2-rank runs "
-               "alternating. The cap of %d steps keeps the runs short and clear of the "
-               "particle-growth limit that stopped a 6000-step run of the N = 10 box when this "
-               "tool was written (`atom ... has diameter ... more than the ... neighbour cutoff "
-               "was sized for ... (growth 1.25)` after about 3500 steps)."
+               "alternating. The cap of %d steps keeps the runs short (and a run of the N = 10 box "
+               "within the reach of ghosts and bins it starts with, which its particles outgrow "
+               "after about 3500 steps: the pair style would enlarge it within the run, a setup "
+               "the timings should not include)."
                % (GAS_MIN_STEPS, GAS_MAX_STEPS, fmt_rate(mode.gas_work), GAS_MAX_STEPS))
     out[-1] += pair_note(gas)
     out.append("")

@@ -5,7 +5,6 @@ Pareto plot, the error ratio at equal wall time (target (c)) and the observed or
 The measure is riemann_sph_tools.shock_tube's."""
 
 import dataclasses
-import math
 
 import convergence
 
@@ -18,9 +17,7 @@ from benchmarks.common import (LOAD_HEADER, RIEMANN_SHOCK_INPUT, TARGET_ERROR_RA
 
 IDEALGAS_SHOCK_INPUT = REPO / "examples" / "lammps-shock-tube" / "in.shock2d.idealgas"
 PARETO_ROWS = 8                         # periodic y extent [-4 s, 4 s]: 8 rows at every s
-PARETO_GROWTH_STEP = 1.25               # growth raised by this after a growth-limit stop
-PARETO_GROWTH_MAX = 8.0
-GROWTH_ERROR = "the neighbour cutoff was sized for"
+PARETO_GROWTH = 2.0    # in.shock2d's pair_style growth: the room the reach leaves before it is enlarged
 
 
 @dataclasses.dataclass(frozen=True)
@@ -51,14 +48,6 @@ METHODS = (
            PAPER + (("transport", "contact"), ("correction", "gradient"))),
 )
 METHOD = {m.key: m for m in METHODS}
-
-
-def pareto_growth(spacing):
-    """Starting pair_style growth at spacing s: the input's 1.5 at s >= 1, 0.5 more per
-    halving below. The free ends expand into vacuum and the end particles grow more the finer
-    the lattice (measured when this was written: 1.5 stops at s = 0.5, 2 at s = 0.25); a run
-    that still stops at the growth limit is repeated with growth x PARETO_GROWTH_STEP."""
-    return 1.5 if spacing >= 1.0 else 1.5 + 0.5 * math.log2(1.0 / spacing)
 
 
 @dataclasses.dataclass
@@ -92,29 +81,15 @@ def pareto_case(runner, method, spacing, growth):
 
 
 def bench_pareto(runner, mode, lammps_source):
-    """Every method at every spacing, mode.pareto_repeats times (interleaved); the first
-    round also finds the growth each sph/riemann case needs. Returns a list of ParetoPoint."""
-    cases, outs, growth, first = {}, {}, {}, {}
+    """Every method at every spacing, mode.pareto_repeats times (interleaved). Returns a list
+    of ParetoPoint."""
+    cases, outs, growth = {}, {}, {}
     for spacing in mode.pareto_spacings:
         for method in METHODS:
             key = (method.key, spacing)
-            growth[key] = pareto_growth(spacing) if method.riemann else None
-            while True:
-                cases[key], outs[key] = pareto_case(runner, method, spacing, growth[key])
-                label, nprocs, args, cwd = cases[key]
-                try:
-                    first[key] = [runner.run(label + "_r0", nprocs, args, cwd)]
-                except LammpsError as err:
-                    if (method.riemann and GROWTH_ERROR in str(err)
-                            and growth[key] * PARETO_GROWTH_STEP <= PARETO_GROWTH_MAX):
-                        growth[key] = round(growth[key] * PARETO_GROWTH_STEP, 2)
-                        if runner.verbose:
-                            print("  %s stopped at the growth limit: growth %s"
-                                  % (label, fmt_num(growth[key])), flush=True)
-                        continue
-                    raise
-                break
-    best = runner.best_of(mode.pareto_repeats, mode.retries, cases, done=first)
+            growth[key] = PARETO_GROWTH if method.riemann else None
+            cases[key], outs[key] = pareto_case(runner, method, spacing, growth[key])
+    best = runner.best_of(mode.pareto_repeats, mode.retries, cases)
     dat = st.exact_solution_dat(lammps_source)
     points = []
     for (key, spacing), run in best.items():
@@ -331,16 +306,17 @@ def pareto_section(points, figure, stamp_md, lammps_source, mode):
         "Courant number of shock2d.lmp) and 20/dt steps.")
     out.append(
         "- sph/riemann: `examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s -var "
-        "growth G`, mass = rho s^2, specific e = 2.5, `neighbor 0.3s bin`, cutoff and adaptive "
+        "growth %s`, mass = rho s^2, specific e = 2.5, `neighbor 0.3s bin`, cutoff and adaptive "
         "time step set by the styles. Variants: %s. Each must reach t = %g: the free ends "
-        "expand into vacuum and their particles outgrow the neighbour cutoff sooner the finer "
-        "the lattice, so G is 1.5 (the input's) at s >= 1 and 0.5 more per halving below, "
-        "raised by %gx after a run stopped at the growth limit. G enlarges the reach of "
-        "LAMMPS's ghosts and neighbour bins (cutoff 2 eta G s + skin), not the pairs: the "
-        "list is size-based, each pair listed by its own particles' supports."
-        % ("; ".join("%s (%s)" % (m.label, " ".join("`-var %s %s`" % v for v in m.variables)
+        "expand into vacuum and their particles grow (more the finer the lattice); the pair "
+        "style enlarges the reach of LAMMPS's ghosts and neighbour bins within the run "
+        "whenever the largest particle may outgrow it, to G times its diameter (the list "
+        "cutoff below is the first, 2 eta G s + skin). The reach adds no pairs: the list is "
+        "size-based, each pair listed by its own particles' supports."
+        % (fmt_num(PARETO_GROWTH),
+           "; ".join("%s (%s)" % (m.label, " ".join("`-var %s %s`" % v for v in m.variables)
                                    or "the defaults") for m in METHODS if m.riemann),
-           st.TEND, PARETO_GROWTH_STEP))
+           st.TEND))
     out.append(
         "- L1 error: tools/shock_tube_compare.py's measure, the mean over the particles with "
         "-50 <= x <= 50 of |rho - rho_exact(x)| / 0.75, with rho_exact the exact Riemann solution "
@@ -486,8 +462,9 @@ def pareto_section(points, figure, stamp_md, lammps_source, mode):
                "section 14) does so at h = D for one more pass over the pairs. The highest "
                "observed order of the sph/riemann variants here is %s's, %.2f. Where the "
                "target is still missed, what is left is the smearing of the waves over a few "
-               "particles each (the regions table) and the cost of the large neighbour cutoff "
-               "that the free ends, expanding into vacuum, force on every particle (growth)."
+               "particles each (the regions table) and the cost of the large neighbour reach "
+               "(bins and ghosts) that the free ends, expanding into vacuum, force on every "
+               "particle as they grow."
                % (kernel_moments.gradient_moment(1.67, 1.0),
                   kernel_moments.gradient_moment(1.67, 1.5),
                   METHOD[fastest].label if fastest else "-",

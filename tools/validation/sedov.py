@@ -27,8 +27,6 @@ def run(tmp, dim, n, lattice, method, extra=""):
     variables = dict(dim=dim, n=n, lattice=lattice, method=method, out=out)
     if extra:
         variables["extra"] = extra
-    if method == "paper":
-        variables["chunk"] = 3    # its diameters grow by (14), faster than summed ones
     done, loop, steps = run_loops("sedov/in.sedov", timeout=3000, **variables)
     row = {"dim": dim, "n": n, "lattice": lattice, "method": variant_label(method, extra),
            "steps": steps, "loop": loop}
@@ -109,8 +107,8 @@ def section(tmp):
               "the origin, spacing dx = 1/n (dx^d the volume per particle), E = 1 spread over "
               "the particles by a Gaussian of width dx; t = %g (2D) and %g (3D), where the "
               "exact shock radius is R = %.4f and %.4f (xi0 = %.4f and %.4f, "
-              "`tools/sedov.py`), exact peak density 4. The input runs 5 steps at a time so that "
-              "LAMMPS sizes ghosts and bins anew as the centre empties. In 3D the default "
+              "`tools/sedov.py`), exact peak density 4. The input is one run: as the centre empties, "
+              "the pair style enlarges the reach of ghosts and bins within it. In 3D the default "
               "kernel is Wendland C2 at eta = 1.4 (method muscl for fluids: its lattice modes "
               "at rest grow far slower than those of kernel (47), doc/theory.md section 15); "
               "the row `default kernel_shape cubic` runs kernel (47) at eta = 1.3, the 3D "
@@ -156,6 +154,6 @@ def section(tmp):
               "front (the densest particle; on a square lattice the rows are the axes and the "
               "spikes larger: hence the hex and fcc defaults of the example). The paper's "
               "scheme (`method paper`, continuity (14)) lets the central particles' density, "
-              "and so their diameters, run away until LAMMPS can no longer build the neighbour "
-              "list (the error in the table).%s" % (front2, front3, peak2, peak3, kernels), ""]
+              "and so their diameters, run away until the reach they need can no longer be "
+              "binned or listed (the error in the table).%s" % (front2, front3, peak2, peak3, kernels), ""]
     return lines

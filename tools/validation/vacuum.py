@@ -1,8 +1,9 @@
 """Section 15: near vacuum and the size-based neighbour list: Toro's double rarefaction (the
-"123 problem", examples/sod -var case toro123) against the exact solution, with the default
-growth in runs of 10 steps (the example's), in one run, and in one run with the growth it
-needs; the gas sphere expanding into vacuum; and LAMMPS's shock2d, whose free ends outgrow the rest,
-at s = 1 and 0.25: pairs per particle and particle-steps/s."""
+"123 problem", examples/sod -var case toro123) against the exact solution, with the defaults
+in one run (the example's: the reach of ghosts and bins is enlarged within it), in runs of 10
+steps (each sizing the reach at its setup) and in one run with room for all the growth; the
+gas sphere expanding into vacuum; and LAMMPS's shock2d, whose free ends outgrow the rest, at
+s = 1 and 0.25: pairs per particle, the reach's enlargements and particle-steps/s."""
 
 import json
 import re
@@ -18,20 +19,20 @@ TORO_NS = (400, 1600)
 TORO_LEFT = (1.0, -2.0, 0.4, 1.4)
 TORO_RIGHT = (1.0, 2.0, 0.4, 1.4)
 DEFAULT_GROWTH = 1.5     # pair sph/riemann's default here: method muscl, non-periodic y, z
-# spacing, the growth its free ends need to t = 20: at s = 0.25 the outermost particles, at
-# the free ends expanding into vacuum, grow more than 10-fold (growth 7 and 10 stop at steps
-# 377 and 449 of 468)
-SHOCK2D = ((1.0, 2.0), (0.25, 40.0))
+# spacing, pair_style growth: the input's 2; at s = 0.25 the outermost particles, at the free
+# ends expanding into vacuum, grow about 40-fold by t = 20
+SHOCK2D = ((1.0, 2.0), (0.25, 2.0))
 SHOCK2D_ETA = 1.2    # method muscl's smoothing with the 2D kernel
 SHOCK2D_SKIN = 0.3    # of the spacing (the input's neighbor command)
 ALLOWANCE = 0.1       # core/neighbour_reach.h
 
 
-# the variants of each N: the example's own settings (the pair's default growth, runs of 10
-# steps each sizing the reach anew; chunk None: nothing passed), one run with the pair's
-# growth (it stops), one run with room to grow, and the example's with pair keywords added
-TORO_VARIANTS = ((DEFAULT_GROWTH, None, ""), (DEFAULT_GROWTH, 0, ""), (100, 0, ""),
+# the variants of each N: the example's own settings (the pair's default growth, one run that
+# enlarges the reach; chunk None: nothing passed), runs of 10 steps each sizing the reach at
+# its setup, one run with room for all the growth, and the example's with pair keywords added
+TORO_VARIANTS = ((DEFAULT_GROWTH, None, ""), (DEFAULT_GROWTH, 10, ""), (100, 0, ""),
                  (DEFAULT_GROWTH, None, "volume entropy"))
+ENLARGED = re.compile(r"neighbour cutoff enlarged from (\S+) to (\S+) at step")
 
 
 def toro(tmp):
@@ -49,10 +50,11 @@ def toro(tmp):
             done = lammps.run_example("sod/in.sod", variables, check=False)
             wall = time.time() - start
             loops = lammps.loops(done.stdout)
-            runs = "one" if chunk == 0 else "of 10 steps"
+            runs = "of %d steps" % chunk if chunk else "one"
             row = {"n": n, "growth": growth, "runs": runs + (", " + extra if extra else ""),
                    "extra": extra, "example": chunk is None and not extra, "wall": wall,
-                   "steps": sum(l.steps for l in loops)}
+                   "steps": sum(l.steps for l in loops),
+                   "enlarged": len(ENLARGED.findall(done.stdout))}
             stem = out / ("toro123_N%d_default_muscl" % n)
             if done.returncode != 0 or not stem.with_suffix(".json").exists():
                 row["error"] = lammps.error_line(done.stdout)
@@ -89,6 +91,10 @@ def shock2d(tmp):
             row.update(atoms=r.atoms, steps=r.steps, loop=r.loop_time, pairs=r.pairs_per_atom,
                        rate=r.particle_steps_per_s, builds=r.neigh_builds,
                        neigh=r.pct("Neigh"), cutoff=r.cutoff)
+            enlarged = ENLARGED.findall(done.stdout)
+            # the reach at the end of the run over the one it started with
+            row.update(enlarged=len(enlarged),
+                       reach=float(enlarged[-1][1]) / float(enlarged[0][0]) if enlarged else 1.0)
         rows.append(row)
     return rows
 
@@ -108,7 +114,7 @@ def sphere(tmp):
         loops = lammps.loops(done.stdout)
         row = {"limiter": variant_label(limiter, extra), "wall": wall,
                "steps": sum(l.steps for l in loops),
-               "runs": len(loops)}
+               "runs": len(loops), "enlarged": len(ENLARGED.findall(done.stdout))}
         path = out / ("vacuum_sphere_dx0.1_%s.json" % limiter)
         if done.returncode != 0 or not path.exists():
             row["error"] = lammps.error_line(done.stdout)
@@ -137,8 +143,8 @@ def section(tmp):
               "| shock2d pairs per atom at s = 0.25 within 20 %% of s = 1 | %s | %s |" % (
                   "%.3f x" % ratio if ratio else "-",
                   "yes" if ratio and abs(ratio - 1.0) <= 0.2 else "no"),
-              "| Toro's double rarefaction at 400 and 1600 particles with the defaults (the "
-              "example's runs of 10 steps) | %s | %s |"
+              "| Toro's double rarefaction at 400 and 1600 particles with the defaults (one "
+              "run) | %s | %s |"
               % ("; ".join("N = %d: %s" % (r["n"], "stopped at the reach" if "error" in r
                                            else "L1(rho) %.4g" % r["rho"])
                            for r in default_runs),
@@ -163,36 +169,44 @@ def section(tmp):
                  and r["runs"] == runs and not r["extra"] and "loop" in r]
         return found[0] if found else None
 
+    example = [r for r in default_runs if r["n"] == TORO_NS[-1] and "loop" in r]
+    example = example[0] if example else None
     parts, whole = pick(TORO_NS[-1], DEFAULT_GROWTH, "of 10 steps"), pick(TORO_NS[-1], 100, "one")
-    lines += ["Why it needs runs of 10 steps: the list follows each particle (pairs per atom are "
-              "those of its own support), but LAMMPS sizes the ghost shell and the neighbour bins "
-              "once per run, from the cutoff: `growth` bounds how far the largest particle may "
-              "grow within a run. The particles between the two fans grow %.0fx (the exact rho* "
-              "= %.4f), 1.5x within the first 15 steps. The example therefore runs this case in "
-              "runs of 10 steps, each sizing the reach anew (`run N every M NULL` does the "
-              "same); a run that continues a simulation keeps the densities summed at its last "
-              "step, so the runs in parts give the one run's result (the L1 below agree to the "
-              "digits shown). They cost a setup each (a list build with bins of the largest "
-              "particle): %s s of loop at N = %d against %s s for one run with `growth 100`, "
-              "whose larger bins and ghost shell are paid once." % (
-                  1.0 / rho_star, rho_star, fmt(parts["loop"] if parts else None, "%.3g"),
-                  TORO_NS[-1], fmt(whole["loop"] if whole else None, "%.3g")), ""]
+    lines += ["How one run gets there: the list follows each particle (pairs per atom are "
+              "those of its own support), and LAMMPS sizes the ghost shell and the neighbour "
+              "bins from one cutoff for all when a run starts; `growth` is the room it leaves "
+              "the largest particle. The particles between the two fans grow %.0fx (the exact "
+              "rho* = %.4f), 1.5x within the first 15 steps, so the pair style enlarges the "
+              "cutoff within the run one step before the largest particle could pass it, to "
+              "`growth` times its diameter (%s times at N = %d; the log says when), redoing "
+              "the neighbour lists' init, the communication setup and the bins as a run's "
+              "start does. Runs of 10 steps (`-var chunk 10`, each sizing the reach at its "
+              "setup; a run that continues a simulation keeps the densities summed at its last "
+              "step) give the same result (the L1 below agree to the digits shown) at a setup "
+              "each: at N = %d one run takes %s s of loop, the runs of 10 steps %s s, one run "
+              "with `growth 100` (bins and ghosts of the final reach from the start) %s s." % (
+                  1.0 / rho_star, rho_star, example["enlarged"] if example else "-",
+                  TORO_NS[-1], TORO_NS[-1], fmt(example["loop"] if example else None, "%.3g"),
+                  fmt(parts["loop"] if parts else None, "%.3g"),
+                  fmt(whole["loop"] if whole else None, "%.3g")), ""]
     lines += ["### Toro's double rarefaction (`examples/sod -var case toro123`)", "",
               "rho 1, P 0.4, U -2 | +2, gamma 1.4, t = 0.15 (Toro 2009, test 2), method muscl; "
               "L1 over [0, 1] normalised by each field's range (`tools/sod_report.py`); lowest "
               "rho: the lowest density in [0, 1] (between the fans) against the exact rho* = "
-              "%.4f. Runs: the example's (10 steps each, `-var chunk 10`) or one (`-var chunk "
-              "0`); loop s: the sum over the runs." % rho_star,
+              "%.4f. Runs: one (the example's) or of 10 steps each (`-var chunk 10`); enlarged: how "
+              "often the pair style enlarged the reach within the runs; loop s: the sum over the "
+              "runs." % rho_star,
               "", "| N | growth | runs | L1 rho | L1 u | L1 p | L1 e | lowest rho | pairs/atom | "
-              "steps | loop s |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+              "enlarged | steps | loop s |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in toro_rows:
         if "error" in r:
-            lines.append("| %d | %g | %s | stopped: %s | | | | | | %d | |" % (
-                r["n"], r["growth"], r["runs"], r["error"][:150], r["steps"]))
+            lines.append("| %d | %g | %s | stopped: %s | | | | | | %d | %d | |" % (
+                r["n"], r["growth"], r["runs"], r["error"][:150], r["enlarged"], r["steps"]))
         else:
-            lines.append("| %d | %g | %s | %.4g | %.4g | %.4g | %.4g | %s | %s | %d | %.3g |" % (
-                r["n"], r["growth"], r["runs"], r["rho"], r["u"], r["p"], r["e"],
-                fmt(r["rho_centre"]), fmt(r["pairs"], "%.2f"), r["steps"], r["loop"]))
+            lines.append("| %d | %g | %s | %.4g | %.4g | %.4g | %.4g | %s | %s | %d | %d | %.3g |"
+                         % (r["n"], r["growth"], r["runs"], r["rho"], r["u"], r["p"], r["e"],
+                            fmt(r["rho_centre"]), fmt(r["pairs"], "%.2f"), r["enlarged"],
+                            r["steps"], r["loop"]))
     lines += ["", "The energy error is the wall-heating of the centre (the few particles "
               "left between the fans carry the error of the first steps, where the velocity "
               "jump has no width).", ""]
@@ -200,20 +214,21 @@ def section(tmp):
               "gamma 5/3, at rest with rho = (1 - r^2)^(3/2), P = rho^(5/3), R0 = 1, 3544 particles "
               "(dx = 0.1), method muscl, to t = sqrt(99/5) where the exact homologous solution "
               "has R = 10 R0 (R^2 = R0^2 + 5 t^2, `tools/vacuum_sphere_report.py`). Every "
-              "particle grows 10x: the input runs 7 steps at a time (at the 3D default beta 0.5), "
-              "each run sizing ghosts and bins anew. Errors: the mass-weighted rms radius over sqrt(3/8) R; the radial "
+              "particle grows 10x in one run: the pair style enlarges the reach of ghosts and bins "
+              "within it (enlarged: how often). Errors: the mass-weighted rms radius over sqrt(3/8) R; the radial "
               "velocity L1 over dR/dt; the density L1 inside 0.8 R; the innermost particle's "
               "density over the exact central one.", "",
-              "| limiter | runs | steps | R / R0 | rms radius | velocity L1 | density L1 (r < 0.8 R) "
-              "| centre density | wall s |", "|---|---|---|---|---|---|---|---|---|"]
+              "| limiter | runs | enlarged | steps | R / R0 | rms radius | velocity L1 | density "
+              "L1 (r < 0.8 R) | centre density | wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
     for r in spheres:
         if "error" in r:
-            lines.append("| %s | %d | %d | stopped: %s | | | | | %.3g |" % (
-                r["limiter"], r["runs"], r["steps"], r["error"][:160], r["wall"]))
+            lines.append("| %s | %d | %d | %d | stopped: %s | | | | | %.3g |" % (
+                r["limiter"], r["runs"], r["enlarged"], r["steps"], r["error"][:160], r["wall"]))
         else:
-            lines.append("| %s | %d | %d | %.3f | %.4f | %.4f | %.4f | %.3f | %.3g |" % (
-                r["limiter"], r["runs"], r["steps"], r["R_over_R0"], r["rms_radius"],
-                r["velocity_l1"], r["density_l1_inner"], r["centre_density"], r["wall"]))
+            lines.append("| %s | %d | %d | %d | %.3f | %.4f | %.4f | %.4f | %.3f | %.3g |" % (
+                r["limiter"], r["runs"], r["enlarged"], r["steps"], r["R_over_R0"],
+                r["rms_radius"], r["velocity_l1"], r["density_l1_inner"], r["centre_density"],
+                r["wall"]))
     lines += ["", "The outermost particles have no neighbour beyond them: their corrected "
               "gradient is one-sided, the TVD limiter sees a smooth field and extrapolates the "
               "pressure to the pair mean, many times the particle's own, and the contact work at "
@@ -236,27 +251,34 @@ def section(tmp):
                                        ve["density_l1_inner"], spheres[0]["density_l1_inner"],
                                        ve["centre_density"], spheres[0]["centre_density"]), ""]
     lines += ["### LAMMPS's shock2d, method muscl: pairs per atom with the end particles grown",
-              "", "`examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s -var "
-              "growth G` (8 rows), G the growth the free ends need to reach t = 20. 'fixed "
-              "cutoff': the pairs per atom a list of one cutoff for all, the grown reach 2 eta "
-              "G D + skin, would hold on this lattice, ((2 eta G + 0.3) / (2.2 eta + 0.3))^2 "
+              "", "`examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s` (8 "
+              "rows), with the input's growth G = 2: the free ends expand into vacuum and the "
+              "pair style enlarges the reach of ghosts and bins as their particles grow "
+              "(enlarged: how often; reach: the last reach over the first). 'fixed cutoff': the "
+              "pairs per atom a list of one cutoff for all, the last reach 2 eta G D reach + "
+              "skin, would hold on this lattice, ((2 eta G reach + 0.3) / (2.2 eta + 0.3))^2 "
               "times the size-based list's (eta = %g), as every particle paid before this "
               "list." % SHOCK2D_ETA, "",
-              "| s | growth | particles | steps | pairs/atom | fixed cutoff | list builds | "
-              "Neigh % | loop s | particle-steps/s |", "|---|---|---|---|---|---|---|---|---|---|"]
+              "| s | growth | particles | steps | pairs/atom | enlarged | reach | fixed cutoff | "
+              "list builds | Neigh % | loop s | particle-steps/s |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in s2d:
         if "error" in r:
-            lines.append("| %g | %g | stopped: %s | | | | | | | |" % (
+            lines.append("| %g | %g | stopped: %s | | | | | | | | | |" % (
                 r["spacing"], r["growth"], r["error"][:150]))
         else:
-            fixed = r["pairs"] * ((2.0 * SHOCK2D_ETA * r["growth"] + SHOCK2D_SKIN) /
+            grown = 2.0 * SHOCK2D_ETA * r["growth"] * r["reach"]
+            fixed = r["pairs"] * ((grown + SHOCK2D_SKIN) /
                                   (2.0 * (1.0 + ALLOWANCE) * SHOCK2D_ETA + SHOCK2D_SKIN)) ** 2
-            lines.append("| %g | %g | %d | %d | %.2f | %.0f | %d | %.1f | %.3g | %.3g |" % (
-                r["spacing"], r["growth"], r["atoms"], r["steps"], r["pairs"], fixed,
-                r["builds"], r["neigh"], r["loop"], r["rate"]))
+            lines.append("| %g | %g | %d | %d | %.2f | %d | %.3g | %.0f | %d | %.1f | %.3g | %.3g |"
+                         % (r["spacing"], r["growth"], r["atoms"], r["steps"], r["pairs"],
+                            r["enlarged"], r["reach"], fixed, r["builds"], r["neigh"], r["loop"],
+                            r["rate"]))
     lines += ["", "The list is rebuilt nearly every step here (the particles move more than "
               "half the skin, 0.3 s, per step), so at s = 0.25 the bins of the grown reach take "
-              "the `Neigh` share shown.", "",
+              "the `Neigh` share shown: LAMMPS bins all particles with one bin size, that of "
+              "the largest pair, so a few grown end particles make every particle's stencil "
+              "visit their large bins.", "",
               "Regenerate: `tools/validate` (one case: `tools/lmp -in examples/sod/in.sod -var "
               "case toro123 -var N 400`).", ""]
     return lines

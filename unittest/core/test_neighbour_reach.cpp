@@ -102,3 +102,24 @@ TEST(NeighbourReach, RebuildRequestCountsTheSkinSlack)
     }
   }
 }
+
+TEST(NeighbourReach, CutoffIsEnlargedOneStepBeforeTheLargestParticleOutgrowsIt)
+{
+  // the foreseen diameter carries the rebuild rule's margin: half the allowance at rest,
+  // twice the growth of one step beyond it
+  EXPECT_DOUBLE_EQ(foreseen_diameter(2.0, 0.0), 2.0 * (1.0 + 0.5 * list_allowance));
+  EXPECT_DOUBLE_EQ(foreseen_diameter(2.0, 0.1), 2.0 * 1.2);
+  // a particle growing by g per step and enlarged for when its foreseen diameter passes the
+  // limit never reaches the limit at the next step: D (1 + g) < D (1 + 2 g)
+  for (double g : {0.0, 0.01, 0.1, 0.5}) {
+    const double limit = 1.0;
+    double d = 0.5;
+    int steps = 0;
+    while (foreseen_diameter(d, g) <= limit && steps < 100000) {
+      d *= 1.0 + g;
+      steps++;
+      ASSERT_LE(d, limit) << "g " << g;
+    }
+    if (g > 0.0) EXPECT_LT(d * (1.0 + g), limit * (1.0 + 2.0 * g));
+  }
+}

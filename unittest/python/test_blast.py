@@ -78,7 +78,7 @@ def test_acoustic_solver_fails_the_blast_wave_cleanly(tmp_path):
     done = run_blast(tmp_path, "solver", "acoustic")
     assert done.returncode == 1
     error = [line for line in done.stdout.splitlines() if line.startswith("ERROR")][0]
-    assert "diameter" in error and "growth" in error
+    assert "diameter" in error and "neighbour cutoff" in error
 
 
 def test_artificial_viscosity_baseline_runs_the_blast_wave(tmp_path):

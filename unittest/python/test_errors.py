@@ -195,10 +195,7 @@ run 10
 """, "Fix sph/riemann: atom", "at step", "unstable")
 
 
-def test_particle_outgrowing_the_cutoff_is_reported():
-    """Free expansion into vacuum: the edge particles' density falls until
-    they are larger than the neighbour cutoff was sized for."""
-    expect_error("""
+FREE_EXPANSION = """
 units si
 atom_style sph/riemann
 boundary s f f
@@ -212,8 +209,25 @@ set type 1 mass 1.2e-3
 pair_style sph/riemann kernel 1d method paper
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
 fix integrate all sph/riemann
-run 2000
-""", "diameter", "growth", "run N every M NULL sizes it again every M steps")
+"""
+
+
+def test_cutoff_past_what_lammps_can_bin_is_reported():
+    """Free expansion into vacuum: the edge particles grow without bound and the neighbour
+    cutoff is enlarged with them (core/neighbour_reach.h) until LAMMPS could no longer bin it
+    (a bin over 100 times the box's length across a box one spacing wide): the pair says so
+    and names the axis, instead of LAMMPS's 'box size << cutoff'."""
+    expect_error(FREE_EXPANSION + "run 2000\n", "need a neighbour cutoff of",
+                 "more than 200 times the box's length along y (0.001)", "widen the box along y")
+
+
+def test_cutoff_is_not_enlarged_under_other_neighbour_lists():
+    """The cutoff is enlarged within a run by re-initialising LAMMPS's neighbour lists with
+    this pair's request alone; with another style's list (here compute rdf) in the run that
+    would drop it, so the run stops and names the remedies."""
+    expect_error(FREE_EXPANSION + "compute g all rdf 10\nrun 2000\n",
+                 "cannot be enlarged within a run while other styles hold neighbour lists",
+                 "run N every M NULL sizes it again every M steps", "raise pair_style growth")
 
 
 def test_viscosity_only_with_solver_mean():

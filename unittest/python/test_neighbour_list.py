@@ -6,7 +6,9 @@ exactly the lattice vectors within 2.2 eta dx + skin as neighbours, half of them
 whatever the reach of ghosts and bins (`growth`); the list that a fixed cutoff of that reach
 would give holds several times more.  Where the particles grow (a rarefaction), the list is
 rebuilt before any of them outgrows its radius: the run gives the state of a run whose skin
-lists every pair within the whole reach, to round-off.
+lists every pair within the whole reach, to round-off.  The one cutoff of the bins and the
+ghost shell is enlarged within a run before the largest particle could outgrow it: one run
+gives the state of runs in parts, each of which sizes it anew.
 """
 
 import itertools
@@ -15,7 +17,7 @@ import re
 import numpy as np
 import pytest
 
-from conftest import run_lmp
+from conftest import run_example, run_lmp
 from riemann_sph_tools import dumps
 
 DX = 0.01
@@ -129,3 +131,30 @@ def test_growing_particles_lose_no_pair(tmp_path):
     scale = np.abs(everything).max(axis=1, keepdims=True)
     assert np.abs(own - everything).max(axis=1).max() <= 1e-9 * scale.max()
     assert (np.abs(own - everything) <= 1e-9 * scale).all()
+
+
+def test_cutoff_enlarged_within_a_run_gives_the_runs_in_parts(tmp_path):
+    """Toro's double rarefaction (examples/sod -var case toro123, N = 200: the particles between
+    the fans grow 46x, past the room of the pair's growth 1.5 many times over): one run, which
+    enlarges the cutoff as they grow (the log says when), gives the state of runs of 10 steps,
+    each of which sizes the cutoff at its setup, to the dump's 6 digits, on 1 and 2 ranks."""
+    states = {}
+    for label, chunk, nprocs in (("one", 0, 1), ("parts", 10, 1), ("one_np2", 0, 2)):
+        out = tmp_path / label
+        done = run_example("sod/in.sod", out, "case", "toro123", "N", 200, "chunk", chunk,
+                           nprocs=nprocs)
+        assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+        enlarged = re.findall(r"neighbour cutoff enlarged from (\S+) to (\S+) at step", done.stdout)
+        if chunk == 0:
+            # the room is given back each time: growth 1.5 on the foreseen largest diameter
+            assert len(enlarged) >= 5, done.stdout[-3000:]
+            for before, after in enlarged:
+                assert float(after) > 1.4 * float(before)
+        else:
+            assert not enlarged
+        _, _, cols = dumps.read_last_snapshot(out / "toro123_N200_default_muscl.dump")
+        order = np.argsort(cols["id"])
+        states[label] = np.stack([np.asarray(cols[k])[order] for k in ("x", "vx", "c_state[1]")])
+    for label in ("parts", "one_np2"):
+        scale = np.abs(states["one"]).max(axis=1, keepdims=True)
+        assert (np.abs(states[label] - states["one"]) <= 1e-5 * scale).all(), label

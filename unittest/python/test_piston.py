@@ -13,7 +13,9 @@ from the start-up (entropy) layer at the piston face, which the plateau excludes
   velocity not passed to the pair (vest), the gas would see a wall at rest and no shock;
 - piston move with volume entropy: the particles outside the group have no entropy function
   and are not weighted (their energy does not take the dissipation A would follow: with it,
-  the piston's outermost particle grew past the run's neighbour reach at step 50).
+  the piston's outermost particle grew past the run's neighbour reach at step 50);
+- piston setforce with volume entropy: the held block heats at its free back face and the
+  weights grow its outermost particle; the reach is enlarged for it within the run.
 """
 
 import json
@@ -24,7 +26,8 @@ from conftest import run_example
 
 
 @pytest.mark.parametrize("piston, extra", [("setforce", ""), ("move", ""),
-                                           ("move", "volume entropy")])
+                                           ("move", "volume entropy"),
+                                           ("setforce", "volume entropy")])
 def test_piston_shock_matches_the_exact_solution(tmp_path, piston, extra):
     done = run_example("piston/in.piston", tmp_path, "piston", piston, "extra", extra)
     assert done.returncode == 0, done.stdout[-3000:]

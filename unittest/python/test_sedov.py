@@ -41,7 +41,7 @@ def test_blast_front_and_energy(tmp_path, dim, n, t):
     assert e["t"] == pytest.approx(t, rel=1e-9)
     assert e["R_exact"] == pytest.approx(radius)
     assert abs(e["shock_radius"] - 1.0) < 1.5 / n / radius, e
-    assert len(energies) >= 4    # the first and last values of every run
+    assert len(energies) >= 4    # every 10 steps and the last
     # E = 1 plus the cold gas's 1e-6 J/kg
     assert max(energies) - min(energies) < 1e-10 * max(energies), (min(energies), max(energies))
     assert energies[0] == pytest.approx(1.0, rel=1e-5)
@@ -52,7 +52,7 @@ def test_blast_front_and_energy(tmp_path, dim, n, t):
 
 
 def test_one_and_two_ranks_agree(tmp_path):
-    """The 2D blast (n = 51, chunked runs that re-size the reach as the centre empties) on 1
+    """The 2D blast (n = 51, one run that enlarges the reach as the centre empties) on 1
     and 2 MPI ranks: the same particles in the same states to the dump's 12 digits (the ranks
     only reorder sums).  create_atoms numbers the particles by rank, so they are matched by
     their final positions."""

@@ -171,8 +171,8 @@ def test_muscl_converges_at_second_order_rates(tmp_path, case):
 
 def test_double_rarefaction_to_near_vacuum(tmp_path):
     """Toro's 123 problem (examples/sod -var case toro123: the gas between the fans thins to
-    rho* = 0.0219, its particles grow 46x; the example runs it with the pair's default growth
-    in runs of 10 steps, each sizing the neighbour reach anew): method muscl stays
+    rho* = 0.0219, its particles grow 46x; one run with the pair's default growth, which
+    enlarges the neighbour reach as they grow): method muscl stays
     stable and positive near vacuum, converges (L1 rho at N = 400 below 0.01, about 1.5x
     the 6.4e-3 measured, and falling from N = 200), and keeps the problem's mirror symmetry
     about x = 0.5 (u(x) = -u(1 - x)) to the dump's digits."""
