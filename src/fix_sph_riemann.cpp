@@ -364,6 +364,12 @@ void FixSPHRiemann::setup(int /*vflag*/)
     }
   }
   if (adapt) stable_timestep_set();
+  // a simulation's start: the pair's cutoff had room for the setup's density sums; at the
+  // first step's build it is sized for the grown particles and the room of its growth
+  if (pair->setup_at_start()) {
+    const double local = pair->foreseen_largest_diameter(update->dt, true);
+    MPI_Allreduce(&local, &reach_wanted, 1, MPI_DOUBLE, MPI_MAX, world);
+  }
 }
 
 // the atom's state and the stored one exchanged (a summed density is not integrated)
@@ -531,6 +537,7 @@ void FixSPHRiemann::final_integrate()
 
 void FixSPHRiemann::setup_pre_exchange()
 {
+  reach_wanted = 0.0;            // a run's setup sizes the pair's cutoff from the particles (init)
   pair->set_list_radii(true);    // init() found the pair
 }
 

@@ -4,8 +4,8 @@
    fix sph/riemann: the adaptive time step, eq. (B.17) (with the heat
    limit of core/heat_exchange.h), over the atoms of the group: each rank's
    limit, one reduction per step at the end of the step (with the size-based
-   list's rebuild request and the largest diameter foreseen), and the step it sets (at most dtmax, landing on
-   tstop).
+   list's rebuild request and the largest diameter foreseen), and the step
+   it sets (at most dtmax, landing on tstop).
 ------------------------------------------------------------------------- */
 
 #include "fix_sph_riemann.h"

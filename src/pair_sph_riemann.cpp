@@ -291,7 +291,12 @@ void PairSPHRiemann::init_style()
   growth = growth_choice > 0.0
       ? growth_choice
       : (density_summation() && domain->nonperiodic ? MUSCL_FREE_SURFACE_GROWTH : 1.25);
-  cut_global = kernel_support * smoothing * growth * dmax;
+  // at a simulation's start a summed density's setup may still grow a particle at a free
+  // surface or corner up to setup_list_factor (2) in diameter (core/neighbour_reach.h): room
+  // for that until the first step's build (fix sph/riemann sizes it then)
+  const double room = density_summation() && setup_at_start() ? std::max(growth, setup_list_factor)
+                                                              : growth;
+  cut_global = kernel_support * smoothing * room * dmax;
   choose_skin(dmax);
 }
 
@@ -380,10 +385,12 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
     if (diameter[i] > dlimit)
       error->one(FLERR,
                  "Pair style sph/riemann: atom {} has diameter {} at step {}, more than the {} the "
-                 "neighbour cutoff has room for (growth {}): it grew faster within one step than "
-                 "its density rate foretold; raise pair_style growth or lower the Courant "
-                 "factor",
-                 atom->tag[i], diameter[i], update->ntimestep, dlimit, growth);
+                 "neighbour cutoff has room for (growth {}): {}; raise pair_style growth{}",
+                 atom->tag[i], diameter[i], update->ntimestep, dlimit, growth,
+                 update->setupflag
+                     ? "the setup's density sums grew it by more than the room they have"
+                     : "it grew faster within one step than its density rate foretold",
+                 update->setupflag ? "" : " or lower the Courant factor");
   }
   const double *radius = atom->radius;
   for (int i = 0; i < atom->nlocal; i++) {

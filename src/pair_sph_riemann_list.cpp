@@ -87,10 +87,6 @@ void PairSPHRiemann::set_list_radii(bool setup)
   }
 }
 
-// some owned particle may outgrow its listed radius within the next step of length dt: by
-// the growth its density rate predicts, or that of the last step (a summed density), past
-// the slack the skin leaves it at the next force call (its displacement since the build and
-// twice that of one more step: the rule of compute_diameters' check)
 // the relative growth of owned particle i's diameter to expect in one step of length dt: by its
 // density rate, or by that of the last step (a summed density)
 double PairSPHRiemann::growth_in_one_step(int i, double dt) const
@@ -100,6 +96,10 @@ double PairSPHRiemann::growth_in_one_step(int i, double dt) const
   return std::max(predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt), observed);
 }
 
+// some owned particle may outgrow its listed radius within the next step of length dt: by
+// the growth its density rate predicts, or that of the last step (a summed density), past
+// the slack the skin leaves it at the next force call (its displacement since the build and
+// twice that of one more step: the rule of compute_diameters' check)
 bool PairSPHRiemann::list_rebuild_wanted(double dt) const
 {
   const double *radius = atom->radius;
@@ -126,22 +126,32 @@ double PairSPHRiemann::diameter_limit() const
   return cut_global / (kernel_support * smoothing);
 }
 
-double PairSPHRiemann::foreseen_largest_diameter(double dt) const
+// (at a run's setup the growth the setup's density sums made is no rate: the density rate's
+// prediction alone)
+double PairSPHRiemann::foreseen_largest_diameter(double dt, bool at_setup) const
 {
   const double *diameter = states->diameter;
   double largest = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
-    largest = std::max(largest, foreseen_diameter(diameter[i], growth_in_one_step(i, dt)));
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double growth = at_setup ? predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt)
+                                   : growth_in_one_step(i, dt);
+    largest = std::max(largest, foreseen_diameter(diameter[i], growth));
+  }
   return largest;
 }
 
 // called by fix sph/riemann before the exchange of a step it asked a list build for: the
-// cutoff gives the largest particle (diameter dmax) the room of 'growth' again.  LAMMPS sizes
+// cutoff gives the largest particle (diameter dmax) the room of 'growth' again (within a run;
+// at the first step of a simulation also less than the room the setup's sums had).  LAMMPS sizes
 // its bins, stencils and ghost shell from the cutoff when a run starts (Neighbor::init,
 // Comm::setup, Neighbor::setup_bins); they are redone here in that order, as fix tune/kspace
 // redoes them for a new Coulomb cutoff, with this style's neighbour request, the only one
 void PairSPHRiemann::enlarge_reach(double dmax)
 {
+  const double wanted = kernel_support * smoothing * growth * dmax;
+  if (wanted == cut_global) return;
+  // another style's list would be dropped: keep a larger reach, refuse to enlarge it
+  if (neighbor->old_nrequest != 1 && wanted < cut_global) return;
   if (neighbor->old_nrequest != 1)
     error->all(FLERR,
                "Pair style sph/riemann: some particle may outgrow the diameter {} the neighbour "
@@ -151,10 +161,10 @@ void PairSPHRiemann::enlarge_reach(double dmax)
                "growth",
                diameter_limit(), update->ntimestep, neighbor->old_nrequest);
   const double old_cut = cut_global;
-  const double wanted = kernel_support * smoothing * growth * dmax;
-  // LAMMPS stops at a bin larger than 100 times the box (Neighbor::setup_bins): say why first
+  // LAMMPS stops at a bin larger than 100 times the box along any axis, z in 2d too
+  // (NBinStandard::setup_bins): say why first
   if (neighbor->style == Neighbor::BIN && !neighbor->binsizeflag)
-    for (int d = 0; d < domain->dimension; d++)
+    for (int d = 0; d < 3; d++)
       if (0.5 * (wanted + neighbor->skin) > 100.0 * domain->prd[d])
         error->all(FLERR,
                    "Pair style sph/riemann: particles of diameter {} at step {} need a neighbour "
@@ -175,7 +185,8 @@ void PairSPHRiemann::enlarge_reach(double dmax)
   // each enlargement gives the room of 'growth' again: log_G of the total growth lines
   if (comm->me == 0)
     utils::logmesg(lmp,
-                   "Pair sph/riemann: neighbour cutoff enlarged from {:.6g} to {:.6g} at step {} "
+                   "Pair sph/riemann: neighbour cutoff {} from {:.6g} to {:.6g} at step {} "
                    "(largest diameter {:.6g}, growth {})\n",
-                   old_cut, cut_global, update->ntimestep, dmax, growth);
+                   cut_global > old_cut ? "enlarged" : "sized for the setup's densities", old_cut,
+                   cut_global, update->ntimestep, dmax, growth);
 }

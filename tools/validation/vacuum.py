@@ -68,6 +68,8 @@ def toro(tmp):
                 # runs in parts print no statistics (post no)
                 pairs = re.findall(r"Ave neighs/atom = (\S+)", done.stdout)
                 row["pairs"] = float(pairs[-1]) if pairs else None
+                neigh = re.findall(r"^Neigh\s*\|.*\|\s*(\S+)\s*$", done.stdout, re.M)
+                row["neigh"] = float(neigh[-1]) if neigh else None
             rows.append(row)
     return rows, rho_star
 
@@ -184,7 +186,13 @@ def section(tmp):
               "setup; a run that continues a simulation keeps the densities summed at its last "
               "step) give the same result (the L1 below agree to the digits shown) at a setup "
               "each: at N = %d one run takes %s s of loop, the runs of 10 steps %s s, one run "
-              "with `growth 100` (bins and ghosts of the final reach from the start) %s s." % (
+              "with `growth 100` (bins and ghosts of the final reach from the start) %s s. The "
+              "difference is the neighbour builds' (Neigh %%): the example's box across the "
+              "line is 2 G spacings wide each way, sized for its bins at the start, so with "
+              "growth 1.5 the grown reach's bins extend across the line to the ghost cutoff, "
+              "hundreds of empty bins that every build visits, while with growth 100 the box "
+              "is as wide as the reach. A quasi-1D tube whose particles grow many-fold runs "
+              "fastest in a box as wide across the line as the final reach." % (
                   1.0 / rho_star, rho_star, example["enlarged"] if example else "-",
                   TORO_NS[-1], TORO_NS[-1], fmt(example["loop"] if example else None, "%.3g"),
                   fmt(parts["loop"] if parts else None, "%.3g"),
@@ -197,16 +205,17 @@ def section(tmp):
               "often the pair style enlarged the reach within the runs; loop s: the sum over the "
               "runs." % rho_star,
               "", "| N | growth | runs | L1 rho | L1 u | L1 p | L1 e | lowest rho | pairs/atom | "
-              "enlarged | steps | loop s |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "enlarged | steps | loop s | Neigh % |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in toro_rows:
         if "error" in r:
-            lines.append("| %d | %g | %s | stopped: %s | | | | | | %d | %d | |" % (
+            lines.append("| %d | %g | %s | stopped: %s | | | | | | %d | %d | | |" % (
                 r["n"], r["growth"], r["runs"], r["error"][:150], r["enlarged"], r["steps"]))
         else:
-            lines.append("| %d | %g | %s | %.4g | %.4g | %.4g | %.4g | %s | %s | %d | %d | %.3g |"
+            lines.append("| %d | %g | %s | %.4g | %.4g | %.4g | %.4g | %s | %s | %d | %d | %.3g | %s |"
                          % (r["n"], r["growth"], r["runs"], r["rho"], r["u"], r["p"], r["e"],
                             fmt(r["rho_centre"]), fmt(r["pairs"], "%.2f"), r["enlarged"],
-                            r["steps"], r["loop"]))
+                            r["steps"], r["loop"], fmt(r["neigh"], "%.0f")))
     lines += ["", "The energy error is the wall-heating of the centre (the few particles "
               "left between the fans carry the error of the first steps, where the velocity "
               "jump has no width).", ""]

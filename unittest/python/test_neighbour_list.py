@@ -158,3 +158,42 @@ def test_cutoff_enlarged_within_a_run_gives_the_runs_in_parts(tmp_path):
     for label in ("parts", "one_np2"):
         scale = np.abs(states["one"]).max(axis=1, keepdims=True)
         assert (np.abs(states[label] - states["one"]) <= 1e-5 * scale).all(), label
+
+
+def test_gas_block_with_corners_starts_and_expands(tmp_path):
+    """A 2D block of hot air with free surfaces (boundary s s p) expanding into vacuum, with the
+    defaults: the setup's summed density makes its corner particles up to 2x larger in
+    diameter (a quarter of a bulk particle's neighbours), which the setup's cutoff has room for
+    (it stopped at step 0 before); the first step's build sizes the cutoff for them and later
+    builds enlarge it as the edges fly apart, while kinetic plus internal energy stays exact."""
+    dx = 0.01
+    text = run_lmp(f"""
+units si
+atom_style sph/riemann
+dimension 2
+boundary s s p
+atom_modify map array
+lattice hex {dx}
+region box block 0 20 0 12 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+set type 1 sph/rho 1.2
+set type 1 sph/e 2e5
+set type 1 mass {1.2 * dx * dx * np.sqrt(3.0) / 2.0}
+pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann
+fix 2d all enforce2d
+compute s all property/atom esph
+compute e all reduce sum c_s
+variable etotal equal ke+{1.2 * dx * dx * np.sqrt(3.0) / 2.0}*c_e
+thermo_style custom step time ke v_etotal
+thermo_modify format float %.15g
+thermo 10
+run 60
+""", tmp_path)
+    enlarged = re.findall(r"neighbour cutoff enlarged from (\S+) to (\S+) at step (\d+)", text)
+    assert len(enlarged) >= 2 and int(enlarged[0][2]) == 1, text[-3000:]
+    energies = [float(m) for m in re.findall(r"^\s+\d+\s+\S+\s+\S+\s+(\S+)\s*$", text, re.M)]
+    assert len(energies) == 7
+    assert max(energies) - min(energies) < 1e-10 * max(energies)
