@@ -364,9 +364,10 @@ void FixSPHRiemann::setup(int /*vflag*/)
     }
   }
   if (adapt) stable_timestep_set();
-  // a simulation's start: the pair's cutoff had room for the setup's density sums; at the
-  // first step's build it is sized for the grown particles and the room of its growth
-  if (pair->setup_at_start()) {
+  // a simulation's start with a summed density: the pair's cutoff had room for the setup's
+  // density sums; at the first step's build it is sized for the grown particles and the room
+  // of its growth
+  if (pair->setup_at_start() && pair->density_summation()) {
     const double local = pair->foreseen_largest_diameter(update->dt, true);
     MPI_Allreduce(&local, &reach_wanted, 1, MPI_DOUBLE, MPI_MAX, world);
   }
@@ -543,7 +544,7 @@ void FixSPHRiemann::setup_pre_exchange()
 
 void FixSPHRiemann::pre_exchange()
 {
-  if (reach_wanted > 0.0 && next_reneighbor == update->ntimestep) pair->enlarge_reach(reach_wanted);
+  if (reach_wanted > 0.0 && next_reneighbor == update->ntimestep) pair->resize_reach(reach_wanted);
   reach_wanted = 0.0;
   pair->set_list_radii(false);
 }

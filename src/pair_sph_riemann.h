@@ -81,7 +81,7 @@ class PairSPHRiemann : public Pair {
   // particle may reach by the next force call, and its enlargement within a run
   double diameter_limit() const;
   double foreseen_largest_diameter(double dt, bool at_setup = false) const;
-  void enlarge_reach(double dmax);
+  void resize_reach(double dmax);
   double particle_pressure(int i) const;
   int plane_stress() const { return plane_stress_on; }
   // pair_style ... wall: the atom type's particles are walls (core/wall_pressure.h)

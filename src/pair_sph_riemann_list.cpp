@@ -146,7 +146,7 @@ double PairSPHRiemann::foreseen_largest_diameter(double dt, bool at_setup) const
 // its bins, stencils and ghost shell from the cutoff when a run starts (Neighbor::init,
 // Comm::setup, Neighbor::setup_bins); they are redone here in that order, as fix tune/kspace
 // redoes them for a new Coulomb cutoff, with this style's neighbour request, the only one
-void PairSPHRiemann::enlarge_reach(double dmax)
+void PairSPHRiemann::resize_reach(double dmax)
 {
   const double wanted = kernel_support * smoothing * growth * dmax;
   if (wanted == cut_global) return;
@@ -164,13 +164,15 @@ void PairSPHRiemann::enlarge_reach(double dmax)
   // LAMMPS stops at a bin larger than 100 times the box along any axis, z in 2d too
   // (NBinStandard::setup_bins): say why first
   if (neighbor->style == Neighbor::BIN && !neighbor->binsizeflag)
-    for (int d = 0; d < 3; d++)
+    for (int d = 0; d < 3; d++) {
+      const char axis = "xyz"[d];
       if (0.5 * (wanted + neighbor->skin) > 100.0 * domain->prd[d])
         error->all(FLERR,
                    "Pair style sph/riemann: particles of diameter {} at step {} need a neighbour "
                    "cutoff of {}, more than 200 times the box's length along {} ({}), beyond which "
                    "LAMMPS cannot bin it: widen the box along {}",
-                   dmax, update->ntimestep, wanted, "xyz"[d], domain -> prd[d], "xyz"[d]);
+                   dmax, update->ntimestep, wanted, axis, domain->prd[d], axis);
+    }
   cut_global = wanted;
   cutforce = cut_global;
   for (int i = 1; i <= atom->ntypes; i++)

@@ -2,6 +2,7 @@
 solution (tools/sedov.py, measured by tools/sedov_report.py)."""
 
 import json
+import re
 
 import numpy as np
 
@@ -34,6 +35,9 @@ def run(tmp, dim, n, lattice, method, extra=""):
     path = stem.with_suffix(".json")
     if done.returncode != 0 or not path.exists():
         row["error"] = lammps.error_line(done.stdout).split(" (src/")[0] or "no ERROR line"
+        # the step it stopped at (a run stopped by an error prints no loop time)
+        stopped = re.search(r"at step (\d+)", row["error"])
+        row.update(steps=int(stopped.group(1)) if stopped else None, loop=None)
         return row
     row.update(json.loads(path.read_text()))
     energies = lammps.thermo_column(done.stdout, "v_etotal")
@@ -73,8 +77,8 @@ def table(rows):
     for r in rows:
         head = "| %d | %s | %s | %d |" % (r["dim"], r["lattice"], r["method"], r["n"])
         if "error" in r:
-            lines.append(head + " stopped: %s | | | | | | | | %d | %.3g |" % (
-                r["error"][:140], r["steps"], r["loop"]))
+            lines.append(head + " stopped: %s | | | | | | | | %s | - |" % (
+                r["error"][:140], "-" if r["steps"] is None else r["steps"]))
             continue
         lines.append(head + " %d | %.4f | %.3f | %.3f | %+.4f | %.3f | %.4f | %s | %d | %.3g |" % (
             r["particles"], r["shock_radius"], r["peak_density"], r["particle_peak_density"],
