@@ -368,7 +368,7 @@ void FixSPHRiemann::setup(int /*vflag*/)
   // density sums; at the first step's build it is sized for the grown particles and the room
   // of its growth
   if (pair->setup_at_start() && pair->density_summation()) {
-    const double local = pair->foreseen_largest_diameter(update->dt, true);
+    const double local = pair->setup_reach_diameter(update->dt);
     MPI_Allreduce(&local, &reach_wanted, 1, MPI_DOUBLE, MPI_MAX, world);
   }
 }

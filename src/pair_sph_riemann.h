@@ -80,7 +80,8 @@ class PairSPHRiemann : public Pair {
   // the one cutoff of the bins and ghosts: the diameter it has room for, the largest an owned
   // particle may reach by the next force call, and its enlargement within a run
   double diameter_limit() const;
-  double foreseen_largest_diameter(double dt, bool at_setup = false) const;
+  double foreseen_largest_diameter(double dt) const;
+  double setup_reach_diameter(double dt) const;
   void resize_reach(double dmax);
   double particle_pressure(int i) const;
   int plane_stress() const { return plane_stress_on; }

@@ -126,16 +126,26 @@ double PairSPHRiemann::diameter_limit() const
   return cut_global / (kernel_support * smoothing);
 }
 
-// (at a run's setup the growth the setup's density sums made is no rate: the density rate's
-// prediction alone)
-double PairSPHRiemann::foreseen_largest_diameter(double dt, bool at_setup) const
+double PairSPHRiemann::foreseen_largest_diameter(double dt) const
+{
+  const double *diameter = states->diameter;
+  double largest = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    largest = std::max(largest, foreseen_diameter(diameter[i], growth_in_one_step(i, dt)));
+  return largest;
+}
+
+// after the setup of a simulation's start: the diameter the first step's cutoff is sized
+// from, the largest particle's as a run's start takes it, or more where a particle may grow
+// past the room of 'growth' by the next force call (the growth the setup's sums made is no
+// rate: the density rate's prediction alone)
+double PairSPHRiemann::setup_reach_diameter(double dt) const
 {
   const double *diameter = states->diameter;
   double largest = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
-    const double growth = at_setup ? predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt)
-                                   : growth_in_one_step(i, dt);
-    largest = std::max(largest, foreseen_diameter(diameter[i], growth));
+    const double g = predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt);
+    largest = std::max({largest, diameter[i], foreseen_diameter(diameter[i], g) / growth});
   }
   return largest;
 }

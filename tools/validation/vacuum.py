@@ -19,9 +19,9 @@ TORO_NS = (400, 1600)
 TORO_LEFT = (1.0, -2.0, 0.4, 1.4)
 TORO_RIGHT = (1.0, 2.0, 0.4, 1.4)
 DEFAULT_GROWTH = 1.5     # pair sph/riemann's default here: method muscl, non-periodic y, z
-# spacing, pair_style growth: the input's 2; at s = 0.25 the outermost particles, at the free
-# ends expanding into vacuum, grow about 40-fold by t = 20
-SHOCK2D = ((1.0, 2.0), (0.25, 2.0))
+# spacing, pair_style growth: the input's 1.5 (the pair's default here); at s = 0.25 the
+# outermost particles, at the free ends expanding into vacuum, grow about 40-fold by t = 20
+SHOCK2D = ((1.0, 1.5), (0.25, 1.5))
 SHOCK2D_ETA = 1.2    # method muscl's smoothing with the 2D kernel
 SHOCK2D_SKIN = 0.3    # of the spacing (the input's neighbor command)
 ALLOWANCE = 0.1       # core/neighbour_reach.h
@@ -261,7 +261,7 @@ def section(tmp):
                                        ve["centre_density"], spheres[0]["centre_density"]), ""]
     lines += ["### LAMMPS's shock2d, method muscl: pairs per atom with the end particles grown",
               "", "`examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s` (8 "
-              "rows), with the input's growth G = 2: the free ends expand into vacuum and the "
+              "rows), with the input's growth G = 1.5: the free ends expand into vacuum and the "
               "pair style enlarges the reach of ghosts and bins as their particles grow "
               "(enlarged: how often; reach: the last reach over the first). 'fixed cutoff': the "
               "pairs per atom a list of one cutoff for all, the last reach 2 eta G D reach + "
