@@ -45,7 +45,6 @@ using namespace RiemannSPH;
 
 // method muscl: density sums per force call (each with the diameters of the last)
 static constexpr int DENSITY_PASSES = 2;
-static constexpr double MUSCL_FREE_SURFACE_GROWTH = 1.5;
 static constexpr int DENSITY_SETUP_PASSES = 50;
 
 /* ---------------------------------------------------------------------- */
@@ -285,12 +284,9 @@ void PairSPHRiemann::init_style()
   double dmax = 0.0;
   MPI_Allreduce(&dmax_local, &dmax, 1, MPI_DOUBLE, MPI_MAX, world);
   if (!(dmax > 0.0)) error->all(FLERR, "Pair style sph/riemann: no particles to size the cutoff");
-  // growth: as given, else 1.25; method muscl for fluids with a free surface (a non-periodic boundary)
-  // 1.5, since its summed density makes the outermost particles up to 1.33x larger in
-  // diameter at once (1D, doc/pair_sph_riemann.md)
-  growth = growth_choice > 0.0
-      ? growth_choice
-      : (density_summation() && domain->nonperiodic ? MUSCL_FREE_SURFACE_GROWTH : 1.25);
+  // growth: as given, else 1.25 (the room the reach leaves before it is enlarged; a larger one
+  // costs every particle bins and ghosts, a smaller one more enlargements)
+  growth = growth_choice > 0.0 ? growth_choice : 1.25;
   // at a simulation's start a summed density's setup may still grow a particle at a free
   // surface or corner up to setup_list_factor (2) in diameter (core/neighbour_reach.h): room
   // for that until the first step's build (fix sph/riemann sizes it then)

@@ -17,9 +17,9 @@ from benchmarks.common import (LOAD_HEADER, RIEMANN_SHOCK_INPUT, TARGET_ERROR_RA
 
 IDEALGAS_SHOCK_INPUT = REPO / "examples" / "lammps-shock-tube" / "in.shock2d.idealgas"
 PARETO_ROWS = 8                         # periodic y extent [-4 s, 4 s]: 8 rows at every s
-# in.shock2d's pair_style growth, the pair's default for method muscl with a free surface: the
-# room the reach of ghosts and bins leaves before it is enlarged (the paper's variants too)
-PARETO_GROWTH = 1.5
+# in.shock2d's pair_style growth, the pair's default: the room the reach of ghosts and bins
+# leaves before it is enlarged
+PARETO_GROWTH = 1.25
 
 
 @dataclasses.dataclass(frozen=True)

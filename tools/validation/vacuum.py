@@ -18,10 +18,10 @@ from validation.common import variant_label
 TORO_NS = (400, 1600)
 TORO_LEFT = (1.0, -2.0, 0.4, 1.4)
 TORO_RIGHT = (1.0, 2.0, 0.4, 1.4)
-DEFAULT_GROWTH = 1.5     # pair sph/riemann's default here: method muscl, non-periodic y, z
-# spacing, pair_style growth: the input's 1.5 (the pair's default here); at s = 0.25 the
+DEFAULT_GROWTH = 1.25    # pair sph/riemann's default
+# spacing, pair_style growth: the input's 1.25 (the pair's default); at s = 0.25 the
 # outermost particles, at the free ends expanding into vacuum, grow about 40-fold by t = 20
-SHOCK2D = ((1.0, 1.5), (0.25, 1.5))
+SHOCK2D = ((1.0, 1.25), (0.25, 1.25))
 SHOCK2D_ETA = 1.2    # method muscl's smoothing with the 2D kernel
 SHOCK2D_SKIN = 0.3    # of the spacing (the input's neighbor command)
 ALLOWANCE = 0.1       # core/neighbour_reach.h
@@ -178,7 +178,7 @@ def section(tmp):
               "those of its own support), and LAMMPS sizes the ghost shell and the neighbour "
               "bins from one cutoff for all when a run starts; `growth` is the room it leaves "
               "the largest particle. The particles between the two fans grow %.0fx (the exact "
-              "rho* = %.4f), 1.5x within the first 15 steps, so the pair style enlarges the "
+              "rho* = %.4f), 1.5x within their first 15 steps, so the pair style enlarges the "
               "cutoff within the run one step before the largest particle could pass it, to "
               "`growth` times its diameter (%s times at N = %d; the log says when), redoing "
               "the neighbour lists' init, the communication setup and the bins as a run's "
@@ -189,14 +189,14 @@ def section(tmp):
               "with `growth 100` (bins and ghosts of the final reach from the start) %s s. The "
               "difference is the neighbour builds' (Neigh %%): the example's box across the "
               "line is 2 G spacings wide each way, sized for its bins at the start, so with "
-              "growth 1.5 the grown reach's bins extend across the line to the ghost cutoff, "
+              "growth %g the grown reach's bins extend across the line to the ghost cutoff, "
               "hundreds of empty bins that every build visits, while with growth 100 the box "
               "is as wide as the reach. A quasi-1D tube whose particles grow many-fold runs "
               "fastest in a box as wide across the line as the final reach." % (
                   1.0 / rho_star, rho_star, example["enlarged"] if example else "-",
                   TORO_NS[-1], TORO_NS[-1], fmt(example["loop"] if example else None, "%.3g"),
                   fmt(parts["loop"] if parts else None, "%.3g"),
-                  fmt(whole["loop"] if whole else None, "%.3g")), ""]
+                  fmt(whole["loop"] if whole else None, "%.3g"), DEFAULT_GROWTH), ""]
     lines += ["### Toro's double rarefaction (`examples/sod -var case toro123`)", "",
               "rho 1, P 0.4, U -2 | +2, gamma 1.4, t = 0.15 (Toro 2009, test 2), method muscl; "
               "L1 over [0, 1] normalised by each field's range (`tools/sod_report.py`); lowest "
@@ -261,7 +261,7 @@ def section(tmp):
                                        ve["centre_density"], spheres[0]["centre_density"]), ""]
     lines += ["### LAMMPS's shock2d, method muscl: pairs per atom with the end particles grown",
               "", "`examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s` (8 "
-              "rows), with the input's growth G = 1.5: the free ends expand into vacuum and the "
+              "rows), with the input's growth G = 1.25: the free ends expand into vacuum and the "
               "pair style enlarges the reach of ghosts and bins as their particles grow "
               "(enlarged: how often; reach: the last reach over the first). 'fixed cutoff': the "
               "pairs per atom a list of one cutoff for all, the last reach 2 eta G D reach + "

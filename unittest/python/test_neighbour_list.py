@@ -135,9 +135,10 @@ def test_growing_particles_lose_no_pair(tmp_path):
 
 def test_cutoff_enlarged_within_a_run_gives_the_runs_in_parts(tmp_path):
     """Toro's double rarefaction (examples/sod -var case toro123, N = 200: the particles between
-    the fans grow 46x, past the room of the pair's growth 1.5 many times over): one run, which
+    the fans grow 46x, past the room of the pair's growth 1.25 many times over): one run, which
     enlarges the cutoff as they grow (the log says when), gives the state of runs of 10 steps,
-    each of which sizes the cutoff at its setup, to the dump's 6 digits, on 1 and 2 ranks."""
+    each of which sizes the cutoff at its setup (and enlarges it within where it must), to the
+    dump's 6 digits, on 1 and 2 ranks."""
     states = {}
     for label, chunk, nprocs in (("one", 0, 1), ("parts", 10, 1), ("one_np2", 0, 2)):
         out = tmp_path / label
@@ -145,13 +146,12 @@ def test_cutoff_enlarged_within_a_run_gives_the_runs_in_parts(tmp_path):
                            nprocs=nprocs)
         assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
         enlarged = re.findall(r"neighbour cutoff enlarged from (\S+) to (\S+) at step", done.stdout)
+        # the room is given back each time: growth 1.25 on the foreseen largest diameter (runs
+        # of 10 steps may need it within a run as well)
         if chunk == 0:
-            # the room is given back each time: growth 1.5 on the foreseen largest diameter
             assert len(enlarged) >= 5, done.stdout[-3000:]
-            for before, after in enlarged:
-                assert float(after) > 1.4 * float(before)
-        else:
-            assert not enlarged
+        for before, after in enlarged:
+            assert float(after) > 1.2 * float(before)
         _, _, cols = dumps.read_last_snapshot(out / "toro123_N200_default_muscl.dump")
         order = np.argsort(cols["id"])
         states[label] = np.stack([np.asarray(cols[k])[order] for k in ("x", "vx", "c_state[1]")])
@@ -192,8 +192,10 @@ thermo_modify format float %.15g
 thermo 10
 run 60
 """, tmp_path)
-    enlarged = re.findall(r"neighbour cutoff enlarged from (\S+) to (\S+) at step (\d+)", text)
-    assert len(enlarged) >= 2 and int(enlarged[0][2]) == 1, text[-3000:]
+    resized = re.findall(r"neighbour cutoff (enlarged|sized for the setup's densities) from "
+                         r"\S+ to \S+ at step (\d+)", text)
+    assert int(resized[0][1]) == 1, text[-3000:]    # the first step's build
+    assert sum(1 for how, _ in resized if how == "enlarged") >= 2, text[-3000:]
     energies = [float(m) for m in re.findall(r"^\s+\d+\s+\S+\s+\S+\s+(\S+)\s*$", text, re.M)]
     assert len(energies) == 7
     assert max(energies) - min(energies) < 1e-10 * max(energies)
