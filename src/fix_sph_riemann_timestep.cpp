@@ -35,9 +35,9 @@ void FixSPHRiemann::end_of_step()
   // one reduction for all three: the stable step (min), whether some rank wants the list
   // rebuilt before the next step (-1 there, the min of -1 and 0) and the largest diameter a
   // particle may reach by then (the min of its negatives)
-  double local[3] = {adapt ? local_stable_timestep() : BIG,
-                     pair->list_rebuild_wanted(update->dt) ? -1.0 : 0.0,
-                     -pair->foreseen_largest_diameter(update->dt)};
+  const PairSPHRiemann::ListOutlook outlook = pair->list_outlook(update->dt);
+  double local[3] = {adapt ? local_stable_timestep() : BIG, outlook.rebuild ? -1.0 : 0.0,
+                     -outlook.largest_diameter};
   double all[3];
   MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_MIN, world);
   if (adapt) set_timestep(all[0]);

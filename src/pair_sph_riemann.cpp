@@ -292,7 +292,7 @@ void PairSPHRiemann::init_style()
   // for that until the first step's build (fix sph/riemann sizes it then)
   const double room = density_summation() && setup_at_start() ? std::max(growth, setup_list_factor)
                                                               : growth;
-  cut_global = kernel_support * smoothing * room * dmax;
+  cut_global = 2.0 * half_support(smoothing, room * dmax);    // two such particles' supports
   choose_skin(dmax);
 }
 

@@ -76,11 +76,16 @@ class PairSPHRiemann : public Pair {
   // the setup of a simulation's start (timestep 0): the density sums are iterated to their
   // fixed point and the setup's list has room for them; a continuing run keeps its state
   bool setup_at_start() const;
-  bool list_rebuild_wanted(double dt) const;
-  // the one cutoff of the bins and ghosts: the diameter it has room for, the largest an owned
-  // particle may reach by the next force call, and its enlargement within a run
+  // before the next step: whether the list must be rebuilt, and the largest diameter an owned
+  // particle may reach by the next force call
+  struct ListOutlook {
+    bool rebuild;
+    double largest_diameter;
+  };
+  ListOutlook list_outlook(double dt) const;
+  // the one cutoff of the bins and ghosts: the diameter it has room for, the diameter the
+  // first step of a simulation sizes it from, and its resizing
   double diameter_limit() const;
-  double foreseen_largest_diameter(double dt) const;
   double setup_reach_diameter(double dt) const;
   void resize_reach(double dmax);
   double particle_pressure(int i) const;

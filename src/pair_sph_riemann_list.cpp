@@ -96,43 +96,40 @@ double PairSPHRiemann::growth_in_one_step(int i, double dt) const
   return std::max(predicted_growth(kernel_dim, atom->rho[i], atom->drho[i], dt), observed);
 }
 
-// some owned particle may outgrow its listed radius within the next step of length dt: by
-// the growth its density rate predicts, or that of the last step (a summed density), past
-// the slack the skin leaves it at the next force call (its displacement since the build and
-// twice that of one more step: the rule of compute_diameters' check)
-bool PairSPHRiemann::list_rebuild_wanted(double dt) const
+// one pass over the owned particles before the next step of length dt: whether some may
+// outgrow its listed radius within it, by the growth its density rate predicts or that of
+// the last step (a summed density), past the slack the skin leaves it at the next force call
+// (its displacement since the build and twice that of one more step: the rule of
+// compute_diameters' check); and the largest diameter one may reach by then (the bins' and
+// ghosts' cutoff, foreseen_diameter)
+PairSPHRiemann::ListOutlook PairSPHRiemann::list_outlook(double dt) const
 {
   const double *radius = atom->radius;
   const double *const *v = atom->v;
+  ListOutlook outlook{false, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     const double growth = growth_in_one_step(i, dt);
+    const double diameter = particle_diameter(i);
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     const double moved = moved_since_build(i) + 2.0 * speed * dt;
-    if (list_rebuild_needed(half_support(smoothing, particle_diameter(i)), radius[i], growth,
+    if (list_rebuild_needed(half_support(smoothing, diameter), radius[i], growth,
                             list_slack(neighbor->skin, moved)))
-      return true;
+      outlook.rebuild = true;
+    outlook.largest_diameter =
+        std::max(outlook.largest_diameter, foreseen_diameter(diameter, growth));
   }
-  return false;
+  return outlook;
 }
 
 /* ----------------------------------------------------------------------
    the one cutoff of the bins and the ghost shell (core/neighbour_reach.h):
-   the largest diameter it has room for, the largest an owned particle may
-   have at the next force call, and its enlargement within a run
+   the largest diameter it has room for, the diameter the first step sizes
+   it from, and its resizing within a run
 ------------------------------------------------------------------------- */
 
 double PairSPHRiemann::diameter_limit() const
 {
   return cut_global / (kernel_support * smoothing);
-}
-
-double PairSPHRiemann::foreseen_largest_diameter(double dt) const
-{
-  const double *diameter = states->diameter;
-  double largest = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
-    largest = std::max(largest, foreseen_diameter(diameter[i], growth_in_one_step(i, dt)));
-  return largest;
 }
 
 // after the setup of a simulation's start: the diameter the first step's cutoff is sized
@@ -158,7 +155,7 @@ double PairSPHRiemann::setup_reach_diameter(double dt) const
 // redoes them for a new Coulomb cutoff, with this style's neighbour request, the only one
 void PairSPHRiemann::resize_reach(double dmax)
 {
-  const double wanted = kernel_support * smoothing * growth * dmax;
+  const double wanted = 2.0 * half_support(smoothing, growth * dmax);
   if (wanted == cut_global) return;
   // another style's list would be dropped: keep a larger reach, refuse to enlarge it
   if (neighbor->old_nrequest != 1 && wanted < cut_global) return;

@@ -66,7 +66,7 @@ class ParetoPoint:
     plateaus: tuple      # mean density / exact - 1 between rarefaction and contact, contact
 
 
-def pareto_case(runner, method, spacing, growth):
+def pareto_case(runner, method, spacing):
     """(label, nprocs, args, cwd) of one case, and the folder its dump goes to."""
     tag = "%s_s%s" % (method.key, fmt_num(spacing))
     out = runner.workdir / "pareto" / tag
@@ -74,7 +74,7 @@ def pareto_case(runner, method, spacing, growth):
     common = ["-var", "spacing", fmt_num(spacing),
               "-var", "yhalf", fmt_num(0.5 * PARETO_ROWS * spacing), "-var", "out", out]
     if method.riemann:
-        args = ["-in", RIEMANN_SHOCK_INPUT] + common + ["-var", "growth", fmt_num(growth)]
+        args = ["-in", RIEMANN_SHOCK_INPUT] + common + ["-var", "growth", fmt_num(PARETO_GROWTH)]
         for name, value in method.variables:
             args += ["-var", name, value]
     else:
@@ -85,12 +85,11 @@ def pareto_case(runner, method, spacing, growth):
 def bench_pareto(runner, mode, lammps_source):
     """Every method at every spacing, mode.pareto_repeats times (interleaved). Returns a list
     of ParetoPoint."""
-    cases, outs, growth = {}, {}, {}
+    cases, outs = {}, {}
     for spacing in mode.pareto_spacings:
         for method in METHODS:
             key = (method.key, spacing)
-            growth[key] = PARETO_GROWTH if method.riemann else None
-            cases[key], outs[key] = pareto_case(runner, method, spacing, growth[key])
+            cases[key], outs[key] = pareto_case(runner, method, spacing)
     best = runner.best_of(mode.pareto_repeats, mode.retries, cases)
     dat = st.exact_solution_dat(lammps_source)
     points = []
@@ -108,9 +107,9 @@ def bench_pareto(runner, mode, lammps_source):
             raise LammpsError("%s: %d particles in %s, LAMMPS ran %d"
                               % (run.label, len(rho), dump, run.atoms))
         l1, l1_dat, regions = st.l1(cols["x"], rho, spacing, dat)
-        points.append(ParetoPoint(key, spacing, run, growth[(key, spacing)], l1, l1_dat,
-                                  run.final_time, regions, st.plateaus(cols["x"], rho,
-                                                                          spacing)))
+        growth = PARETO_GROWTH if method.riemann else None
+        points.append(ParetoPoint(key, spacing, run, growth, l1, l1_dat, run.final_time, regions,
+                                  st.plateaus(cols["x"], rho, spacing)))
     return points
 
 

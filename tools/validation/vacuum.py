@@ -35,6 +35,13 @@ TORO_VARIANTS = ((DEFAULT_GROWTH, None, ""), (DEFAULT_GROWTH, 10, ""), (100, 0, 
 ENLARGED = re.compile(r"neighbour cutoff enlarged from (\S+) to (\S+) at step")
 
 
+def enlargements(stdout):
+    """How often the pair style enlarged the reach: its log lines' opening words (the output
+    of a `shell` command after the run, e.g. the example's report, can split a line of LAMMPS's
+    unflushed output, which a match of the whole line would then miss)."""
+    return stdout.count("neighbour cutoff enlarged")
+
+
 def toro(tmp):
     rows = []
     rho_star = exact_riemann.wave_pattern(TORO_LEFT, TORO_RIGHT)["rho_star_l"]
@@ -54,7 +61,7 @@ def toro(tmp):
             row = {"n": n, "growth": growth, "runs": runs + (", " + extra if extra else ""),
                    "extra": extra, "example": chunk is None and not extra, "wall": wall,
                    "steps": sum(l.steps for l in loops),
-                   "enlarged": len(ENLARGED.findall(done.stdout))}
+                   "enlarged": enlargements(done.stdout)}
             stem = out / ("toro123_N%d_default_muscl" % n)
             if done.returncode != 0 or not stem.with_suffix(".json").exists():
                 row["error"] = lammps.error_line(done.stdout)
@@ -68,8 +75,10 @@ def toro(tmp):
                 # runs in parts print no statistics (post no)
                 pairs = re.findall(r"Ave neighs/atom = (\S+)", done.stdout)
                 row["pairs"] = float(pairs[-1]) if pairs else None
-                neigh = re.findall(r"^Neigh\s*\|.*\|\s*(\S+)\s*$", done.stdout, re.M)
-                row["neigh"] = float(neigh[-1]) if neigh else None
+                try:
+                    row["neigh"] = lammps.parse_sections(done.stdout)["Neigh"]["total"]
+                except lammps.LammpsError:    # runs in parts (post no) print no breakdown
+                    row["neigh"] = None
             rows.append(row)
     return rows, rho_star
 
@@ -95,7 +104,7 @@ def shock2d(tmp):
                        neigh=r.pct("Neigh"), cutoff=r.cutoff)
             enlarged = ENLARGED.findall(done.stdout)
             # the reach at the end of the run over the one it started with
-            row.update(enlarged=len(enlarged),
+            row.update(enlarged=enlargements(done.stdout),
                        reach=float(enlarged[-1][1]) / float(enlarged[0][0]) if enlarged else 1.0)
         rows.append(row)
     return rows
@@ -116,7 +125,7 @@ def sphere(tmp):
         loops = lammps.loops(done.stdout)
         row = {"limiter": variant_label(limiter, extra), "wall": wall,
                "steps": sum(l.steps for l in loops),
-               "runs": len(loops), "enlarged": len(ENLARGED.findall(done.stdout))}
+               "runs": len(loops), "enlarged": enlargements(done.stdout)}
         path = out / ("vacuum_sphere_dx0.1_%s.json" % limiter)
         if done.returncode != 0 or not path.exists():
             row["error"] = lammps.error_line(done.stdout)

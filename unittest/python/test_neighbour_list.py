@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from conftest import run_example, run_lmp
-from riemann_sph_tools import dumps
+from riemann_sph_tools import dumps, runner
 
 DX = 0.01
 SKIN = 0.3    # of DX: the pair style's default skin
@@ -196,6 +196,6 @@ run 60
                          r"\S+ to \S+ at step (\d+)", text)
     assert int(resized[0][1]) == 1, text[-3000:]    # the first step's build
     assert sum(1 for how, _ in resized if how == "enlarged") >= 2, text[-3000:]
-    energies = [float(m) for m in re.findall(r"^\s+\d+\s+\S+\s+\S+\s+(\S+)\s*$", text, re.M)]
+    energies = runner.thermo_column(text, "v_etotal")
     assert len(energies) == 7
     assert max(energies) - min(energies) < 1e-10 * max(energies)
