@@ -27,7 +27,8 @@ plots them and writes its part of the document):
 15. vacuum: near vacuum (Toro's double rarefaction) and the size-based neighbour list;
 16. sedov: Sedov-Taylor blasts in 2D and 3D against the similarity solution;
 17. wave: a standing sound wave in a liquid against linear acoustics, with LAMMPS's
-    sph/taitwater.
+    sph/taitwater;
+18. planar: planar strong shocks on 2D and 3D lattices, the summed density in their wake.
 
 Run through tools/validate (which builds the plugin and sets the environment of
 tools/env.sh); `tools/validate --only NAME` (muscl, stability, blast, heat, ..., sedov) runs one section and
@@ -46,7 +47,7 @@ import tempfile
 from riemann_sph_tools import REPO, runner as lammps
 from validation import (blast, conservation, contact, fig4, heat, impact, lammps_shock_tube,
                         muscl, piston, plate, rubber, sedov, sliding, sod, solids,
-                        stability, vacuum, wave)
+                        planar, stability, vacuum, wave)
 from validation.common import FIGURES
 
 
@@ -65,14 +66,15 @@ def header():
             "(method muscl for gases) in section 0, the numerical viscosity of Fig. 11 in "
             "section 10, elastic solids (method muscl for solids) in section 13, a piston moved by another "
             "fix, walls of boundary particles and a dam break in section 14, near vacuum and the size-based neighbour list in section 15, Sedov-Taylor blasts in "
-            "section 16, sound in a liquid in section 17. Sections 1-12 reproduce the paper's figures with its scheme "
+            "section 16, sound in a liquid in section 17, the summed density behind planar strong "
+            "shocks on 2D and 3D lattices in section 18. Sections 1-12 reproduce the paper's figures with its scheme "
             "(`method paper`) and say where and by how much they differ.", ""]
 
 
 # the sections that run alone: module name -> module (their section(tmp) writes the section)
 ONE_SECTION = {m.__name__.split(".")[-1]: m for m in (
     muscl, stability, blast, heat, fig4, rubber, sliding, plate, impact, solids, piston, vacuum,
-    sedov, wave)}
+    sedov, wave, planar)}
 
 
 def splice_section(old, new, name, date):
@@ -192,6 +194,7 @@ def main(argv=None):
         solid_lines += vacuum.section(tmp)
         solid_lines += sedov.section(tmp)
         solid_lines += wave.section(tmp)
+        solid_lines += planar.section(tmp)
     lines += contact.section()
     lines += conservation.section()
     lines += stability.section()
