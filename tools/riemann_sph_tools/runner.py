@@ -12,6 +12,7 @@ parse_output() everything tools/bench reports of the last run of an input (Run).
 import dataclasses
 import os
 import re
+import shutil
 import subprocess
 from collections import namedtuple
 from pathlib import Path
@@ -21,6 +22,7 @@ from riemann_sph_tools import REPO
 SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
 MBYTE = 1024.0 * 1024.0           # LAMMPS's Mbytes
 MPI_PREFIXES = ("OMPI_", "PMIX_", "OPAL_", "PRTE_", "HYDRA_", "PMI_")
+LINE_BUFFERED = shutil.which("stdbuf")    # coreutils: runs lmp with line-buffered stdout
 
 
 class LammpsError(RuntimeError):
@@ -47,8 +49,14 @@ def clean_environment(**overrides):
 
 def command(args, nprocs=1, lmp=None, mpirun=None):
     """lmp ARGS as a list of strings; under `mpirun -np NPROCS` when NPROCS > 1 or when
-    MPIRUN (the mpirun to use) is given."""
+    MPIRUN (the mpirun to use) is given. lmp runs under `stdbuf -oL` (coreutils) where it
+    is there: LAMMPS's screen output is then written line by line, so what an input's
+    `shell` command prints (the examples' reports) comes after the lines LAMMPS printed
+    before it and never splits one (a pipe is block-buffered, and LAMMPS does not flush
+    before `shell`)."""
     cmd = [str(lmp or lmp_binary())] + [str(a) for a in args]
+    if LINE_BUFFERED:
+        cmd = [LINE_BUFFERED, "-oL"] + cmd
     if nprocs > 1 or mpirun:
         cmd = [str(mpirun or "mpirun"), "--allow-run-as-root", "--oversubscribe", "-np",
                str(nprocs)] + cmd
