@@ -182,10 +182,11 @@ void AtomVecSPHRiemann::create_atom_post(int ilocal)
 
 /* ----------------------------------------------------------------------
    Atoms line: id type rho esph mass x y z [ix iy iz]
-     [# sph/riemann T sxx syy szz sxy sxz syz [A]]
+     [# sph/riemann T sxx syy szz sxy sxz syz [A [a]]]
    The tail after '#' carries the temperature and the deviatoric stress, and
    for pair_style sph/riemann volume entropy the particle's entropy function
-   A (kept here by atom ID until the pair takes it): LAMMPS checks that every
+   A, for spacing sparsest its kernel factor a after A (0 where there is no
+   A) (kept here by atom ID until the pair takes them): LAMMPS checks that every
    line has the word count of fields_data_atom (or 3 more), so optional
    columns can only follow a '#', which LAMMPS skips and passes on here;
    files without it (all earlier ones) read as before, with T = S = 0.  Any
@@ -202,28 +203,34 @@ void AtomVecSPHRiemann::data_atom(double *coord, imageint imagetmp,
   if (k + 1 >= values.size() || values[k] != "#" || values[k + 1] != style_name) return;
   const std::size_t first = k + 2;
   const std::size_t count = values.size() - first;
-  if (count != 7 && count != 8)
+  if (count < 7 || count > 9)
     error->one(FLERR,
                "Atoms section of data file: atom {}: '# {}' must be followed by 7 values "
-               "(temperature sxx syy szz sxy sxz syz) or 8 (and the entropy function A), not {}",
+               "(temperature sxx syy szz sxy sxz syz), 8 (and the entropy function A) or 9 (and "
+               "the kernel factor a), not {}",
                atom->tag[ilocal], style_name, count);
-  double tail[8];
+  double tail[9];
   for (std::size_t m = 0; m < count; m++) {
     const std::string &word = values[first + m];
     if (!utils::is_double(word))
       error->one(FLERR, "Atoms section of data file: atom {}: '{}' after '# {}' is not a number",
                  atom->tag[ilocal], word, style_name);
     tail[m] = utils::numeric(FLERR, word, false, lmp);
-    if (!std::isfinite(tail[m]) || (m == 7 && !(tail[m] > 0.0)))
+    // A > 0 (or 0 for none before a kernel factor), a >= 1
+    const bool bad = (m == 7 && !(tail[m] > 0.0 || (count == 9 && tail[m] == 0.0))) ||
+        (m == 8 && !(tail[m] >= 1.0));
+    if (!std::isfinite(tail[m]) || bad)
       error->one(FLERR, "Atoms section of data file: atom {} has {} {}", atom->tag[ilocal],
-                 m == 0      ? "temperature"
-                     : m < 7 ? "deviatoric stress"
-                             : "entropy function A",
+                 m == 0       ? "temperature"
+                     : m < 7  ? "deviatoric stress"
+                     : m == 7 ? "entropy function A"
+                              : "kernel factor a (at least 1)",
                  word);
   }
   temperature[ilocal] = tail[0];
   for (int m = 0; m < 6; m++) sdev[ilocal][m] = tail[1 + m];
-  if (count == 8) data_entropy[atom->tag[ilocal]] = tail[7];
+  if (count >= 8 && tail[7] > 0.0) data_entropy[atom->tag[ilocal]] = tail[7];
+  if (count == 9) data_kernel_factor[atom->tag[ilocal]] = tail[8];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -300,7 +307,8 @@ void AtomVecSPHRiemann::pack_property_atom(int index, double *buf, int nvalues, 
    write_data, on every rank: the Atoms values of fields_data_atom, and on
    rank 0 the temperature and deviator of every atom that has one (not
    zero), and its entropy function A where pair_style sph/riemann volume
-   entropy keeps one, for the '# sph/riemann' tail of its line (the buffer
+   entropy keeps one and its kernel factor a where spacing sparsest has
+   enlarged it, for the '# sph/riemann' tail of its line (the buffer
    of write_data has room for fields_data_atom only)
 ------------------------------------------------------------------------- */
 
@@ -310,23 +318,29 @@ void AtomVecSPHRiemann::pack_data(double **buf)
   const int nlocal = atom->nlocal;
   auto *store = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(entropy_store_id));
   const double *const *entropy = store ? store->astore : nullptr;
-  // per atom: its ID, the count of its values (7 or 8) and the values
+  auto *factors = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(kernel_factor_store_id));
+  // per atom: its ID, the count of its values (7, 8 or 9) and the values
   std::vector<double> mine;
   for (int i = 0; i < nlocal; i++) {
-    // A read from a data file that no pair has taken yet, else the pair's
+    // A and a read from a data file that no pair has taken yet, else the pair's
     const auto stashed = data_entropy.find(atom->tag[i]);
     const double a = stashed != data_entropy.end() ? stashed->second
         : entropy                                  ? entropy[i][0]
                                                    : 0.0;
-    const bool has_entropy = a > 0.0;
-    bool any = has_entropy || temperature[i] != 0.0;
+    const auto stashed_factor = data_kernel_factor.find(atom->tag[i]);
+    const double factor = stashed_factor != data_kernel_factor.end() ? stashed_factor->second
+        : factors                                                    ? factors->vstore[i]
+                                                                     : 0.0;
+    const bool has_entropy = a > 0.0, has_factor = factor > 1.0;
+    bool any = has_entropy || has_factor || temperature[i] != 0.0;
     for (int m = 0; m < 6; m++) any = any || sdev[i][m] != 0.0;
     if (!any) continue;
     mine.push_back(ubuf(atom->tag[i]).d);
-    mine.push_back(has_entropy ? 8.0 : 7.0);
+    mine.push_back(has_factor ? 9.0 : has_entropy ? 8.0 : 7.0);
     mine.push_back(temperature[i]);
     for (int m = 0; m < 6; m++) mine.push_back(sdev[i][m]);
-    if (has_entropy) mine.push_back(a);
+    if (has_entropy || has_factor) mine.push_back(a);
+    if (has_factor) mine.push_back(factor);
   }
   const std::vector<double> all = RiemannSPHGather::gather_values(world, mine, 0);
   data_tail.clear();

@@ -45,6 +45,10 @@ class AtomVecSPHRiemann : public AtomVec {
   // '# sph/riemann' tails of this rank's Atoms lines, by atom ID, until the pair takes them
   static constexpr const char *entropy_store_id = "SPH_RIEMANN_ENTROPY";
   std::unordered_map<tagint, double> data_entropy;
+  // pair_style sph/riemann spacing sparsest: the same for each particle's kernel factor a
+  // (its store's one value; the tail's ninth value, after A or 0 where there is none)
+  static constexpr const char *kernel_factor_store_id = "SPH_RIEMANN_KERNEL_FACTOR";
+  std::unordered_map<tagint, double> data_kernel_factor;
 
  private:
   double *rmass, *rho, *drho, *esph, *desph, *temperature;

@@ -25,7 +25,7 @@ ComputeSPHRiemannAtom::ComputeSPHRiemannAtom(LAMMPS *lmp, int narg, char **arg) 
   if (!AtomVecSPHRiemann::instance(lmp))
     error->all(FLERR, "Compute sph/riemann/atom requires atom_style sph/riemann");
   peratom_flag = 1;
-  size_peratom_cols = 3;
+  size_peratom_cols = 4;
 }
 
 ComputeSPHRiemannAtom::~ComputeSPHRiemannAtom()
@@ -47,7 +47,7 @@ void ComputeSPHRiemannAtom::compute_peratom()
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(values);
-    memory->create(values, nmax, 3, "sph/riemann/atom:values");
+    memory->create(values, nmax, size_peratom_cols, "sph/riemann/atom:values");
     array_atom = values;
   }
   const int nlocal = atom->nlocal;
@@ -59,8 +59,9 @@ void ComputeSPHRiemannAtom::compute_peratom()
       values[i][0] = pair->particle_pressure(i);
       values[i][1] = state.sound_speed;
       values[i][2] = pair->particle_diameter(i);
+      values[i][3] = pair->kernel_factor_of(i);
     } else {
-      values[i][0] = values[i][1] = values[i][2] = 0.0;
+      values[i][0] = values[i][1] = values[i][2] = values[i][3] = 0.0;
     }
   }
 }

@@ -14,6 +14,7 @@
 #include "core/gas_pair_terms.h"
 #include "core/heat_exchange.h"
 #include "core/kernel.h"
+#include "core/kernel_sampling.h"
 #include "core/material_file.h"
 #include "core/neighbour_reach.h"
 #include "core/reconstruction.h"
@@ -46,6 +47,8 @@ using namespace RiemannSPH;
 // method muscl: density sums per force call (each with the diameters of the last)
 static constexpr int DENSITY_PASSES = 2;
 static constexpr int DENSITY_SETUP_PASSES = 50;
+// spacing sparsest: the internal fix STORE/ATOM that keeps each particle's kernel factor
+static const char *const FACTOR_STORE_ID = AtomVecSPHRiemann::kernel_factor_store_id;
 
 /* ---------------------------------------------------------------------- */
 
@@ -55,8 +58,8 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     states(std::make_unique<SPHRiemannParticleStates>(lmp)), strain_rate(nullptr),
     stress_rates(nullptr), transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr),
     entropy_store(nullptr), integrated_groupbit(0), entropy_states(nullptr),
-    entropy_factor(nullptr), entropy_rate(nullptr), density_sums(nullptr), wall_sums(nullptr),
-    list_state(nullptr)
+    entropy_factor(nullptr), entropy_rate(nullptr), factor_store(nullptr), kernel_factors(nullptr),
+    sampling_sums(nullptr), density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
 {
   set_defaults();
   strength_on = 0;
@@ -85,8 +88,11 @@ PairSPHRiemann::~PairSPHRiemann()
   memory->destroy(entropy_states);
   memory->destroy(entropy_factor);
   memory->destroy(entropy_rate);
+  memory->destroy(kernel_factors);
+  memory->destroy(sampling_sums);
   if (entropy_store && modify->get_fix_by_id(entropy_store_id))
     modify->delete_fix(entropy_store_id);
+  if (factor_store && modify->get_fix_by_id(FACTOR_STORE_ID)) modify->delete_fix(FACTOR_STORE_ID);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -144,6 +150,16 @@ void PairSPHRiemann::init_style()
     integrated_groupbit = 0;
     for (const auto *fix : modify->get_fix_by_style("^sph/riemann"))
       integrated_groupbit |= fix->groupbit;
+  }
+  // spacing sparsest: each particle's kernel factor lives with the atom (exchange, restart)
+  // in an internal fix STORE/ATOM; 0: not set (a = 1)
+  factor_store = nullptr;
+  if (kernel_sampling_on) {
+    factor_store = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(FACTOR_STORE_ID));
+    if (!factor_store)
+      factor_store = dynamic_cast<FixStoreAtom *>(
+          modify->add_fix(std::string(FACTOR_STORE_ID) + " all STORE/ATOM 1 0 0 1"));
+    take_data_kernel_factors();
   }
 
   type_gamma.assign(atom->ntypes + 1, 0.0);
@@ -279,7 +295,7 @@ void PairSPHRiemann::init_style()
     if (!(atom->rho[i] > 0.0) || !std::isfinite(atom->rho[i]))
       error->one(FLERR, "Pair style sph/riemann: atom {} has density {}; set a positive density",
                  atom->tag[i], atom->rho[i]);
-    dmax_local = std::max(dmax_local, particle_diameter(i));
+    dmax_local = std::max(dmax_local, kernel_diameter(i));
   }
   double dmax = 0.0;
   MPI_Allreduce(&dmax_local, &dmax, 1, MPI_DOUBLE, MPI_MAX, world);
@@ -337,6 +353,18 @@ double PairSPHRiemann::particle_diameter(int i) const
   return states->diameter_of(i);
 }
 
+// spacing sparsest: a of owned particle i from the store (0: not set yet, 1), of a ghost
+// from the last force call's forward communication
+double PairSPHRiemann::kernel_factor_of(int i) const
+{
+  if (!kernel_sampling_on) return 1.0;
+  if (i < atom->nlocal) {
+    const double a = factor_store ? factor_store->vstore[i] : 0.0;
+    return a > 0.0 ? a : 1.0;
+  }
+  return kernel_factors[i];
+}
+
 // transport contact: the kernel-weighted mean of the contact-velocity corrections
 // U*^R - (U_i^R + U_j^R)/2 along the pair axes of owned particle i (zero without neighbours)
 void PairSPHRiemann::transport_correction(int i, double *correction) const
@@ -375,6 +403,8 @@ void PairSPHRiemann::compute_particle_states(int nall)
 template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
 {
   states->update_diameters<DIM>(nall);
+  if (kernel_sampling_on)    // the kernel's diameter: a D (core/kernel_sampling.h)
+    for (int i = 0; i < nall; i++) states->diameter[i] *= kernel_factors[i];
   const double *diameter = states->diameter;
   const double dlimit = diameter_limit();
   for (int i = 0; i < nall; i++) {
@@ -439,6 +469,9 @@ void PairSPHRiemann::grow_per_atom_arrays()
   keep(memory, entropy_states, 2, volume_entropy, grow, nmax, "pair:entropy_states");
   keep(memory, entropy_factor, volume_entropy, grow, nmax, "pair:entropy_factor");
   keep(memory, entropy_rate, volume_entropy, grow, nmax, "pair:entropy_rate");
+  keep(memory, kernel_factors, kernel_sampling_on, grow, nmax, "pair:kernel_factors");
+  keep(memory, sampling_sums, SAMPLING_COLUMNS, kernel_sampling_on, grow, nmax,
+       "pair:sampling_sums");
 }
 
 double PairSPHRiemann::memory_usage()
@@ -446,7 +479,7 @@ double PairSPHRiemann::memory_usage()
   double columns = (strain_rate ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) +
       (transport_sums ? 4 : 0) + (tensile_stress ? 6 : 0) + (gradients ? gradient_columns : 0) +
       (density_sums ? 1 : 0) + (wall_sums ? WALL_COLUMNS : 0) + LIST_STATE_COLUMNS +
-      (entropy_states ? 4 : 0);
+      (entropy_states ? 4 : 0) + (kernel_factors ? 1 + SAMPLING_COLUMNS : 0);
   return Pair::memory_usage() + columns * nmax * sizeof(double) + states->memory_usage() +
       supported_pairs.capacity() * sizeof(SupportedPair) +
       supported_begin.capacity() * sizeof(int) + weighted.capacity() * sizeof(WeightedParticle);
@@ -509,6 +542,7 @@ bool PairSPHRiemann::in_plane() const
 template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
 {
   const bool planar = in_plane();
+  if (kernel_sampling_on) share_kernel_factors(nall);
   compute_diameters<DIM>(nall);
   if (density_summation()) {
     // the density sums with the diameters of the last density, twice: once more with the
@@ -533,6 +567,7 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
       if (update->setupflag && change <= 1.0e-15) break;
     }
     if (volume_entropy) prepare_entropy_rates(nall);
+    if (kernel_sampling_on && passes > 0 && !update->setupflag) update_kernel_factors();
   }
   compute_particle_states(nall);    // pressure, impedance (and T) of the density in use
   if (fluid_walls()) extrapolate_wall_pressures<DIM>();

@@ -68,6 +68,10 @@ class PairSPHRiemann : public Pair {
     return materials[type_material[itype]];
   }
   double particle_diameter(int i) const;
+  // the diameter the kernel takes for particle i (owned or ghost): D of (B.1) times the
+  // factor of spacing sparsest (core/kernel_sampling.h; 1 otherwise)
+  double kernel_diameter(int i) const { return kernel_factor_of(i) * particle_diameter(i); }
+  double kernel_factor_of(int i) const;
   // the per-particle state (pressure, sound speed, impedances, diameter) that the pair
   // fills at each force call and the fix reads (sph_riemann_particle_states.h)
   SPHRiemannParticleStates *particle_states() { return states.get(); }
@@ -125,7 +129,7 @@ class PairSPHRiemann : public Pair {
   // the keywords as given (NOT_GIVEN: the default of the method, resolved in init_style)
   static constexpr int NOT_GIVEN = -1;
   int method_choice, solver_choice, continuity_choice, correction_choice, limiter_choice,
-      work_choice, kernel_shape_choice, volume_choice;
+      work_choice, kernel_shape_choice, volume_choice, spacing_choice;
   double smoothing_choice, growth_choice, artificial_stress_choice;
   // in effect for this run
   int method;                    // METHOD_PAPER or METHOD_MUSCL
@@ -150,6 +154,7 @@ class PairSPHRiemann : public Pair {
   int gradient_correction;       // renormalised kernel gradient (L = M^-1 per particle)
   int work_volume;               // method muscl fluids: core/gas_pair_terms.h work volume
   int volume_entropy;            // method muscl gases: entropy-weighted volumes (volume_weights.h)
+  int kernel_sampling_on;    // method muscl gases in 2D/3D: spacing sparsest (kernel_sampling.h)
   double artificial_stress_epsilon;    // method muscl solids: epsilon of GMS (4.11), 0: off
   // walls: atom types whose pressure is extrapolated from the fluid (core/wall_pressure.h)
   std::string wall_types;         // as given ("" = none), resolved in init_style
@@ -170,7 +175,9 @@ class PairSPHRiemann : public Pair {
     DENSITY,              // density summation: sum W (reverse, 1), rho (forward, 1)
     ENTROPY,              // volume entropy: A and the density of the weights (forward, 2)
     ENTROPY_RATE,         // volume entropy: dA/dt (reverse, 1)
-    WALL_PRESSURE         // walls: the sums (reverse, 15), the pressure and normal (forward, 4)
+    WALL_PRESSURE,        // walls: the sums (reverse, 15), the pressure and normal (forward, 4)
+    KERNEL_FACTOR,        // spacing sparsest: a (forward, 1)
+    SAMPLING              // spacing sparsest: the sampling sums (reverse, SAMPLING_COLUMNS)
   };
   CommPayload comm_payload;
   int gradient_columns;    // columns of 'gradients' in use: 6 (correction) or GRADIENT_COLUMNS
@@ -218,6 +225,15 @@ class PairSPHRiemann : public Pair {
   {
     return RiemannSPH::volume_weights(weighted[i], weighted[j]);
   }
+  // spacing sparsest (core/kernel_sampling.h): each particle's factor a on its diameter in
+  // the kernel, kept with the atoms by an internal fix STORE/ATOM (0: not set, a = 1); of
+  // owned and ghost particles: a, and the sampling sums of the density pass
+  class FixStoreAtom *factor_store;
+  double *kernel_factors;
+  double **sampling_sums;
+  void share_kernel_factors(int nall);
+  void take_data_kernel_factors();
+  void update_kernel_factors();
   bool keep_supported_pairs() const { return reconstruct() && mechanics_on && !strength_on; }
   // a 2d kernel in a 2d simulation (z = 0 for every atom): the passes that take x and y only
   bool in_plane() const;

@@ -7,6 +7,8 @@
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_riemann.h"
+
+#include "core/kernel_sampling.h"
 #include "sph_riemann_gather.h"
 
 #include "atom.h"
@@ -50,6 +52,9 @@ double **PairSPHRiemann::comm_array(int &columns) const
     case CommPayload::WALL_PRESSURE:    // reverse: the sums; forward: see below
       columns = WALL_COLUMNS;
       return wall_sums;
+    case CommPayload::SAMPLING:
+      columns = SAMPLING_COLUMNS;
+      return sampling_sums;
     default:
       columns = 1;
       return nullptr;
@@ -84,6 +89,10 @@ int PairSPHRiemann::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_
     for (int k = 0; k < n; k++) buf[k] = atom->rho[list_[k]];
     return n;
   }
+  if (comm_payload == CommPayload::KERNEL_FACTOR) {
+    for (int k = 0; k < n; k++) buf[k] = kernel_factors[list_[k]];
+    return n;
+  }
   if (comm_payload == CommPayload::WALL_PRESSURE) {
     int m = 0;
     for (int k = 0; k < n; k++) {
@@ -109,6 +118,10 @@ void PairSPHRiemann::unpack_forward_comm(int n, int first, double *buf)
   }
   if (comm_payload == CommPayload::DENSITY) {
     for (int k = 0; k < n; k++) atom->rho[first + k] = buf[k];
+    return;
+  }
+  if (comm_payload == CommPayload::KERNEL_FACTOR) {
+    for (int k = 0; k < n; k++) kernel_factors[first + k] = buf[k];
     return;
   }
   if (comm_payload == CommPayload::WALL_PRESSURE) {
@@ -162,15 +175,16 @@ void PairSPHRiemann::unpack_reverse_comm(int n, int *list_, double *buf)
 }
 
 /* ----------------------------------------------------------------------
-   volume entropy: the entropy functions that read_data found in the data
-   file's '# sph/riemann' tails (atom_vec_sph_riemann.cpp) go to the
-   particles, wherever they are now (a command after read_data may have
-   moved them to another rank): every rank's are gathered on all ranks, once
+   the per-particle values that read_data found in the data file's
+   '# sph/riemann' tails (atom_vec_sph_riemann.cpp) go to the particles,
+   wherever they are now (a command after read_data may have moved them to
+   another rank): every rank's are gathered on all ranks, once; volume
+   entropy's entropy functions and spacing sparsest's kernel factors
 ------------------------------------------------------------------------- */
 
-void PairSPHRiemann::take_data_entropies()
+static std::unordered_map<tagint, double> gather_stashed(MPI_Comm world,
+                                                         std::unordered_map<tagint, double> &found)
 {
-  auto &found = AtomVecSPHRiemann::instance(lmp)->data_entropy;
   std::vector<double> mine;
   mine.reserve(2 * found.size());
   for (const auto &entry : found) {
@@ -180,10 +194,16 @@ void PairSPHRiemann::take_data_entropies()
   found.clear();
   const std::vector<double> all =
       RiemannSPHGather::gather_values(world, mine, RiemannSPHGather::ALL_RANKS);
-  if (all.empty()) return;
-  std::unordered_map<tagint, double> entropy;
+  std::unordered_map<tagint, double> values;
   for (std::size_t n = 0; n < all.size(); n += 2)
-    entropy[static_cast<tagint>(ubuf(all[n]).i)] = all[n + 1];
+    values[static_cast<tagint>(ubuf(all[n]).i)] = all[n + 1];
+  return values;
+}
+
+void PairSPHRiemann::take_data_entropies()
+{
+  const auto entropy = gather_stashed(world, AtomVecSPHRiemann::instance(lmp)->data_entropy);
+  if (entropy.empty()) return;
   double **store = entropy_store->astore;
   for (int i = 0; i < atom->nlocal; i++) {
     const auto it = entropy.find(atom->tag[i]);
@@ -191,5 +211,16 @@ void PairSPHRiemann::take_data_entropies()
     store[i][0] = it->second;    // A; its rate comes with the next force call
     store[i][1] = 0.0;
     store[i][2] = atom->rho[i];
+  }
+}
+
+void PairSPHRiemann::take_data_kernel_factors()
+{
+  const auto factor = gather_stashed(world, AtomVecSPHRiemann::instance(lmp)->data_kernel_factor);
+  if (factor.empty()) return;
+  double *store = factor_store->vstore;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const auto it = factor.find(atom->tag[i]);
+    if (it != factor.end()) store[i] = it->second;
   }
 }

@@ -23,9 +23,11 @@
 #include "pair_sph_riemann.h"
 
 #include "core/kernel.h"
+#include "core/kernel_sampling.h"
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "fix_store_atom.h"
 #include "force.h"
 #include "neigh_list.h"
@@ -52,6 +54,9 @@ template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_densit
   const double *rmass = atom->rmass;
   double *rho = atom->rho;    // the diameters of the last density are set already
   if (nall > 0) memset(density_sums, 0, sizeof(double) * nall);
+  // spacing sparsest: the sampling sums of each particle's neighbours (core/kernel_sampling.h)
+  double **sampling = sampling_sums;
+  if (sampling && nall > 0) memset(&sampling[0][0], 0, sizeof(double) * SAMPLING_COLUMNS * nall);
 
   // the kernel shape a constant of the loop (callgrind: the run-time choice inside it cost
   // the cubic default 4 % of this pass)
@@ -69,6 +74,11 @@ template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_densit
         const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
         if (rsq >= kernel_support * kernel_support * h * h) continue;
         const double w = kernel_value<DIM>(std::sqrt(rsq), h, shape);
+        if (sampling) {
+          const double r[3] = {dx, dy, PLANAR ? 0.0 : x[j][2] - x[i][2]};
+          add_sample(sampling[i], r, w, kernel_factors[j]);
+          if (newton || j < nlocal) add_sample(sampling[j], r, w, kernel_factors[i], -1.0);
+        }
         if constexpr (WEIGHTED) {
           const PairVolumeWeights v = volume_weights_of(i, j);
           ni += v.of_j_in_i * w;
@@ -87,6 +97,11 @@ template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_densit
     sum_pairs(std::integral_constant<KernelShape, KernelShape::CUBIC>{});
   comm_payload = CommPayload::DENSITY;
   if (newton) comm->reverse_comm(this, 1);
+  if (sampling && newton) {
+    comm_payload = CommPayload::SAMPLING;
+    comm->reverse_comm(this, SAMPLING_COLUMNS);
+    comm_payload = CommPayload::DENSITY;
+  }
   double change = 0.0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -108,6 +123,39 @@ template double PairSPHRiemann::sum_density<1, false, true>();
 template double PairSPHRiemann::sum_density<2, false, true>();
 template double PairSPHRiemann::sum_density<2, true, true>();
 template double PairSPHRiemann::sum_density<3, false, true>();
+
+/* ----------------------------------------------------------------------
+   spacing sparsest (core/kernel_sampling.h): each particle's factor a on
+   its diameter in the kernel, of owned particles from the store, of ghosts
+   by forward communication; after the density passes of a step, the next
+   step's a from the sampling sums of the last pass
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::share_kernel_factors(int nall)
+{
+  for (int i = 0; i < atom->nlocal; i++) kernel_factors[i] = kernel_factor_of(i);
+  for (int i = atom->nlocal; i < nall; i++) kernel_factors[i] = 1.0;
+  comm_payload = CommPayload::KERNEL_FACTOR;
+  comm->forward_comm(this, 1);
+}
+
+void PairSPHRiemann::update_kernel_factors()
+{
+  const int dim = kernel_dim ? kernel_dim : domain->dimension;
+  const double *diameter = states->diameter;    // the kernel's, a D
+  double *store = factor_store->vstore;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const double a = kernel_factor_of(i);
+    const double *sums = sampling_sums[i];
+    const double h = smoothing * diameter[i];
+    const double w_self = dim == 2 ? kernel_value<2>(0.0, h, kernel_shape)
+                                   : kernel_value<3>(0.0, h, kernel_shape);
+    const double next = next_kernel_factor(neighbourhood_factor(sums, w_self, a),
+                                           moment_ratio(sums, dim), lopsidedness(sums, h));
+    store[i] = next;
+  }
+}
 
 /* ----------------------------------------------------------------------
    volume entropy (core/volume_weights.h): the weights of this force call,

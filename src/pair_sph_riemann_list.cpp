@@ -41,7 +41,7 @@ void PairSPHRiemann::start_list_state()
     double *state = list_state[i];
     if (neighbor->ago == 0 || update->setupflag) {    // built for this force call
       for (int k = 0; k < 3; k++) state[k] = x[i][k];
-      state[3] = state[4] = half_support(smoothing, particle_diameter(i));
+      state[3] = state[4] = half_support(smoothing, kernel_diameter(i));
     } else {
       state[3] = state[4];
     }
@@ -82,7 +82,7 @@ void PairSPHRiemann::set_list_radii(bool setup)
   double *radius = atom->radius;
   const bool room = setup && setup_at_start();
   for (int i = 0; i < atom->nlocal; i++) {
-    const double s = half_support(smoothing, particle_diameter(i));
+    const double s = half_support(smoothing, kernel_diameter(i));
     radius[i] = room ? std::min(0.5 * cut_global, setup_list_factor * s) : list_radius(s);
   }
 }
@@ -109,7 +109,7 @@ PairSPHRiemann::ListOutlook PairSPHRiemann::list_outlook(double dt) const
   ListOutlook outlook{false, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     const double growth = growth_in_one_step(i, dt);
-    const double diameter = particle_diameter(i);
+    const double diameter = kernel_diameter(i);
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     const double moved = moved_since_build(i) + 2.0 * speed * dt;
     if (list_rebuild_needed(half_support(smoothing, diameter), radius[i], growth,

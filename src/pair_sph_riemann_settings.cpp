@@ -73,7 +73,7 @@ static constexpr double SOLID_ARTIFICIAL_STRESS = 0.3;
 void PairSPHRiemann::set_defaults()
 {
   method_choice = solver_choice = continuity_choice = correction_choice = limiter_choice =
-      work_choice = volume_choice = NOT_GIVEN;
+      work_choice = volume_choice = spacing_choice = NOT_GIVEN;
   smoothing_choice = 0.0;             // not given
   artificial_stress_choice = -1.0;    // not given
   method = METHOD_PAPER;
@@ -99,6 +99,7 @@ void PairSPHRiemann::set_defaults()
   gradient_correction = 0;
   work_volume = 0;
   volume_entropy = 0;
+  kernel_sampling_on = 0;
   artificial_stress_epsilon = 0.0;
   wall_types.clear();
 }
@@ -184,6 +185,8 @@ void PairSPHRiemann::settings(int narg, char **arg)
       work_choice = keyword_choice(lmp, key, value, {"contact", "volume"});
     } else if (key == "volume") {
       volume_choice = keyword_choice(lmp, key, value, {"number", "entropy"});
+    } else if (key == "spacing") {
+      spacing_choice = keyword_choice(lmp, key, value, {"mean", "sparsest"});
     } else if (key == "transport") {
       transport_contact = keyword_choice(lmp, key, value, {"particle", "contact"});
     } else if (key == "plane") {
@@ -376,6 +379,19 @@ void PairSPHRiemann::resolve_method()
                  "Pair style sph/riemann: volume entropy weights the volumes whose changes work "
                  "volume shares the work by: it needs a fluid scene with work volume{}",
                  strength_on ? " (a material here has a shear modulus G)" : "");
+    // gases in 2D and 3D, spacing sparsest: the kernel follows the sparsest spacing where a
+    // planar compression leaves the support one row or plane only (core/kernel_sampling.h);
+    // not the default yet: on LAMMPS's shock2d tube the free ends, stretched along x, take
+    // it up too, and the one reach of bins and ghosts that follows the largest kernel costs
+    // every particle (2.4x the loop time at s = 1, doc/validation.md section 18)
+    const bool summed = !strength_on && !liquid_muscl;
+    if (spacing_choice == 1 && !(summed && dim > 1))
+      error->all(FLERR,
+                 "Pair style sph/riemann: spacing sparsest enlarges the kernel of a summed "
+                 "density where its support misses a direction: it needs method muscl with a gas "
+                 "scene and a 2d or 3d kernel{}",
+                 dim > 1 ? " (a material here is not an ideal gas)" : " (the kernel is 1d)");
+    kernel_sampling_on = summed && dim > 1 ? given_or(spacing_choice, 0) : 0;
     limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
     if (!strength_on && artificial_stress_choice > 0.0)
       error->all(FLERR,
@@ -417,6 +433,11 @@ void PairSPHRiemann::resolve_method()
       error->all(FLERR,
                  "Pair style sph/riemann: volume entropy belongs to method muscl (it weights the "
                  "summed density; method paper integrates (14))");
+    if (spacing_choice == 1)
+      error->all(FLERR,
+                 "Pair style sph/riemann: spacing sparsest belongs to method muscl (it enlarges "
+                 "the kernel of the summed density; method paper integrates (14))");
+    kernel_sampling_on = 0;
     work_volume = 0;
     volume_entropy = 0;
     artificial_stress_epsilon = 0.0;

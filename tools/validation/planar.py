@@ -1,15 +1,17 @@
 """Section 18: planar strong shocks on 2D and 3D lattices (examples/planar-shock): the summed
 density the default reads in a planar shock's wake, held to x by fix setforce (LAMMPS's
-shock2d tube) or free, against the density the particles' spacing gives there, and the
-analysis of tools/planar_compression.py."""
+shock2d tube) or free, against the density the particles' spacing gives there, with the
+default and with `spacing sparsest` (core/kernel_sampling.h); the analysis of
+tools/planar_compression.py; what the option costs on LAMMPS's shock2d tube."""
 
 import json
+import os
 import re
 
 import exact_riemann
 import planar_compression
 import planar_report
-from riemann_sph_tools import dumps
+from riemann_sph_tools import REPO, dumps, shock_tube
 from validation.common import run_loops, save_figure
 
 CASES = (("noh", "Noh: cold gas at u = +1 | -1, gamma 5/3, t = 30 (compression 4)"),
@@ -17,14 +19,22 @@ CASES = (("noh", "Noh: cold gas at u = +1 | -1, gamma 5/3, t = 30 (compression 4
                    "(compression 6)"))
 LATTICES = ("sq", "hex", "sc", "fcc")
 HOLDS = ("yes", "no")
-ANALYSED = (1.58, 3.0, 4.0, 6.0)
+VARIANTS = (("default", ""), ("spacing sparsest", "spacing sparsest"))
+ANALYSED = (0.25, 1.58, 3.0, 4.0, 6.0)    # 0.25: a 4x stretch along x
 
 
-def run_case(tmp, case, lattice, hold):
-    """One run: (its report as a dict, or None with the error line, the dump path)."""
-    out = tmp / ("planar_%s_%s_%s" % (case, lattice, hold))
+class KernelRule:
+    """The constant of core/kernel_sampling.h's rule that the text quotes, read from it."""
+    ratio_low = float(re.search(r"double ratio_low = ([0-9.]+);",
+                                (REPO / "src/core/kernel_sampling.h").read_text()).group(1))
+
+
+def run_case(tmp, case, lattice, hold, extra):
+    """One run: (its report as a dict, or None with the error line, the dump path or the
+    step it stopped at)."""
+    out = tmp / ("planar_%s_%s_%s_%s" % (case, lattice, hold, extra.replace(" ", "_")))
     done, loop, steps = run_loops("planar-shock/in.planar", case=case, lattice=lattice,
-                                  hold=hold, out=out)
+                                  hold=hold, out=out, extra=extra)
     tag = "%s_%s_hold%s" % (case, lattice, hold)
     path = out / ("planar_%s.json" % tag)
     if done.returncode != 0 or not path.exists():
@@ -42,29 +52,29 @@ def plot(profiles):
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     for ax, case in zip(axes, ("noh", "toro3")):
-        for hold, style in (("yes", "."), ("no", "x")):
-            path = profiles.get((case, hold))
+        for (label, style) in (("default, held by setforce", "."), ("default, free", "x"),
+                               ("spacing sparsest, held", "+")):
+            path = profiles.get((case, label))
             if path is None:
                 continue
             _, _, cols = dumps.read_last_snapshot(path)
-            ax.plot(cols["x"], cols["c_state[1]"], style, ms=3,
-                    label="sq, %s" % ("held by setforce" if hold == "yes" else "free"))
+            ax.plot(cols["x"], cols["c_state[1]"], style, ms=3, label="sq, " + label)
         left, right = planar_report.CASES[case]
         ax.axhline(exact_riemann.wave_pattern(left, right)["rho_star_r"], color="k", lw=0.8,
                    ls="--", label="exact shocked density")
         ax.set_xlabel("x")
         ax.set_ylabel("summed density")
         ax.set_title(case)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7)
     axes[0].set_xlim(-15, 15)
     axes[1].set_xlim(25, 55)
     return save_figure(fig, "planar_shock.png")
 
 
-def span(results, case, lattices, hold, key="plateau_summed"):
-    """'a-b %' (or 'a %'): the range of (KEY - 1) in per cent over LATTICES' runs."""
-    values = sorted(100.0 * (results[(case, l, hold)][key] - 1.0) for l in lattices
-                    if results.get((case, l, hold)))
+def span(results, case, lattices, hold, variant="default", key="plateau_summed"):
+    """'a to b %' (or 'a %'): the range of (KEY - 1) in per cent over LATTICES' runs."""
+    values = sorted(100.0 * (results[(case, l, hold, variant)][key] - 1.0) for l in lattices
+                    if results.get((case, l, hold, variant)))
     if not values:
         return "-"
     lo, hi = values[0], values[-1]
@@ -74,12 +84,27 @@ def span(results, case, lattices, hold, key="plateau_summed"):
 def kept_planes(results):
     """', and the 3D lattices keep their planes when free (free and held agree to 1e-3)' where
     they do, else ''."""
-    same = [abs(results[(c, l, "no")]["plateau_summed"] - results[(c, l, "yes")]["plateau_summed"])
-            < 1.0e-3 for c, _ in CASES for l in ("sc", "fcc")
-            if results.get((c, l, "no")) and results.get((c, l, "yes"))]
+    same = [abs(results[(c, l, "no", "default")]["plateau_summed"]
+                - results[(c, l, "yes", "default")]["plateau_summed"]) < 1.0e-3
+            for c, _ in CASES for l in ("sc", "fcc")
+            if results.get((c, l, "no", "default")) and results.get((c, l, "yes", "default"))]
     if same and all(same):
         return "; the 3D lattices keep their planes when free (free and held agree to 1e-3)"
     return ""
+
+
+def shock2d_cost(tmp):
+    """LAMMPS's shock2d tube at s = 1 with the default and with spacing sparsest: (label,
+    L1 rho / 0.75 with the lattice's jump, loop time) each."""
+    source = os.environ["LAMMPS_SOURCE_DIR"]
+    dat = shock_tube.exact_solution_dat(source)
+    rows = []
+    for label, extra in VARIANTS:
+        out = tmp / ("shock2d_%s" % label.replace(" ", "_"))
+        out.mkdir(parents=True, exist_ok=True)
+        r, (x, rho) = shock_tube.run_riemann(out, source, extra=extra)
+        rows.append((label, shock_tube.l1(x, rho, 1.0, dat)[0], r["loop_time"]))
+    return rows
 
 
 def section(tmp):
@@ -87,18 +112,24 @@ def section(tmp):
     for case, _ in CASES:
         for lattice in LATTICES:
             for hold in HOLDS:
-                report, where, steps = run_case(tmp, case, lattice, hold)
-                results[(case, lattice, hold)] = report
-                if report is None:
-                    stops.append("%s on %s (hold %s) at step %d" % (case, lattice, hold, steps))
-                    rows.append("| %s | %s | %s | stopped at step %d: %s | | | | |"
-                                % (case, lattice, hold, steps, where.replace("|", "/")[:160]))
-                    continue
-                if lattice == "sq":
-                    profiles[(case, hold)] = where
-                rows.append("| %s | %s | %s | %.4f | %.4f | %.4f | %+.2f | %.3g |" % (
-                    case, lattice, hold, report["plateau_summed"], report["plateau_scatter"],
-                    report["plateau_spacing"], report["shock_offset"], report["loop"]))
+                for variant, extra in VARIANTS:
+                    report, where, steps = run_case(tmp, case, lattice, hold, extra)
+                    results[(case, lattice, hold, variant)] = report
+                    label = (case, lattice, hold, variant)
+                    if report is None:
+                        stops.append("%s on %s (hold %s, %s) at step %d" % (label + (steps,)))
+                        rows.append("| %s | %s | %s | %s | stopped at step %d: %s | | | | |"
+                                    % (label + (steps, where.replace("|", "/")[:160])))
+                        continue
+                    if lattice == "sq" and (variant == "default" or hold == "yes"):
+                        profiles[(case, "%s, %s" % (variant, "held by setforce"
+                                                    if variant == "default" and hold == "yes"
+                                                    else "held" if hold == "yes" else "free"))
+                                 ] = where
+                    rows.append("| %s | %s | %s | %s | %.4f | %.4f | %.4f | %+.2f | %.3g |" % (
+                        label + (report["plateau_summed"], report["plateau_scatter"],
+                                 report["plateau_spacing"], report["shock_offset"],
+                                 report["loop"])))
     figure = plot(profiles)
     analysis = []
     for lattice in LATTICES:
@@ -112,8 +143,9 @@ def section(tmp):
     done = [r for r in results.values() if r]
     spacing = sorted(abs(r["plateau_spacing"] - 1.0) for r in done)
     offsets = sorted(abs(r["shock_offset"]) for r in done)
-    scatter_free = sorted(r["plateau_scatter"] for (c, l, h), r in results.items()
-                          if r and h == "no" and l in ("sq", "hex"))
+    scatter_free = sorted(r["plateau_scatter"] for (c, l, h, v), r in results.items()
+                          if r and h == "no" and l in ("sq", "hex") and v == "default")
+    cost = shock2d_cost(tmp)
     lines = ["## 18. Planar strong shocks on 2D and 3D lattices (`examples/planar-shock`)", "",
              "A planar shock of compression c leaves a lattice squeezed along x only: spacing "
              "1/c along the flow, the rows (2D) or planes (3D) across it where they were. The "
@@ -125,24 +157,27 @@ def section(tmp):
              "The cases: " + "; ".join("`%s`: %s" % c for c in CASES) + ", on the lattices sq, "
              "hex (2D, kernel (47) at eta 1.2) and sc, fcc (3D, Wendland C2 at eta 1.4), "
              "periodic 4 cells across, density 1 (spacing ~1), each held to x by `fix setforce "
-             "NULL 0 0` (hold yes: LAMMPS's shock2d tube) or free (hold no). Measured by "
-             "`tools/planar_report.py` on the shocked plateau more than 2 from its ends: the "
-             "mean summed density over the exact one and its scatter (both over the exact "
-             "density), the density the particles' spacing gives there (their count per unit "
-             "length and cross section, times m) over the exact one, and the shock's position "
-             "against the exact one in initial column spacings.", "",
-             "| case | lattice | hold | summed / exact | scatter | spacing / exact | shock offset "
-             "(columns) | loop s |",
-             "|---|---|---|---|---|---|---|---|"] + rows + ["",
+             "NULL 0 0` (hold yes: LAMMPS's shock2d tube) or free (hold no), with the defaults "
+             "and with `spacing sparsest` (core/kernel_sampling.h: each particle's kernel "
+             "diameter a D grows where the eigenvalue ratio of its neighbours' second moment "
+             "falls below 0.7, away from free surfaces). Measured by `tools/planar_report.py` "
+             "on the shocked plateau more than 2 from its ends: the mean summed density over "
+             "the exact one and its scatter (over the exact density), the density the "
+             "particles' spacing gives there (their count per unit length and cross section, "
+             "times m) over the exact one, and the shock's position against the exact one in "
+             "initial column spacings.", "",
+             "| case | lattice | hold | pair keywords | summed / exact | scatter | spacing / "
+             "exact | shock offset (columns) | loop s |",
+             "|---|---|---|---|---|---|---|---|---|"] + rows + ["",
              "![planar shocks](%s)" % ("figures/" + figure.name), "",
              "The particles' spacing carries the exact compression (the spacing column: within "
              "%.1f %% of it in every run, the shock within %.2f columns of its place): SPH moves "
              "the mass with the particles, and the Rankine-Hugoniot jump comes out right. What "
-             "is off is the sum that reads it. Held in rows, the 2D lattices read %s at "
-             "compression 4 (noh) and %s at 6 (toro3), the 3D ones %s and %s. Free 2D "
-             "particles leave their squeezed rows in the wake, and the mean comes to %s (noh) "
-             "and %s (toro3), with a scatter of %.0f-%.0f %%%s. The wake's pressure is that of the summed density, so the "
-             "bias is a pressure error too." % (
+             "is off with the defaults is the sum that reads it. Held in rows, the 2D lattices "
+             "read %s at compression 4 (noh) and %s at 6 (toro3), the 3D ones %s and %s. Free "
+             "2D particles leave their squeezed rows in the wake, and the mean comes to %s "
+             "(noh) and %s (toro3), with a scatter of %.0f-%.0f %%%s. The wake's pressure is "
+             "that of the summed density, so the bias is a pressure error too." % (
                  100.0 * spacing[-1], offsets[-1],
                  span(results, "noh", ("sq", "hex"), "yes"),
                  span(results, "toro3", ("sq", "hex"), "yes"),
@@ -150,24 +185,34 @@ def section(tmp):
                  span(results, "toro3", ("sc", "fcc"), "yes"),
                  span(results, "noh", ("sq", "hex"), "no"),
                  span(results, "toro3", ("sq", "hex"), "no"),
-                 100.0 * scatter_free[0], 100.0 * scatter_free[-1], kept_planes(results))]
+                 100.0 * scatter_free[0], 100.0 * scatter_free[-1], kept_planes(results)), "",
+             "With `spacing sparsest` the 2D lattices read %s (noh) and %s (toro3), held or "
+             "free, and the 3D ones %s and %s: the simple cubic lattice's moment ratio at "
+             "compression 4 is %.2f, above the rule's %.1f, so it keeps %s there."
+             % (span(results, "noh", ("sq", "hex"), "yes", "spacing sparsest"),
+                span(results, "toro3", ("sq", "hex"), "yes", "spacing sparsest"),
+                span(results, "noh", ("sc", "fcc"), "yes", "spacing sparsest"),
+                span(results, "toro3", ("sc", "fcc"), "yes", "spacing sparsest"),
+                planar_compression.summed_density("sc", 4.0)[1], KernelRule.ratio_low,
+                span(results, "noh", ("sc",), "yes", "spacing sparsest"))]
     if stops:
         lines += ["", "Stopped (the error in the table): %s." % "; ".join(stops)]
     lines += ["",
+              "Why it is not the default yet: on LAMMPS's shock2d tube (s = 1, in.shock2d) the "
+              "free ends expanding into vacuum stretch the rows along x, which reads the same "
+              "bias as a compression across (c = 0.25 and 4 in the lattice table below), and "
+              "the option enlarges their kernels too; the one reach of bins and ghosts follows "
+              "the largest kernel and costs every particle. L1(rho)/0.75 and loop time:", "",
+              "| pair keywords | L1 rho / 0.75 | loop s |", "|---|---|---|"] + [
+              "| %s | %.5f | %.3f |" % row for row in cost] + ["",
               "The fixed point of the sum on the lattice alone (`tools/planar_compression.py`: "
               "the summed density over the true one; in brackets the eigenvalue ratio of the "
               "kernel-weighted second moment of the neighbours' offsets, 1 for a support that "
               "samples every direction alike, and the factor on h that brings the sum within "
-              "1 %) matches the runs held in rows:", "",
+              "1 %; c < 1 a stretch along x) matches the default's runs held in rows:", "",
               "| lattice | kernel, eta | " + " | ".join("c = %g" % c for c in ANALYSED) + " |",
               "|---|---|" + "---|" * len(ANALYSED)] + analysis + ["",
-              "What would remove it: a smoothing length that follows the sparsest spacing, not "
-              "the mean one (h larger by the factor in brackets where the moment ratio falls), "
-              "i.e. a per-particle state (as ASPH's smoothing tensors: Owen et al., ApJS 116 "
-              "(1998) 155) carried with the particle through exchange, restart and data files. "
-              "Not built yet; with the defaults, run quasi-1D tubes of strong shocks as one row "
-              "with `kernel 1d` (examples/sod, examples/noh), where there are no rows across.",
-              "",
               "Regenerate: `tools/validate --only planar` (one case: `tools/lmp -in "
-              "examples/planar-shock/in.planar -var case noh -var lattice sq`).", ""]
+              "examples/planar-shock/in.planar -var case noh -var lattice sq -var extra "
+              "\"spacing sparsest\"`).", ""]
     return lines

@@ -110,8 +110,11 @@ def test_old_format_and_mixed_tails(tmp_path):
 
 @pytest.mark.parametrize("tail,message", [
     ("# sph/riemann 300 1 2 3", "must be followed by 7 values (temperature sxx syy szz sxy sxz "
-                                "syz) or 8 (and the entropy function A), not 4"),
+                                "syz), 8 (and the entropy function A) or 9 (and the kernel "
+                                "factor a), not 4"),
     ("# sph/riemann 300 1 2 3 4 5 6 -2", "has entropy function A -2"),
+    ("# sph/riemann 300 1 2 3 4 5 6 0", "has entropy function A 0"),
+    ("# sph/riemann 300 1 2 3 4 5 6 0 0.5", "has kernel factor a (at least 1) 0.5"),
     ("# sph/riemann 300 1 2 3 4 5 six", "'six' after '# sph/riemann' is not a number"),
 ])
 def test_malformed_tail(tmp_path, tail, message):

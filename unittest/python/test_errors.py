@@ -340,6 +340,20 @@ def test_volume_entropy_belongs_to_gases_under_method_muscl():
                  "volume must be number or entropy, not 'mass'")
 
 
+def test_spacing_sparsest_belongs_to_summed_gas_densities_in_2d_and_3d():
+    # spacing sparsest enlarges the kernel of the summed density where its support misses a
+    # direction (core/kernel_sampling.h): a 1d kernel has one direction, method paper and the
+    # solids integrate their densities
+    expect_run_error("spacing sparsest kernel 1d", "gas-gamma1.4", "", "spacing sparsest",
+                     "the kernel is 1d")
+    expect_run_error("spacing sparsest", "aluminium-elastic", "", "spacing sparsest",
+                     "not an ideal gas")
+    expect_run_error("method paper spacing sparsest", "gas-gamma1.4", "",
+                     "spacing sparsest belongs to method muscl")
+    expect_error(BOX + "pair_style sph/riemann spacing widest",
+                 "spacing must be mean or sparsest, not 'widest'")
+
+
 def test_work_belongs_to_fluids_under_method_muscl():
     # work volume shares a pair's work by the summed density's volume changes: method paper
     # integrates (14) instead, and solids take method muscl's solid path

@@ -1,0 +1,82 @@
+// Kernel sampling (spacing sparsest): the eigenvalue ratio of the neighbours' second moment,
+// the lopsidedness of the support, and the rule for the factor a on the kernel's diameter.
+#include "core/kernel_sampling.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace RiemannSPH;
+
+namespace {
+std::vector<double> sums_of(const std::vector<std::vector<double>> &offsets, double a_j = 1.0)
+{
+  std::vector<double> sums(SAMPLING_COLUMNS, 0.0);
+  for (const auto &r : offsets) add_sample(sums.data(), r.data(), 1.0, a_j);
+  return sums;
+}
+}    // namespace
+
+TEST(KernelSampling, SquareAndCubicShellsSampleEveryDirection)
+{
+  // the nearest shells of the square and simple cubic lattices: T is a multiple of I
+  const auto square = sums_of({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}});
+  EXPECT_NEAR(moment_ratio(square.data(), 2), 1.0, 1e-15);
+  const auto cubic =
+      sums_of({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}});
+  EXPECT_NEAR(moment_ratio(cubic.data(), 3), 1.0, 1e-15);
+  EXPECT_NEAR(lopsidedness(cubic.data(), 1.0), 0.0, 1e-15);
+}
+
+TEST(KernelSampling, NeighboursOnALineOrInAPlaneSampleNoDirectionAcross)
+{
+  // a compressed row (2D) or plane (3D) alone: the smallest eigenvalue is 0
+  const auto row = sums_of({{0.25, 0, 0}, {-0.25, 0, 0}, {0.5, 0, 0}, {-0.5, 0, 0}});
+  EXPECT_NEAR(moment_ratio(row.data(), 2), 0.0, 1e-15);
+  const auto plane = sums_of({{0.3, 0.2, 0}, {-0.3, 0.1, 0}, {0.1, -0.4, 0}, {0, 0.5, 0}});
+  EXPECT_NEAR(moment_ratio(plane.data(), 3), 0.0, 1e-14);
+}
+
+TEST(KernelSampling, RatioOfATiltedAnisotropicMomentIsItsEigenvalueRatio)
+{
+  // the 3D eigenvalues of T = R diag(4, 2, 1) R^T for a rotation R about z by 30 degrees,
+  // built from three pairs of offsets along R's columns with weights 2, 1, 0.5
+  const double c = std::cos(M_PI / 6.0), s = std::sin(M_PI / 6.0);
+  std::vector<double> sums(SAMPLING_COLUMNS, 0.0);
+  const double axes[3][3] = {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
+  const double weight[3] = {2.0, 1.0, 0.5};
+  for (int k = 0; k < 3; k++)
+    for (double sign : {1.0, -1.0}) {
+      const double r[3] = {sign * axes[k][0], sign * axes[k][1], sign * axes[k][2]};
+      add_sample(sums.data(), r, weight[k], 1.0);
+    }
+  EXPECT_NEAR(moment_ratio(sums.data(), 3), 0.5 / 2.0, 1e-12);
+  EXPECT_NEAR(moment_ratio(sums.data(), 2), 1.0 / 2.0, 1e-12);    // the x-y block: 2 and 1
+}
+
+TEST(KernelSampling, AFreeSurfaceIsLopsided)
+{
+  // a half-space's neighbours: the first moment points inward, about half h per weight
+  const auto half = sums_of({{-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {-1, 1, 0}, {-1, -1, 0}});
+  EXPECT_NEAR(lopsidedness(half.data(), 1.0), 3.0 / 5.0, 1e-15);
+  EXPECT_EQ(lopsidedness(std::vector<double>(SAMPLING_COLUMNS, 0.0).data(), 1.0), 1.0);
+}
+
+TEST(KernelSampling, FactorGrowsWhereTheSupportMissesADirectionAndReturnsToOne)
+{
+  const KernelSampling k;
+  EXPECT_DOUBLE_EQ(next_kernel_factor(1.0, 0.0, 0.0, k), 1.0 + k.growth_step);
+  EXPECT_DOUBLE_EQ(next_kernel_factor(1.0, 0.0, 0.5, k), 1.0);    // lopsided: no growth
+  EXPECT_DOUBLE_EQ(next_kernel_factor(1.3, 0.8, 0.0, k), 1.3);    // in the band: stays
+  EXPECT_DOUBLE_EQ(next_kernel_factor(1.3, 1.0, 0.0, k), 1.3 / (1.0 + k.growth_step));
+  EXPECT_DOUBLE_EQ(next_kernel_factor(1.01, 1.0, 0.0, k), 1.0);    // never below 1
+  EXPECT_DOUBLE_EQ(next_kernel_factor(k.largest, 0.0, 0.0, k), k.largest);
+}
+
+TEST(KernelSampling, NeighbourhoodFactorIsTheKernelWeightedMean)
+{
+  // self weight 2 at a = 1, neighbours of total weight 4 at a = 1.5: (2 + 6) / 6
+  const auto sums = sums_of({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}}, 1.5);
+  EXPECT_NEAR(neighbourhood_factor(sums.data(), 2.0, 1.0), 8.0 / 6.0, 1e-15);
+}
