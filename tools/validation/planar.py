@@ -12,6 +12,7 @@ import exact_riemann
 import planar_compression
 import planar_report
 from riemann_sph_tools import REPO, dumps, shock_tube
+from validation import sedov
 from validation.common import run_loops, save_figure
 
 CASES = (("noh", "Noh: cold gas at u = +1 | -1, gamma 5/3, t = 30 (compression 4)"),
@@ -107,6 +108,23 @@ def shock2d_cost(tmp):
     return rows
 
 
+def sedov_rows(tmp):
+    """The Sedov blasts of section 16 (2D hex n = 101, 3D fcc n = 31) with the default and
+    with spacing sparsest: table rows."""
+    rows = []
+    for dim, n, lattice in ((2, 101, "hex"), (3, 31, "fcc")):
+        for label, extra in VARIANTS:
+            r = sedov.run(tmp, dim, n, lattice, "default", extra)
+            if "error" in r:
+                rows.append("| %dD %s n = %d | %s | stopped: %s | | | | |"
+                            % (dim, lattice, n, label, r["error"].replace("|", "/")[:120]))
+                continue
+            rows.append("| %dD %s n = %d | %s | %.3f | %.3f | %.4f / %.4f | %.3g |" % (
+                dim, lattice, n, label, r["density_l1"], r["particle_peak_density"],
+                r["row_shock_radius"], r["between_shock_radius"], r["loop"]))
+    return rows
+
+
 def section(tmp):
     rows, profiles, results, stops = [], {}, {}, []
     for case, _ in CASES:
@@ -146,6 +164,7 @@ def section(tmp):
     scatter_free = sorted(r["plateau_scatter"] for (c, l, h, v), r in results.items()
                           if r and h == "no" and l in ("sq", "hex") and v == "default")
     cost = shock2d_cost(tmp)
+    blasts = sedov_rows(tmp)
     lines = ["## 18. Planar strong shocks on 2D and 3D lattices (`examples/planar-shock`)", "",
              "A planar shock of compression c leaves a lattice squeezed along x only: spacing "
              "1/c along the flow, the rows (2D) or planes (3D) across it where they were. The "
@@ -205,6 +224,15 @@ def section(tmp):
               "the largest kernel and costs every particle. L1(rho)/0.75 and loop time:", "",
               "| pair keywords | L1 rho / 0.75 | loop s |", "|---|---|---|"] + [
               "| %s | %.5f | %.3f |" % row for row in cost] + ["",
+              "And on the Sedov blasts of section 16 (`examples/sedov`, the measures of "
+              "`tools/sedov_report.py`: the density L1 inside 1.1 R, the densest particle "
+              "over the exact peak 4, the front radius along the lattice's rows and between "
+              "them over R): in 2D the option takes away the spikes of the rows through the "
+              "origin, whose particles a radial compression squeezes as a planar one does; in "
+              "3D, where the fcc lattice's bias is small, it widens the kernels of the few "
+              "particles across the shell instead:", "",
+              "| blast | pair keywords | L1 rho | densest / 4 | front (rows / between) / R | "
+              "loop s |", "|---|---|---|---|---|---|"] + blasts + ["",
               "The fixed point of the sum on the lattice alone (`tools/planar_compression.py`: "
               "the summed density over the true one; in brackets the eigenvalue ratio of the "
               "kernel-weighted second moment of the neighbours' offsets, 1 for a support that "
