@@ -144,6 +144,12 @@ void PairSPHRiemann::update_kernel_factors()
   const int dim = kernel_dim ? kernel_dim : domain->dimension;
   const double *diameter = states->diameter;    // the kernel's, a D
   double *store = factor_store->vstore;
+  // no kernel larger than the largest particle's D: the one reach of bins and ghosts, which
+  // follows the largest kernel, stays what it would be without the factors
+  double largest = 0.0, largest_all = 0.0;
+  for (int ii = 0; ii < list->inum; ii++)
+    largest = std::max(largest, particle_diameter(list->ilist[ii]));
+  MPI_Allreduce(&largest, &largest_all, 1, MPI_DOUBLE, MPI_MAX, world);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const double a = kernel_factor_of(i);
@@ -153,7 +159,7 @@ void PairSPHRiemann::update_kernel_factors()
                                    : kernel_value<3>(0.0, h, kernel_shape);
     const double next = next_kernel_factor(neighbourhood_factor(sums, w_self, a),
                                            moment_ratio(sums, dim), lopsidedness(sums, h));
-    store[i] = next;
+    store[i] = std::max(1.0, std::min(next, largest_all / particle_diameter(i)));
   }
 }
 

@@ -381,9 +381,9 @@ void PairSPHRiemann::resolve_method()
                  strength_on ? " (a material here has a shear modulus G)" : "");
     // gases in 2D and 3D, spacing sparsest: the kernel follows the sparsest spacing where a
     // planar compression leaves the support one row or plane only (core/kernel_sampling.h);
-    // not the default yet: on LAMMPS's shock2d tube the free ends, stretched along x, take
-    // it up too, and the one reach of bins and ghosts that follows the largest kernel costs
-    // every particle (2.4x the loop time at s = 1, doc/validation.md section 18)
+    // the default in 2D (the planar wakes within 1-2 %, the 2D Sedov blast's density L1
+    // 0.167 -> 0.097); in 3D spacing mean (the 3D Sedov blast's L1 rose 0.320 -> 0.390 with
+    // it, and the default fcc lattice's bias is 1-2 %: doc/validation.md section 18)
     const bool summed = !strength_on && !liquid_muscl;
     if (spacing_choice == 1 && !(summed && dim > 1))
       error->all(FLERR,
@@ -391,7 +391,7 @@ void PairSPHRiemann::resolve_method()
                  "density where its support misses a direction: it needs method muscl with a gas "
                  "scene and a 2d or 3d kernel{}",
                  dim > 1 ? " (a material here is not an ideal gas)" : " (the kernel is 1d)");
-    kernel_sampling_on = summed && dim > 1 ? given_or(spacing_choice, 0) : 0;
+    kernel_sampling_on = summed && dim > 1 ? given_or(spacing_choice, dim == 2 ? 1 : 0) : 0;
     limiter = given_or(limiter_choice, static_cast<int>(Limiter::VAN_LEER));
     if (!strength_on && artificial_stress_choice > 0.0)
       error->all(FLERR,

@@ -65,8 +65,7 @@ inline void add_sample(double *sums, const double *r, double w, double a_j, doub
 // (2D) or in a plane (3D); 0 without neighbours
 inline double moment_ratio(const double *sums, int dim)
 {
-  const double xx = sums[4], yy = sums[5], zz = sums[6], xy = sums[7], xz = sums[8],
-               yz = sums[9];
+  const double xx = sums[4], yy = sums[5], zz = sums[6], xy = sums[7], xz = sums[8], yz = sums[9];
   if (dim == 2) {
     const double mean = 0.5 * (xx + yy);
     const double half = std::sqrt(0.25 * (xx - yy) * (xx - yy) + xy * xy);
@@ -106,7 +105,8 @@ struct KernelSampling {
   double ratio_low = 0.7;       // grow a below this moment ratio
   double ratio_high = 0.95;     // shrink it above this one
   double lopsided = 0.2;        // a support this lopsided is at a surface: no growth
-  double growth_step = 0.05;    // relative change of a per step
+  double ramp = 0.05;           // the rates reach their full size this far past each bound
+  double growth_step = 0.05;    // relative change of a per step, at full rate
   double largest = 2.0;         // a <= largest
 };
 
@@ -120,15 +120,16 @@ inline double neighbourhood_factor(const double *sums, double w_self, double a_s
 }
 
 // the factor a of the next step from the neighbourhood's mean factor, this step's moment
-// ratio and lopsidedness
+// ratio and lopsidedness: a continuous function of them (the rates ramp in over RAMP past each
+// bound), so that round-off in the sums (the order of a sum over ranks) changes a by round-off
+// and not by a step's worth
 inline double next_kernel_factor(double a_mean, double ratio, double lopsided,
                                  const KernelSampling &k = KernelSampling())
 {
-  double a = a_mean;
-  if (ratio < k.ratio_low && lopsided < k.lopsided)
-    a = a_mean * (1.0 + k.growth_step);
-  else if (ratio > k.ratio_high)
-    a = a_mean / (1.0 + k.growth_step);
+  const double grow = std::clamp((k.ratio_low - ratio) / k.ramp, 0.0, 1.0) *
+      std::clamp((k.lopsided - lopsided) / k.ramp, 0.0, 1.0);
+  const double shrink = std::clamp((ratio - k.ratio_high) / k.ramp, 0.0, 1.0);
+  const double a = a_mean * (1.0 + k.growth_step * grow) / (1.0 + k.growth_step * shrink);
   return std::clamp(a, 1.0, k.largest);
 }
 

@@ -1,8 +1,9 @@
 """Section 18: planar strong shocks on 2D and 3D lattices (examples/planar-shock): the summed
-density the default reads in a planar shock's wake, held to x by fix setforce (LAMMPS's
-shock2d tube) or free, against the density the particles' spacing gives there, with the
-default and with `spacing sparsest` (core/kernel_sampling.h); the analysis of
-tools/planar_compression.py; what the option costs on LAMMPS's shock2d tube."""
+density in a planar shock's wake, held to x by fix setforce (LAMMPS's shock2d tube) or free,
+against the density the particles' spacing gives there, with `spacing mean` and with
+`spacing sparsest` (core/kernel_sampling.h, the 2D default); the analysis of
+tools/planar_compression.py; what the option costs on LAMMPS's shock2d tube and does to the
+Sedov blasts of section 16."""
 
 import json
 import os
@@ -20,7 +21,7 @@ CASES = (("noh", "Noh: cold gas at u = +1 | -1, gamma 5/3, t = 30 (compression 4
                    "(compression 6)"))
 LATTICES = ("sq", "hex", "sc", "fcc")
 HOLDS = ("yes", "no")
-VARIANTS = (("default", ""), ("spacing sparsest", "spacing sparsest"))
+VARIANTS = (("spacing mean", "spacing mean"), ("spacing sparsest", "spacing sparsest"))
 ANALYSED = (0.25, 1.58, 3.0, 4.0, 6.0)    # 0.25: a 4x stretch along x
 
 
@@ -53,8 +54,8 @@ def plot(profiles):
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     for ax, case in zip(axes, ("noh", "toro3")):
-        for (label, style) in (("default, held by setforce", "."), ("default, free", "x"),
-                               ("spacing sparsest, held", "+")):
+        for (label, style) in (("spacing mean, held by setforce", "."),
+                               ("spacing mean, free", "x"), ("spacing sparsest, held", "+")):
             path = profiles.get((case, label))
             if path is None:
                 continue
@@ -72,7 +73,7 @@ def plot(profiles):
     return save_figure(fig, "planar_shock.png")
 
 
-def span(results, case, lattices, hold, variant="default", key="plateau_summed"):
+def span(results, case, lattices, hold, variant="spacing mean", key="plateau_summed"):
     """'a to b %' (or 'a %'): the range of (KEY - 1) in per cent over LATTICES' runs."""
     values = sorted(100.0 * (results[(case, l, hold, variant)][key] - 1.0) for l in lattices
                     if results.get((case, l, hold, variant)))
@@ -85,17 +86,17 @@ def span(results, case, lattices, hold, variant="default", key="plateau_summed")
 def kept_planes(results):
     """', and the 3D lattices keep their planes when free (free and held agree to 1e-3)' where
     they do, else ''."""
-    same = [abs(results[(c, l, "no", "default")]["plateau_summed"]
-                - results[(c, l, "yes", "default")]["plateau_summed"]) < 1.0e-3
+    same = [abs(results[(c, l, "no", "spacing mean")]["plateau_summed"]
+                - results[(c, l, "yes", "spacing mean")]["plateau_summed"]) < 1.0e-3
             for c, _ in CASES for l in ("sc", "fcc")
-            if results.get((c, l, "no", "default")) and results.get((c, l, "yes", "default"))]
+            if results.get((c, l, "no", "spacing mean")) and results.get((c, l, "yes", "spacing mean"))]
     if same and all(same):
         return "; the 3D lattices keep their planes when free (free and held agree to 1e-3)"
     return ""
 
 
 def shock2d_cost(tmp):
-    """LAMMPS's shock2d tube at s = 1 with the default and with spacing sparsest: (label,
+    """LAMMPS's shock2d tube at s = 1 with spacing mean and with spacing sparsest: (label,
     L1 rho / 0.75 with the lattice's jump, loop time) each."""
     source = os.environ["LAMMPS_SOURCE_DIR"]
     dat = shock_tube.exact_solution_dat(source)
@@ -109,7 +110,7 @@ def shock2d_cost(tmp):
 
 
 def sedov_rows(tmp):
-    """The Sedov blasts of section 16 (2D hex n = 101, 3D fcc n = 31) with the default and
+    """The Sedov blasts of section 16 (2D hex n = 101, 3D fcc n = 31) with spacing mean and
     with spacing sparsest: table rows."""
     rows = []
     for dim, n, lattice in ((2, 101, "hex"), (3, 31, "fcc")):
@@ -139,9 +140,9 @@ def section(tmp):
                         rows.append("| %s | %s | %s | %s | stopped at step %d: %s | | | | |"
                                     % (label + (steps, where.replace("|", "/")[:160])))
                         continue
-                    if lattice == "sq" and (variant == "default" or hold == "yes"):
+                    if lattice == "sq" and (variant == "spacing mean" or hold == "yes"):
                         profiles[(case, "%s, %s" % (variant, "held by setforce"
-                                                    if variant == "default" and hold == "yes"
+                                                    if variant == "spacing mean" and hold == "yes"
                                                     else "held" if hold == "yes" else "free"))
                                  ] = where
                     rows.append("| %s | %s | %s | %s | %.4f | %.4f | %.4f | %+.2f | %.3g |" % (
@@ -162,13 +163,13 @@ def section(tmp):
     spacing = sorted(abs(r["plateau_spacing"] - 1.0) for r in done)
     offsets = sorted(abs(r["shock_offset"]) for r in done)
     scatter_free = sorted(r["plateau_scatter"] for (c, l, h, v), r in results.items()
-                          if r and h == "no" and l in ("sq", "hex") and v == "default")
+                          if r and h == "no" and l in ("sq", "hex") and v == "spacing mean")
     cost = shock2d_cost(tmp)
     blasts = sedov_rows(tmp)
     lines = ["## 18. Planar strong shocks on 2D and 3D lattices (`examples/planar-shock`)", "",
              "A planar shock of compression c leaves a lattice squeezed along x only: spacing "
              "1/c along the flow, the rows (2D) or planes (3D) across it where they were. The "
-             "summed density (method muscl, the defaults) uses h = eta D with D = (m/rho)^(1/d) "
+             "summed density (method muscl) with `spacing mean` uses h = eta D with D = (m/rho)^(1/d) "
              "(B.1), which shrinks as c^(-1/d), while the rows across do not come closer: past "
              "c ~ 3 on the 2D lattices the support 2h stops reaching the next row, and the sum "
              "reads the particle's own row as if it filled the plane, whose fixed point with "
@@ -176,7 +177,7 @@ def section(tmp):
              "The cases: " + "; ".join("`%s`: %s" % c for c in CASES) + ", on the lattices sq, "
              "hex (2D, kernel (47) at eta 1.2) and sc, fcc (3D, Wendland C2 at eta 1.4), "
              "periodic 4 cells across, density 1 (spacing ~1), each held to x by `fix setforce "
-             "NULL 0 0` (hold yes: LAMMPS's shock2d tube) or free (hold no), with the defaults "
+             "NULL 0 0` (hold yes: LAMMPS's shock2d tube) or free (hold no), with `spacing mean` "
              "and with `spacing sparsest` (core/kernel_sampling.h: each particle's kernel "
              "diameter a D grows where the eigenvalue ratio of its neighbours' second moment "
              "falls below 0.7, away from free surfaces). Measured by `tools/planar_report.py` "
@@ -192,7 +193,7 @@ def section(tmp):
              "The particles' spacing carries the exact compression (the spacing column: within "
              "%.1f %% of it in every run, the shock within %.2f columns of its place): SPH moves "
              "the mass with the particles, and the Rankine-Hugoniot jump comes out right. What "
-             "is off with the defaults is the sum that reads it. Held in rows, the 2D lattices "
+             "is off with `spacing mean` is the sum that reads it. Held in rows, the 2D lattices "
              "read %s at compression 4 (noh) and %s at 6 (toro3), the 3D ones %s and %s. Free "
              "2D particles leave their squeezed rows in the wake, and the mean comes to %s "
              "(noh) and %s (toro3), with a scatter of %.0f-%.0f %%%s. The wake's pressure is "
@@ -217,11 +218,13 @@ def section(tmp):
     if stops:
         lines += ["", "Stopped (the error in the table): %s." % "; ".join(stops)]
     lines += ["",
-              "Why it is not the default yet: on LAMMPS's shock2d tube (s = 1, in.shock2d) the "
-              "free ends expanding into vacuum stretch the rows along x, which reads the same "
-              "bias as a compression across (c = 0.25 and 4 in the lattice table below), and "
-              "the option enlarges their kernels too; the one reach of bins and ghosts follows "
-              "the largest kernel and costs every particle. L1(rho)/0.75 and loop time:", "",
+              "The default: `spacing sparsest` with the 2D kernel, `spacing mean` with the 3D "
+              "one. No kernel passes the largest "
+              "particle's D: on LAMMPS's shock2d tube (s = 1, in.shock2d) the free ends "
+              "expanding into vacuum stretch the rows along x, which reads the bias of a "
+              "compression across (c = 0.25 and 4 in the lattice table below), and the one "
+              "reach of bins and ghosts, which follows the largest kernel, would cost every "
+              "particle. L1(rho)/0.75 and loop time:", "",
               "| pair keywords | L1 rho / 0.75 | loop s |", "|---|---|---|"] + [
               "| %s | %.5f | %.3f |" % row for row in cost] + ["",
               "And on the Sedov blasts of section 16 (`examples/sedov`, the measures of "
@@ -237,7 +240,7 @@ def section(tmp):
               "the summed density over the true one; in brackets the eigenvalue ratio of the "
               "kernel-weighted second moment of the neighbours' offsets, 1 for a support that "
               "samples every direction alike, and the factor on h that brings the sum within "
-              "1 %; c < 1 a stretch along x) matches the default's runs held in rows:", "",
+              "1 %; c < 1 a stretch along x) matches the runs held in rows with `spacing mean`:", "",
               "| lattice | kernel, eta | " + " | ".join("c = %g" % c for c in ANALYSED) + " |",
               "|---|---|" + "---|" * len(ANALYSED)] + analysis + ["",
               "Regenerate: `tools/validate --only planar` (one case: `tools/lmp -in "

@@ -23,8 +23,7 @@ TEST(KernelSampling, SquareAndCubicShellsSampleEveryDirection)
   // the nearest shells of the square and simple cubic lattices: T is a multiple of I
   const auto square = sums_of({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}});
   EXPECT_NEAR(moment_ratio(square.data(), 2), 1.0, 1e-15);
-  const auto cubic =
-      sums_of({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}});
+  const auto cubic = sums_of({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}});
   EXPECT_NEAR(moment_ratio(cubic.data(), 3), 1.0, 1e-15);
   EXPECT_NEAR(lopsidedness(cubic.data(), 1.0), 0.0, 1e-15);
 }
@@ -66,12 +65,28 @@ TEST(KernelSampling, AFreeSurfaceIsLopsided)
 TEST(KernelSampling, FactorGrowsWhereTheSupportMissesADirectionAndReturnsToOne)
 {
   const KernelSampling k;
-  EXPECT_DOUBLE_EQ(next_kernel_factor(1.0, 0.0, 0.0, k), 1.0 + k.growth_step);
+  const double full = 1.0 + k.growth_step;
+  EXPECT_DOUBLE_EQ(next_kernel_factor(1.0, 0.0, 0.0, k), full);
   EXPECT_DOUBLE_EQ(next_kernel_factor(1.0, 0.0, 0.5, k), 1.0);    // lopsided: no growth
   EXPECT_DOUBLE_EQ(next_kernel_factor(1.3, 0.8, 0.0, k), 1.3);    // in the band: stays
-  EXPECT_DOUBLE_EQ(next_kernel_factor(1.3, 1.0, 0.0, k), 1.3 / (1.0 + k.growth_step));
+  EXPECT_DOUBLE_EQ(next_kernel_factor(1.3, 1.0, 0.0, k), 1.3 / full);
   EXPECT_DOUBLE_EQ(next_kernel_factor(1.01, 1.0, 0.0, k), 1.0);    // never below 1
   EXPECT_DOUBLE_EQ(next_kernel_factor(k.largest, 0.0, 0.0, k), k.largest);
+  // half-way into the ramp below ratio_low: half the rate
+  EXPECT_DOUBLE_EQ(next_kernel_factor(1.0, k.ratio_low - 0.5 * k.ramp, 0.0, k),
+                   1.0 + 0.5 * k.growth_step);
+}
+
+TEST(KernelSampling, FactorIsContinuousInTheRatioAndTheLopsidedness)
+{
+  // round-off in the sums moves a by round-off: no jump anywhere, in particular at the bounds
+  const KernelSampling k;
+  for (double ratio = 0.0; ratio <= 1.0; ratio += 0.01)
+    for (double lop = 0.0; lop <= 0.5; lop += 0.01) {
+      const double a = next_kernel_factor(1.2, ratio, lop, k);
+      EXPECT_NEAR(next_kernel_factor(1.2, ratio + 1e-12, lop, k), a, 1e-9);
+      EXPECT_NEAR(next_kernel_factor(1.2, ratio, lop + 1e-12, k), a, 1e-9);
+    }
 }
 
 TEST(KernelSampling, NeighbourhoodFactorIsTheKernelWeightedMean)

@@ -19,9 +19,9 @@ import planar_compression
 from conftest import run_example
 
 
-def run_planar(tmp_path, case, lattice, hold):
+def run_planar(tmp_path, case, lattice, hold, extra=""):
     done = run_example("planar-shock/in.planar", tmp_path, "case", case, "lattice", lattice,
-                       "hold", hold)
+                       "hold", hold, "extra", extra)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     return json.loads((tmp_path / f"planar_{case}_{lattice}_hold{hold}.json").read_text())
 
@@ -51,13 +51,14 @@ def test_one_row_sum_has_its_closed_form():
 
 
 def test_planar_noh_keeps_the_compression_in_the_positions(tmp_path):
-    """Noh on a square lattice held in rows: the particles' spacing gives the exact shocked
-    density 4 to 2 % (the plateau's ends and the wall-heated centre are excluded by the
-    report's margin; its scatter is the rest) and the shock is where the exact one is, to a
-    column (a captured shock's centre); the summed density's mean is the lattice fixed
-    point of tools/planar_compression.py at c = 4 to 2 % (the rows stay exactly square when
-    held: the run's bias is the lattice's)."""
-    m = run_planar(tmp_path, "noh", "sq", "yes")
+    """Noh on a square lattice held in rows, with the kernel following the mean spacing
+    (spacing mean: the 3D default, and the 2D one before spacing sparsest): the particles'
+    spacing gives the exact shocked density 4 to 2 % (the plateau's ends and the wall-heated
+    centre are excluded by the report's margin; its scatter is the rest) and the shock is
+    where the exact one is, to a column (a captured shock's centre); the summed density's
+    mean is the lattice fixed point of tools/planar_compression.py at c = 4 to 2 % (the rows
+    stay exactly square when held: the run's bias is the lattice's)."""
+    m = run_planar(tmp_path, "noh", "sq", "yes", "spacing mean")
     assert m["plateau_spacing"] == pytest.approx(1.0, abs=0.02), m
     assert abs(m["shock_offset"]) <= 1.0, m
     lattice_bias, _ = planar_compression.summed_density("sq", 4.0)
@@ -88,7 +89,7 @@ atom_modify map array
 dimension 2
 boundary s p p
 lattice sq 1.0
-region box block -20 21 0 4 -0.1 0.1 units box
+region box block -60 61 0 4 -0.1 0.1 units box
 create_box 1 box
 create_atoms 1 box
 region right block 0.25 EDGE EDGE EDGE EDGE EDGE units box
