@@ -59,7 +59,8 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     stress_rates(nullptr), transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr),
     entropy_store(nullptr), integrated_groupbit(0), entropy_states(nullptr),
     entropy_factor(nullptr), entropy_rate(nullptr), factor_store(nullptr), kernel_factors(nullptr),
-    sampling_sums(nullptr), density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
+    sampling_sums(nullptr), sampling_pass(false), density_sums(nullptr), wall_sums(nullptr),
+    list_state(nullptr)
 {
   set_defaults();
   strength_on = 0;
@@ -558,6 +559,8 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
     if (update->setupflag) passes = setup_at_start() ? DENSITY_SETUP_PASSES : 0;
     if (volume_entropy) prepare_volume_weights(nall);
     for (int pass = 0; pass < passes; pass++) {
+      // spacing sparsest: the sums of the step's last pass give the next step's factors
+      sampling_pass = kernel_sampling_on && !update->setupflag && pass == passes - 1;
       double change;
       if (volume_entropy)
         change = planar ? sum_density<DIM, DIM == 2, true>() : sum_density<DIM, false, true>();

@@ -231,6 +231,7 @@ class PairSPHRiemann : public Pair {
   class FixStoreAtom *factor_store;
   double *kernel_factors;
   double **sampling_sums;
+  bool sampling_pass;    // the density pass that takes the sampling sums: the last of a step
   void share_kernel_factors(int nall);
   void take_data_kernel_factors();
   void update_kernel_factors();

@@ -55,7 +55,7 @@ template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_densit
   double *rho = atom->rho;    // the diameters of the last density are set already
   if (nall > 0) memset(density_sums, 0, sizeof(double) * nall);
   // spacing sparsest: the sampling sums of each particle's neighbours (core/kernel_sampling.h)
-  double **sampling = sampling_sums;
+  double **sampling = sampling_pass ? sampling_sums : nullptr;
   if (sampling && nall > 0) memset(&sampling[0][0], 0, sizeof(double) * SAMPLING_COLUMNS * nall);
 
   // the kernel shape a constant of the loop (callgrind: the run-time choice inside it cost
