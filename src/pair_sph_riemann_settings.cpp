@@ -382,7 +382,7 @@ void PairSPHRiemann::resolve_method()
     // gases in 2D and 3D, spacing sparsest: the kernel follows the sparsest spacing where a
     // planar compression leaves the support one row or plane only (core/kernel_sampling.h);
     // the default in 2D (the planar wakes within 1-2 %, the 2D Sedov blast's density L1
-    // 0.167 -> 0.097); in 3D spacing mean (the 3D Sedov blast's L1 rose 0.320 -> 0.390 with
+    // 0.167 -> 0.097); in 3D spacing mean (the 3D Sedov blast's L1 rose 0.320 -> 0.379 with
     // it, and the default fcc lattice's bias is 1-2 %: doc/validation.md section 18)
     const bool summed = !strength_on && !liquid_muscl;
     if (spacing_choice == 1 && !(summed && dim > 1))

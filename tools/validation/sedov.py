@@ -153,10 +153,14 @@ def section(tmp):
                        c["density_l1"], w["loop"], c["loop"], w["loop"] / c["loop"]))
     lines += ["", "Front radius error against resolution: 2D hex %s, 3D fcc %s; the shell peak "
               "(exact 4): 2D %s, 3D %s. A captured shock is a few particles wide, so at the "
-              "3D resolutions a laptop runs the peak is spread to half its height. The "
+              "3D resolutions a laptop runs the peak is spread to half its height. In 3D the "
               "particles on the lattice's rows through the origin form spikes ahead of the "
-              "front (the densest particle; on a square lattice the rows are the axes and the "
-              "spikes larger: hence the hex and fcc defaults of the example). The paper's "
+              "front (the densest particle; on the simple cubic lattice the rows are the axes "
+              "and the spikes larger: hence the fcc default of the example): the radial "
+              "compression squeezes them as a planar one does, and the support stops reaching "
+              "the rows beside them (section 18). In 2D the default `spacing sparsest` widens "
+              "those kernels, and the densest particle stays below the exact peak (section 18 "
+              "runs n = 101 with `spacing mean` too). The paper's "
               "scheme (`method paper`, continuity (14)) lets the central particles' density, "
               "and so their diameters, run away until the reach they need can no longer be "
               "binned or listed (the error in the table).%s" % (front2, front3, peak2, peak3, kernels), ""]
