@@ -59,8 +59,7 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     stress_rates(nullptr), transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr),
     entropy_store(nullptr), integrated_groupbit(0), entropy_states(nullptr),
     entropy_factor(nullptr), entropy_rate(nullptr), factor_store(nullptr), kernel_factors(nullptr),
-    sampling_sums(nullptr), sampling_pass(false), density_sums(nullptr), wall_sums(nullptr),
-    list_state(nullptr)
+    sampling_sums(nullptr), density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
 {
   set_defaults();
   strength_on = 0;
@@ -560,17 +559,20 @@ template <int DIM> void PairSPHRiemann::compute_passes(int nall, bool viscous)
     if (volume_entropy) prepare_volume_weights(nall);
     for (int pass = 0; pass < passes; pass++) {
       // spacing sparsest: the sums of the step's last pass give the next step's factors
-      sampling_pass = kernel_sampling_on && !update->setupflag && pass == passes - 1;
+      const bool sampled = kernel_sampling_on && !update->setupflag && pass == passes - 1;
       double change;
       if (volume_entropy)
-        change = planar ? sum_density<DIM, DIM == 2, true>() : sum_density<DIM, false, true>();
+        change = planar ? sum_density<DIM, DIM == 2, true>(sampled)
+                        : sum_density<DIM, false, true>(sampled);
       else
-        change = planar ? sum_density<DIM, DIM == 2, false>() : sum_density<DIM, false, false>();
+        change = planar ? sum_density<DIM, DIM == 2, false>(sampled)
+                        : sum_density<DIM, false, false>(sampled);
       compute_diameters<DIM>(nall);
       if (update->setupflag && change <= 1.0e-15) break;
     }
     if (volume_entropy) prepare_entropy_rates(nall);
-    if (kernel_sampling_on && passes > 0 && !update->setupflag) update_kernel_factors();
+    if constexpr (DIM > 1)
+      if (kernel_sampling_on && passes > 0 && !update->setupflag) update_kernel_factors<DIM>();
   }
   compute_particle_states(nall);    // pressure, impedance (and T) of the density in use
   if (fluid_walls()) extrapolate_wall_pressures<DIM>();

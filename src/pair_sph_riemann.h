@@ -231,10 +231,9 @@ class PairSPHRiemann : public Pair {
   class FixStoreAtom *factor_store;
   double *kernel_factors;
   double **sampling_sums;
-  bool sampling_pass;    // the density pass that takes the sampling sums: the last of a step
   void share_kernel_factors(int nall);
   void take_data_kernel_factors();
-  void update_kernel_factors();
+  template <int DIM> void update_kernel_factors();
   bool keep_supported_pairs() const { return reconstruct() && mechanics_on && !strength_on; }
   // a 2d kernel in a 2d simulation (z = 0 for every atom): the passes that take x and y only
   bool in_plane() const;
@@ -263,7 +262,8 @@ class PairSPHRiemann : public Pair {
   void apply_plane_stress();
   void grow_per_atom_arrays();
   template <int DIM, bool FIELDS, bool PLANAR, bool BODIES = false> void compute_gradients();
-  template <int DIM, bool PLANAR, bool WEIGHTED> double sum_density();
+  // SAMPLED: spacing sparsest's sampling sums are taken in this pass
+  template <int DIM, bool PLANAR, bool WEIGHTED> double sum_density(bool sampled);
   double *density_sums;    // density summation: sum_j W_ij of each particle
   bool walls_on() const { return !wall_types.empty(); }
   // fluids: the wall pass extrapolates the wall pressures; solids: each wall particle takes

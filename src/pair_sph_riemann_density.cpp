@@ -27,7 +27,6 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "domain.h"
 #include "fix_store_atom.h"
 #include "force.h"
 #include "neigh_list.h"
@@ -44,7 +43,7 @@ using namespace RiemannSPH;
 // returns the largest relative change of an owned density (over all ranks); PLANAR: a 2d
 // simulation (z = 0), the distances from x and y; WEIGHTED: volume entropy, each neighbour
 // counted by its weight (core/volume_weights.h) instead of 1
-template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_density()
+template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_density(bool sampled)
 {
   const double *diameter = states->diameter;
   const int nlocal = atom->nlocal;
@@ -55,7 +54,7 @@ template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_densit
   double *rho = atom->rho;    // the diameters of the last density are set already
   if (nall > 0) memset(density_sums, 0, sizeof(double) * nall);
   // spacing sparsest: the sampling sums of each particle's neighbours (core/kernel_sampling.h)
-  double **sampling = sampling_pass ? sampling_sums : nullptr;
+  double **sampling = sampled ? sampling_sums : nullptr;
   if (sampling && nall > 0) memset(&sampling[0][0], 0, sizeof(double) * SAMPLING_COLUMNS * nall);
 
   // the kernel shape a constant of the loop (callgrind: the run-time choice inside it cost
@@ -115,14 +114,14 @@ template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_densit
   return change_all;
 }
 
-template double PairSPHRiemann::sum_density<1, false, false>();
-template double PairSPHRiemann::sum_density<2, false, false>();
-template double PairSPHRiemann::sum_density<2, true, false>();
-template double PairSPHRiemann::sum_density<3, false, false>();
-template double PairSPHRiemann::sum_density<1, false, true>();
-template double PairSPHRiemann::sum_density<2, false, true>();
-template double PairSPHRiemann::sum_density<2, true, true>();
-template double PairSPHRiemann::sum_density<3, false, true>();
+template double PairSPHRiemann::sum_density<1, false, false>(bool);
+template double PairSPHRiemann::sum_density<2, false, false>(bool);
+template double PairSPHRiemann::sum_density<2, true, false>(bool);
+template double PairSPHRiemann::sum_density<3, false, false>(bool);
+template double PairSPHRiemann::sum_density<1, false, true>(bool);
+template double PairSPHRiemann::sum_density<2, false, true>(bool);
+template double PairSPHRiemann::sum_density<2, true, true>(bool);
+template double PairSPHRiemann::sum_density<3, false, true>(bool);
 
 /* ----------------------------------------------------------------------
    spacing sparsest (core/kernel_sampling.h): each particle's factor a on
@@ -139,9 +138,8 @@ void PairSPHRiemann::share_kernel_factors(int nall)
   comm->forward_comm(this, 1);
 }
 
-void PairSPHRiemann::update_kernel_factors()
+template <int DIM> void PairSPHRiemann::update_kernel_factors()
 {
-  const int dim = kernel_dim ? kernel_dim : domain->dimension;
   const double *diameter = states->diameter;    // the kernel's, a D
   double *store = factor_store->vstore;
   // no kernel larger than the largest particle's D: the one reach of bins and ghosts, which
@@ -155,13 +153,15 @@ void PairSPHRiemann::update_kernel_factors()
     const double a = kernel_factor_of(i);
     const double *sums = sampling_sums[i];
     const double h = smoothing * diameter[i];
-    const double w_self = dim == 2 ? kernel_value<2>(0.0, h, kernel_shape)
-                                   : kernel_value<3>(0.0, h, kernel_shape);
-    const double next = next_kernel_factor(neighbourhood_factor(sums, w_self, a),
-                                           moment_ratio(sums, dim), lopsidedness(sums, h));
-    store[i] = std::max(1.0, std::min(next, largest_all / particle_diameter(i)));
+    const double next =
+        next_kernel_factor(neighbourhood_factor(sums, kernel_value<DIM>(0.0, h, kernel_shape), a),
+                           moment_ratio(sums, DIM), lopsidedness(sums, h));
+    store[i] = std::min(next, largest_all / particle_diameter(i));    // >= 1: i is no larger
   }
 }
+
+template void PairSPHRiemann::update_kernel_factors<2>();
+template void PairSPHRiemann::update_kernel_factors<3>();
 
 /* ----------------------------------------------------------------------
    volume entropy (core/volume_weights.h): the weights of this force call,

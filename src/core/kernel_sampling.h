@@ -20,8 +20,8 @@
    lopsided, and no enlargement finds neighbours there).  Each particle
    carries a factor a >= 1 on its diameter in the kernel (h_ij = eta (a_i
    D_i + a_j D_j) / 2): where the ratio is below ratio_low and the support
-   is not lopsided, a grows by growth_step per step; above ratio_high it
-   shrinks by the same back towards 1; in between it stays; each step
+   is not lopsided, a grows by up to growth_step per step; above ratio_high
+   it shrinks by as much back towards 1; in between it stays; each step
    starts from the kernel-weighted mean of the neighbourhood's a, so that a
    stays a smooth field.  On the square lattice the sum is within 1-3 % of
    the true density where the ratio has risen to 0.7 (a = 1.3 at
