@@ -32,6 +32,13 @@ def inverse_norm(dim, h):
     return {1: 1.0 / (1.5 * h), 2: 1.0 / (0.7 * math.pi * h * h), 3: 1.0 / (math.pi * h ** 3)}[dim]
 
 
+def wendland_inverse_norm(dim, h):
+    """The normalisation of the Wendland C2 kernel of support 2h (src/core/kernel.h):
+    (1 - q)^n (1 + n q), q = r / (2h), times 5/(8h) (1D), 7/(4 pi h^2) (2D), 21/(16 pi h^3) (3D)."""
+    return {1: 5.0 / (8.0 * h), 2: 7.0 / (4.0 * math.pi * h * h),
+            3: 21.0 / (16.0 * math.pi * h ** 3)}[dim]
+
+
 def shape_derivative(phi):
     """N dW/dphi of eq. (47)."""
     if phi < 1.0:

@@ -45,8 +45,7 @@ def kernel_radial(shape, dim, h):
         return (lambda r: norm / h * first(r / h)), (lambda r: norm / h ** 2 * second(r / h))
     # Wendland C2: (1-q)^n (1+nq), q = r/(2h), n = 3 (1D) or 4 (2D, 3D); its derivatives in q
     # are -n(n+1) q (1-q)^(n-1) and -n(n+1) [(1-q)^(n-1) - (n-1) q (1-q)^(n-2)]
-    norm = {1: 5.0 / (8.0 * h), 2: 7.0 / (4.0 * math.pi * h * h),
-            3: 21.0 / (16.0 * math.pi * h ** 3)}[dim]
+    norm = kernel_moments.wendland_inverse_norm(dim, h)
     n = 3 if dim == 1 else 4
     c = n * (n + 1)
 

@@ -40,8 +40,7 @@ def kernel_value(shape, dim, r, h):
                      np.where(q < 2.0, 0.25 * (2.0 - q) ** 3, 0.0))
         return kernel_moments.inverse_norm(dim, h) * w
     q = r / (2.0 * h)
-    norm = {2: 7.0 / (4.0 * math.pi * h * h), 3: 21.0 / (16.0 * math.pi * h ** 3)}[dim]
-    return norm * np.where(q < 1.0, (1.0 - q) ** 4 * (1.0 + 4.0 * q), 0.0)
+    return kernel_moments.wendland_inverse_norm(dim, h) * np.where(q < 1.0, (1.0 - q) ** 4 * (1.0 + 4.0 * q), 0.0)
 
 
 def lattice_offsets(kind, compression, span=9):
