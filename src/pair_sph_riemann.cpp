@@ -59,7 +59,8 @@ PairSPHRiemann::PairSPHRiemann(LAMMPS *lmp) :
     stress_rates(nullptr), transport_sums(nullptr), tensile_stress(nullptr), gradients(nullptr),
     entropy_store(nullptr), integrated_groupbit(0), entropy_states(nullptr),
     entropy_factor(nullptr), entropy_rate(nullptr), factor_store(nullptr), kernel_factors(nullptr),
-    sampling_sums(nullptr), density_sums(nullptr), wall_sums(nullptr), list_state(nullptr)
+    sampling_sums(nullptr), sampling_columns_allocated(0), density_sums(nullptr),
+    wall_sums(nullptr), list_state(nullptr)
 {
   set_defaults();
   strength_on = 0;
@@ -470,8 +471,12 @@ void PairSPHRiemann::grow_per_atom_arrays()
   keep(memory, entropy_factor, volume_entropy, grow, nmax, "pair:entropy_factor");
   keep(memory, entropy_rate, volume_entropy, grow, nmax, "pair:entropy_rate");
   keep(memory, kernel_factors, kernel_sampling_on, grow, nmax, "pair:kernel_factors");
-  keep(memory, sampling_sums, SAMPLING_COLUMNS, kernel_sampling_on, grow, nmax,
+  // rows of the kernel's dimensions: a new kernel dimension (pair_style again) reallocates them
+  if (sampling_sums && sampling_row_columns() != sampling_columns_allocated)
+    memory->destroy(sampling_sums);
+  keep(memory, sampling_sums, sampling_row_columns(), kernel_sampling_on, grow, nmax,
        "pair:sampling_sums");
+  sampling_columns_allocated = sampling_row_columns();
 }
 
 double PairSPHRiemann::memory_usage()
@@ -479,7 +484,7 @@ double PairSPHRiemann::memory_usage()
   double columns = (strain_rate ? 1 : 0) + (stress_rates ? STRESS_RATE_COLUMNS : 0) +
       (transport_sums ? 4 : 0) + (tensile_stress ? 6 : 0) + (gradients ? gradient_columns : 0) +
       (density_sums ? 1 : 0) + (wall_sums ? WALL_COLUMNS : 0) + LIST_STATE_COLUMNS +
-      (entropy_states ? 4 : 0) + (kernel_factors ? 1 + SAMPLING_COLUMNS : 0);
+      (entropy_states ? 4 : 0) + (kernel_factors ? 1 + sampling_row_columns() : 0);
   return Pair::memory_usage() + columns * nmax * sizeof(double) + states->memory_usage() +
       supported_pairs.capacity() * sizeof(SupportedPair) +
       supported_begin.capacity() * sizeof(int) + weighted.capacity() * sizeof(WeightedParticle);

@@ -177,7 +177,7 @@ class PairSPHRiemann : public Pair {
     ENTROPY_RATE,         // volume entropy: dA/dt (reverse, 1)
     WALL_PRESSURE,        // walls: the sums (reverse, 15), the pressure and normal (forward, 4)
     KERNEL_FACTOR,        // spacing sparsest: a (forward, 1)
-    SAMPLING              // spacing sparsest: the sampling sums (reverse, SAMPLING_COLUMNS)
+    SAMPLING              // spacing sparsest: the sampling sums (reverse, sampling_row_columns())
   };
   CommPayload comm_payload;
   int gradient_columns;    // columns of 'gradients' in use: 6 (correction) or GRADIENT_COLUMNS
@@ -231,6 +231,9 @@ class PairSPHRiemann : public Pair {
   class FixStoreAtom *factor_store;
   double *kernel_factors;
   double **sampling_sums;
+  int sampling_columns_allocated;    // columns of the rows of sampling_sums as allocated
+  // the columns of a row of sampling_sums: 7 with the 2d kernel, 11 with the 3d one
+  int sampling_row_columns() const;
   void share_kernel_factors(int nall);
   void take_data_kernel_factors();
   template <int DIM> void update_kernel_factors();

@@ -53,7 +53,7 @@ double **PairSPHRiemann::comm_array(int &columns) const
       columns = WALL_COLUMNS;
       return wall_sums;
     case CommPayload::SAMPLING:
-      columns = SAMPLING_COLUMNS;
+      columns = sampling_row_columns();
       return sampling_sums;
     default:
       columns = 1;

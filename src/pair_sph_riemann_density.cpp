@@ -53,30 +53,42 @@ template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_densit
   const double *rmass = atom->rmass;
   double *rho = atom->rho;    // the diameters of the last density are set already
   if (nall > 0) memset(density_sums, 0, sizeof(double) * nall);
-  // spacing sparsest: the sampling sums of each particle's neighbours (core/kernel_sampling.h)
-  double **sampling = sampled ? sampling_sums : nullptr;
-  if (sampling && nall > 0) memset(&sampling[0][0], 0, sizeof(double) * SAMPLING_COLUMNS * nall);
+  // spacing sparsest: the sampling sums of each particle's neighbours (core/kernel_sampling.h),
+  // rows of the kernel's dimensions (7 columns in 2D, 11 in 3D)
+  constexpr int sampling_dim = DIM == 3 ? 3 : 2;
+  constexpr int columns = sampling_columns<sampling_dim>();
+  if (sampled && nall > 0) memset(&sampling_sums[0][0], 0, sizeof(double) * columns * nall);
 
-  // the kernel shape a constant of the loop (callgrind: the run-time choice inside it cost
-  // the cubic default 4 % of this pass)
-  auto sum_pairs = [&](auto shape_constant) {
+  // the kernel shape and whether the pass samples constants of the loop (callgrind: the
+  // run-time choice of the shape inside it cost the cubic default 4 % of this pass)
+  auto sum_pairs = [&](auto shape_constant, auto sampled_constant) {
     constexpr KernelShape shape = decltype(shape_constant)::value;
+    constexpr bool SAMPLED = decltype(sampled_constant)::value;
+    double **sampling = sampling_sums;
+    const double *factors = kernel_factors;
+    // what i's neighbours share, held in locals: the stores to the sums of j could alias
+    // them, and the compiler would load them again for every pair
+    const double eta = smoothing, support_sq = kernel_support * kernel_support;
     for (int ii = 0; ii < list->inum; ii++) {
       const int i = list->ilist[ii];
       const int *jlist = list->firstneigh[i];
-      double ni = kernel_value<DIM>(0.0, smoothing * diameter[i], shape);
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int jnum = list->numneigh[i];
+      const double xi = x[i][0], yi = x[i][1], zi = x[i][2], di = diameter[i];
+      const double ai = SAMPLED ? factors[i] : 1.0;
+      double ni = kernel_value<DIM>(0.0, eta * di, shape);
+      double sampled_i[columns] = {};    // i's row, added once after its neighbours
+      for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
-        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
-        const double rsq = PLANAR ? dx * dx + dy * dy
-                                  : dx * dx + dy * dy + (x[j][2] - x[i][2]) * (x[j][2] - x[i][2]);
-        const double h = smoothing * pair_smoothing_length(diameter[i], diameter[j]);
-        if (rsq >= kernel_support * kernel_support * h * h) continue;
+        const double dx = x[j][0] - xi, dy = x[j][1] - yi;
+        const double dz = PLANAR ? 0.0 : x[j][2] - zi;
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        const double h = eta * pair_smoothing_length(di, diameter[j]);
+        if (rsq >= support_sq * h * h) continue;
         const double w = kernel_value<DIM>(std::sqrt(rsq), h, shape);
-        if (sampling) {
-          const double r[3] = {dx, dy, PLANAR ? 0.0 : x[j][2] - x[i][2]};
-          add_sample(sampling[i], r, w, kernel_factors[j]);
-          if (newton || j < nlocal) add_sample(sampling[j], r, w, kernel_factors[i], -1.0);
+        if constexpr (SAMPLED) {
+          const double r[3] = {dx, dy, dz};
+          add_sample<sampling_dim>(sampled_i, r, w, factors[j]);
+          if (newton || j < nlocal) add_sample<sampling_dim>(sampling[j], r, w, ai, -1.0);
         }
         if constexpr (WEIGHTED) {
           const PairVolumeWeights v = volume_weights_of(i, j);
@@ -88,17 +100,25 @@ template <int DIM, bool PLANAR, bool WEIGHTED> double PairSPHRiemann::sum_densit
         }
       }
       density_sums[i] += ni;
+      if constexpr (SAMPLED)
+        for (int k = 0; k < columns; k++) sampling[i][k] += sampled_i[k];
     }
   };
+  auto with_shape = [&](auto shape_constant) {
+    if (sampled)
+      sum_pairs(shape_constant, std::true_type{});
+    else
+      sum_pairs(shape_constant, std::false_type{});
+  };
   if (kernel_shape == KernelShape::WENDLAND)
-    sum_pairs(std::integral_constant<KernelShape, KernelShape::WENDLAND>{});
+    with_shape(std::integral_constant<KernelShape, KernelShape::WENDLAND>{});
   else
-    sum_pairs(std::integral_constant<KernelShape, KernelShape::CUBIC>{});
+    with_shape(std::integral_constant<KernelShape, KernelShape::CUBIC>{});
   comm_payload = CommPayload::DENSITY;
   if (newton) comm->reverse_comm(this, 1);
-  if (sampling && newton) {
+  if (sampled && newton) {
     comm_payload = CommPayload::SAMPLING;
-    comm->reverse_comm(this, SAMPLING_COLUMNS);
+    comm->reverse_comm(this, columns);
     comm_payload = CommPayload::DENSITY;
   }
   double change = 0.0;
@@ -130,6 +150,11 @@ template double PairSPHRiemann::sum_density<3, false, true>(bool);
    step's a from the sampling sums of the last pass
 ------------------------------------------------------------------------- */
 
+int PairSPHRiemann::sampling_row_columns() const
+{
+  return kernel_dim == 3 ? sampling_columns<3>() : sampling_columns<2>();
+}
+
 void PairSPHRiemann::share_kernel_factors(int nall)
 {
   for (int i = 0; i < atom->nlocal; i++) kernel_factors[i] = kernel_factor_of(i);
@@ -144,19 +169,23 @@ template <int DIM> void PairSPHRiemann::update_kernel_factors()
   double *store = factor_store->vstore;
   // no kernel larger than the largest particle's D: the one reach of bins and ghosts, which
   // follows the largest kernel, stays what it would be without the factors
+  // (the particle's D is the kernel's a D over its a, this step's: share_kernel_factors)
   double largest = 0.0, largest_all = 0.0;
-  for (int ii = 0; ii < list->inum; ii++)
-    largest = std::max(largest, particle_diameter(list->ilist[ii]));
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    largest = std::max(largest, diameter[i] / kernel_factors[i]);
+  }
   MPI_Allreduce(&largest, &largest_all, 1, MPI_DOUBLE, MPI_MAX, world);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    const double a = kernel_factor_of(i);
+    const double a = kernel_factors[i];
     const double *sums = sampling_sums[i];
     const double h = smoothing * diameter[i];
     const double next =
         next_kernel_factor(neighbourhood_factor(sums, kernel_value<DIM>(0.0, h, kernel_shape), a),
-                           moment_ratio(sums, DIM), lopsidedness(sums, h));
-    store[i] = std::min(next, largest_all / particle_diameter(i));    // >= 1: i is no larger
+                           moment_ratio<DIM>(sums), lopsidedness<DIM>(sums, h));
+    // >= 1 (to round-off): i is no larger than the largest
+    store[i] = std::max(1.0, std::min(next, largest_all * a / diameter[i]));
   }
 }
 

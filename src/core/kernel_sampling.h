@@ -40,59 +40,74 @@
 
 namespace RiemannSPH {
 
-// the sums of one particle over its neighbours j != i, a row of SAMPLING_COLUMNS doubles:
-// sum W (0), sum W r (the first moment, 1-3), sum W r (x) r (the second moment, xx yy zz xy
-// xz yz, 4-9), r = x_j - x_i, and sum W a_j (10, the neighbours' factors)
-constexpr int SAMPLING_COLUMNS = 11;
-
-// adds neighbour offset r with weight w and factor a_j to the sums; sign -1 adds the pair
-// seen from the other particle (-r)
-inline void add_sample(double *sums, const double *r, double w, double a_j, double sign = 1.0)
+// the sums of one particle over its neighbours j != i in DIM dimensions (2 or 3), a row of
+// sampling_columns<DIM>() doubles: sum W (0), sum W a_j (1, the neighbours' factors), sum W r
+// (the first moment, DIM columns from 2), sum W r (x) r (the second moment, xx yy xy in 2D,
+// xx yy zz xy xz yz in 3D), r = x_j - x_i; a 2D row has 7 columns, a 3D one 11
+template <int DIM> constexpr int sampling_columns()
 {
-  sums[10] += w * a_j;
-  sums[0] += w;
-  for (int k = 0; k < 3; k++) sums[1 + k] += sign * w * r[k];
-  sums[4] += w * r[0] * r[0];
-  sums[5] += w * r[1] * r[1];
-  sums[6] += w * r[2] * r[2];
-  sums[7] += w * r[0] * r[1];
-  sums[8] += w * r[0] * r[2];
-  sums[9] += w * r[1] * r[2];
+  return 2 + DIM + DIM * (DIM + 1) / 2;
 }
 
-// lambda_min / lambda_max of the second moment (a row as add_sample fills it) in DIM
-// dimensions (2: x, y; 3: x, y, z): 1 for isotropic sampling, 0 for neighbours on a line
-// (2D) or in a plane (3D); 0 without neighbours
-inline double moment_ratio(const double *sums, int dim)
+// adds neighbour offset r (DIM components used) with weight w and factor a_j to the sums;
+// sign -1 adds the pair seen from the other particle (-r)
+template <int DIM>
+inline void add_sample(double *sums, const double *r, double w, double a_j, double sign = 1.0)
 {
-  const double xx = sums[4], yy = sums[5], zz = sums[6], xy = sums[7], xz = sums[8], yz = sums[9];
-  if (dim == 2) {
+  static_assert(DIM == 2 || DIM == 3, "kernel sampling is 2D or 3D");
+  sums[0] += w;
+  sums[1] += w * a_j;
+  for (int k = 0; k < DIM; k++) sums[2 + k] += sign * w * r[k];
+  double *second = sums + 2 + DIM;
+  second[0] += w * r[0] * r[0];
+  second[1] += w * r[1] * r[1];
+  if constexpr (DIM == 2) {
+    second[2] += w * r[0] * r[1];
+  } else {
+    second[2] += w * r[2] * r[2];
+    second[3] += w * r[0] * r[1];
+    second[4] += w * r[0] * r[2];
+    second[5] += w * r[1] * r[2];
+  }
+}
+
+// lambda_min / lambda_max of the second moment (a row as add_sample<DIM> fills it): 1 for
+// isotropic sampling, 0 for neighbours on a line (2D) or in a plane (3D); 0 without neighbours
+template <int DIM> inline double moment_ratio(const double *sums)
+{
+  const double *second = sums + 2 + DIM;
+  if constexpr (DIM == 2) {
+    const double xx = second[0], yy = second[1], xy = second[2];
     const double mean = 0.5 * (xx + yy);
     const double half = std::sqrt(0.25 * (xx - yy) * (xx - yy) + xy * xy);
     return mean + half > 0.0 ? std::max(0.0, mean - half) / (mean + half) : 0.0;
+  } else {
+    const double xx = second[0], yy = second[1], zz = second[2];
+    const double xy = second[3], xz = second[4], yz = second[5];
+    // symmetric 3x3: the trigonometric form of the eigenvalues (Smith, CACM 4 (1961) 168)
+    const double q = (xx + yy + zz) / 3.0;
+    const double off = xy * xy + xz * xz + yz * yz;
+    const double p2 = (xx - q) * (xx - q) + (yy - q) * (yy - q) + (zz - q) * (zz - q) + 2.0 * off;
+    if (!(q > 0.0)) return 0.0;
+    if (p2 <= 1.0e-28 * q * q) return 1.0;
+    const double p = std::sqrt(p2 / 6.0);
+    const double b[6] = {(xx - q) / p, (yy - q) / p, (zz - q) / p, xy / p, xz / p, yz / p};
+    const double det = b[0] * (b[1] * b[2] - b[5] * b[5]) - b[3] * (b[3] * b[2] - b[5] * b[4]) +
+        b[4] * (b[3] * b[5] - b[1] * b[4]);
+    const double phi = std::acos(std::clamp(0.5 * det, -1.0, 1.0)) / 3.0;
+    const double largest = q + 2.0 * p * std::cos(phi);
+    const double smallest = q + 2.0 * p * std::cos(phi + 2.0 * M_PI / 3.0);
+    return largest > 0.0 ? std::max(0.0, smallest) / largest : 0.0;
   }
-  // symmetric 3x3: the trigonometric form of the eigenvalues (Smith, CACM 4 (1961) 168)
-  const double q = (xx + yy + zz) / 3.0;
-  const double off = xy * xy + xz * xz + yz * yz;
-  const double p2 = (xx - q) * (xx - q) + (yy - q) * (yy - q) + (zz - q) * (zz - q) + 2.0 * off;
-  if (!(q > 0.0)) return 0.0;
-  if (p2 <= 1.0e-28 * q * q) return 1.0;
-  const double p = std::sqrt(p2 / 6.0);
-  const double b[6] = {(xx - q) / p, (yy - q) / p, (zz - q) / p, xy / p, xz / p, yz / p};
-  const double det = b[0] * (b[1] * b[2] - b[5] * b[5]) - b[3] * (b[3] * b[2] - b[5] * b[4]) +
-      b[4] * (b[3] * b[5] - b[1] * b[4]);
-  const double phi = std::acos(std::clamp(0.5 * det, -1.0, 1.0)) / 3.0;
-  const double largest = q + 2.0 * p * std::cos(phi);
-  const double smallest = q + 2.0 * p * std::cos(phi + 2.0 * M_PI / 3.0);
-  return largest > 0.0 ? std::max(0.0, smallest) / largest : 0.0;
 }
 
 // |sum W r| / (h sum W): 0 for a symmetric neighbourhood, ~0.5 at a free surface
-inline double lopsidedness(const double *sums, double h)
+template <int DIM> inline double lopsidedness(const double *sums, double h)
 {
   if (!(sums[0] > 0.0) || !(h > 0.0)) return 1.0;
-  const double f = std::sqrt(sums[1] * sums[1] + sums[2] * sums[2] + sums[3] * sums[3]);
-  return f / (h * sums[0]);
+  double f2 = 0.0;
+  for (int k = 0; k < DIM; k++) f2 += sums[2 + k] * sums[2 + k];
+  return std::sqrt(f2) / (h * sums[0]);
 }
 
 // the rule's constants: ratio_low from tools/planar_compression.py (on the square lattice the
@@ -116,7 +131,7 @@ struct KernelSampling {
 inline double neighbourhood_factor(const double *sums, double w_self, double a_self)
 {
   const double w = w_self + sums[0];
-  return w > 0.0 ? (w_self * a_self + sums[10]) / w : a_self;
+  return w > 0.0 ? (w_self * a_self + sums[1]) / w : a_self;
 }
 
 // the factor a of the next step from the neighbourhood's mean factor, this step's moment
