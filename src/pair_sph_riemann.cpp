@@ -406,6 +406,10 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
   states->update_diameters<DIM>(nall);
   if (kernel_sampling_on)    // the kernel's diameter: a D (core/kernel_sampling.h)
     for (int i = 0; i < nall; i++) states->diameter[i] *= kernel_factors[i];
+  // within a step each kernel is held to the reach of its list (past it the list could miss
+  // pairs); at a setup the list has the room of setup_list_factor, and a particle past it
+  // stops the run below: the density given is far off
+  if (!update->setupflag) hold_listed_reach(nall);
   const double *diameter = states->diameter;
   const double dlimit = diameter_limit();
   for (int i = 0; i < nall; i++) {
@@ -419,6 +423,7 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
                      : "it grew faster within one step than its density rate foretold",
                  update->setupflag ? "" : " or lower the Courant factor");
   }
+  if (!update->setupflag) return;
   const double *radius = atom->radius;
   for (int i = 0; i < atom->nlocal; i++) {
     const double moved = moved_since_build(i);
@@ -427,17 +432,10 @@ template <int DIM> void PairSPHRiemann::compute_diameters(int nall)
       error->one(FLERR,
                  "Pair style sph/riemann: atom {} reaches {} at step {}, more than the {} it was "
                  "listed with at the last neighbour list build and the slack {} the skin leaves "
-                 "it: {}",
+                 "it: the density sums of the setup grew its diameter by more than {}x (the "
+                 "density given is far above the one its spacing gives)",
                  atom->tag[i], reach, update->ntimestep, radius[i],
-                 std::max(0.0, list_slack(neighbor->skin, moved)),
-                 update->setupflag
-                     ? fmt::format("the density sums of the setup grew its diameter by more "
-                                   "than {}x (the density given is far above the one its "
-                                   "spacing gives)",
-                                   setup_list_factor)
-                     : fmt::format("its diameter grew by more than {} in one step; lower the "
-                                   "Courant factor (fix sph/riemann beta)",
-                                   0.5 * list_allowance));
+                 std::max(0.0, list_slack(neighbor->skin, moved)), setup_list_factor);
   }
 }
 

@@ -101,6 +101,7 @@ class PairSPHRiemann : public Pair {
   static constexpr int STRESS_RATE_COLUMNS = 9;
   const double *stress_rate(int i) const { return stress_rates[i]; }
   double memory_usage() override;
+  void finish() override;
   int transport() const { return transport_contact; }
   enum Method { METHOD_PAPER = 0, METHOD_MUSCL = 1 };
   int method_in_use() const { return method; }
@@ -287,11 +288,14 @@ class PairSPHRiemann : public Pair {
   double **wall_sums;
   void resolve_walls();
   template <int DIM> void extrapolate_wall_pressures();
-  // the list checks (core/neighbour_reach.h): x at the last build (3), the half-support at
-  // the force call before the last and at the last (2), of each owned particle
+  // the list checks (core/neighbour_reach.h): x at the last build (3, of owned and ghost
+  // particles), the half-support at the force call before the last and at the last (2, of
+  // each owned particle)
   static constexpr int LIST_STATE_COLUMNS = 5;
   double **list_state;
+  bigint held_kernels;    // the owned kernels hold_listed_reach held in this run
   void start_list_state();
+  void hold_listed_reach(int nall);
   double moved_since_build(int i) const;
   double growth_in_one_step(int i, double dt) const;
   void finish_list_state();

@@ -37,15 +37,21 @@ using namespace RiemannSPH;
 void PairSPHRiemann::start_list_state()
 {
   const double *const *x = atom->x;
+  const bool built = neighbor->ago == 0 || update->setupflag;    // for this force call
   for (int i = 0; i < atom->nlocal; i++) {
     double *state = list_state[i];
-    if (neighbor->ago == 0 || update->setupflag) {    // built for this force call
+    if (built) {
       for (int k = 0; k < 3; k++) state[k] = x[i][k];
       state[3] = state[4] = half_support(smoothing, kernel_diameter(i));
     } else {
       state[3] = state[4];
     }
   }
+  // the ghosts' positions at the build (the borders of a build make them anew), so that a
+  // ghost's kernel is held to its listed reach as its owner's is (hold_listed_reach)
+  if (built)
+    for (int i = atom->nlocal; i < atom->nlocal + atom->nghost; i++)
+      for (int k = 0; k < 3; k++) list_state[i][k] = x[i][k];
 }
 
 void PairSPHRiemann::finish_list_state()
@@ -64,12 +70,47 @@ void PairSPHRiemann::finish_list_state()
    densities at setup (compute_passes): its own supports suffice.
 ------------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   within a step (not at a setup): each kernel, owned or ghost, held to the
+   reach the list holds for it (core/neighbour_reach.h held_diameter), so
+   that no pair is missed where a particle's density fell faster than the
+   rebuild rule foresaw; the owner and its ghosts hold alike (the same
+   radius from the build's borders, the same displacement since).  Counted
+   for the run's end (finish)
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::hold_listed_reach(int nall)
+{
+  double *diameter = states->diameter;
+  const double *radius = atom->radius;
+  for (int i = 0; i < nall; i++) {
+    const double reach = listed_reach(radius[i], list_slack(neighbor->skin, moved_since_build(i)));
+    const double s = half_support(smoothing, diameter[i]);
+    if (s <= reach) continue;
+    diameter[i] = held_diameter(diameter[i], s, reach);
+    if (i < atom->nlocal) held_kernels++;
+  }
+}
+
+void PairSPHRiemann::finish()
+{
+  bigint held = held_kernels, held_all = 0;
+  MPI_Allreduce(&held, &held_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (held_all > 0 && comm->me == 0)
+    utils::logmesg(lmp,
+                   "Pair sph/riemann: {} times a particle's kernel was held to the reach of its "
+                   "neighbour list within a step (its density fell faster than the list foresaw; "
+                   "it grew on after the rebuild of the next step)\n",
+                   held_all);
+  held_kernels = 0;
+}
+
 bool PairSPHRiemann::setup_at_start() const
 {
   return update->ntimestep == 0;
 }
 
-// how far owned particle i has moved since the last list build
+// how far particle i (owned or ghost) has moved since the last list build
 double PairSPHRiemann::moved_since_build(int i) const
 {
   const double *x = atom->x[i], *at_build = list_state[i];

@@ -19,7 +19,8 @@
    the next step, would pass R and the slack the skin leaves it (where the
    density is summed rather than integrated, the growth of the last step
    predicts it as well).  A
-   particle that outgrows R by more than the skin's slack stops the run.
+   particle that still outgrows R by more than the skin's slack within a
+   step has its kernel held to that reach for the step (held_diameter).
 
    The list's bins and the ghost shell are sized by one cutoff for all,
    2 eta D_max g (g: pair_style growth): room for the largest particle to
@@ -82,13 +83,32 @@ inline double foreseen_diameter(double diameter, double growth)
   return diameter * (1.0 + std::max(0.5 * list_allowance, 2.0 * growth));
 }
 
+// the largest half-support the list holds for a particle listed with this radius: the radius
+// and the slack (list_outgrown)
+inline double listed_reach(double listed_radius, double slack = 0.0)
+{
+  return listed_radius + std::max(0.0, slack);
+}
+
 // the list may miss pairs of this particle: it outgrew the radius it was listed with by more
 // than the slack the skin leaves it, skin/2 less how far it has moved since the build.  (A pair
 // left out had r > R_i + R_j + skin at the build and is now at r > R_i + R_j + skin - d_i - d_j;
 // it interacts only if s_i + s_j > r, which s <= R + skin/2 - d for both rules out.)
 inline bool list_outgrown(double half_support_now, double listed_radius, double slack = 0.0)
 {
-  return half_support_now > listed_radius + std::max(0.0, slack);
+  return half_support_now > listed_reach(listed_radius, slack);
+}
+
+// the diameter of a particle's kernel within a step, held to the reach its list was built for
+// (listed_reach): a particle whose density falls faster than the rebuild rule foresaw (one
+// leaving its neighbours at a free surface that expands into vacuum: with few neighbours in
+// its support its summed density falls with its own kernel, eta D / W(0)^(1/d) ~ 1.6 D per
+// pass in 3D alone) keeps the largest kernel the list holds and grows on at the next step,
+// after the rebuild it asks for; as the limits on the change of h of Spheral and GADGET do,
+// the kernel lags the density by a step instead of the run stopping
+inline double held_diameter(double diameter, double half_support_now, double reach)
+{
+  return half_support_now > reach ? diameter * (reach / half_support_now) : diameter;
 }
 
 // the slack of a particle that moved DISPLACEMENT since the build of a list with this skin

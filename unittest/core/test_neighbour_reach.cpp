@@ -123,3 +123,20 @@ TEST(NeighbourReach, CutoffIsEnlargedOneStepBeforeTheLargestParticleOutgrowsIt)
     if (g > 0.0) EXPECT_LT(d * (1.0 + g), limit * (1.0 + 2.0 * g));
   }
 }
+
+TEST(NeighbourReach, HeldKernelReachesNoFurtherThanItsList)
+{
+  // a kernel whose density fell too fast is held to the listed reach: its half-support is then
+  // that reach exactly, which list_outgrown accepts; one within the reach is left alone
+  const double listed = list_radius(1.0), skin = 0.3, moved = 0.05;
+  const double reach = listed_reach(listed, list_slack(skin, moved));
+  EXPECT_DOUBLE_EQ(reach, listed + 0.5 * skin - moved);
+  EXPECT_DOUBLE_EQ(listed_reach(listed, list_slack(skin, 0.2)), listed);    // no negative slack
+  const double eta = 1.2, diameter = 2.0;    // half-support 2.4, past the reach 1.2
+  const double s = half_support(eta, diameter);
+  const double held = held_diameter(diameter, s, reach);
+  EXPECT_NEAR(half_support(eta, held), reach, 1e-14);
+  EXPECT_FALSE(
+      list_outgrown(half_support(eta, held) * (1.0 - 1e-15), listed, list_slack(skin, moved)));
+  EXPECT_EQ(held_diameter(0.5, half_support(eta, 0.5), reach), 0.5);
+}
