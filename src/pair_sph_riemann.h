@@ -293,7 +293,7 @@ class PairSPHRiemann : public Pair {
   // each owned particle)
   static constexpr int LIST_STATE_COLUMNS = 5;
   double **list_state;
-  bigint held_kernels;    // the owned kernels hold_listed_reach held in this run
+  bigint held_kernels = 0;    // the owned kernels hold_listed_reach held in this run
   void start_list_state();
   void hold_listed_reach(int nall);
   double moved_since_build(int i) const;

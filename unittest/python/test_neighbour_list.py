@@ -199,3 +199,44 @@ run 60
     energies = runner.thermo_column(text, "v_etotal")
     assert len(energies) == 7
     assert max(energies) - min(energies) < 1e-10 * max(energies)
+
+
+def test_particle_moved_out_of_its_neighbourhood_is_held_to_its_list(tmp_path):
+    """A corner particle of a block of air moved 3 spacings out of it between two runs
+    (displace_atoms): the second run keeps the densities of the first (no setup sums), so at its
+    first step the particle's summed density falls with its own kernel, past the list that
+    was built for it (the run stopped there before: 'more than the ... the neighbour cutoff has
+    room for').  Its kernel is held to the reach of its list within that step and grows on
+    after the rebuilds it asks for; the log counts the holds, and kinetic plus internal
+    energy stays exact through them."""
+    text = run_lmp("""
+units si
+atom_style sph/riemann
+boundary s s s
+atom_modify map array
+lattice sc 0.01
+region box block 0 6 0 6 0 6
+create_box 1 box
+create_atoms 1 box
+set type 1 sph/rho 1.2
+set type 1 sph/e 2e5
+set type 1 mass 1.2e-6
+pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann
+compute s all property/atom esph
+compute e all reduce sum c_s
+variable etotal equal ke+1.2e-6*c_e
+thermo_style custom step time ke v_etotal
+thermo_modify format float %.15g
+thermo 1
+run 3
+group one id 1
+displace_atoms one move -0.03 -0.03 -0.03 units box
+run 10
+""", tmp_path)
+    held = re.findall(r"Pair sph/riemann: (\d+) times a particle's kernel was held", text)
+    assert len(held) == 1 and int(held[0]) >= 1, text[-3000:]
+    energies = runner.thermo_column(text, "v_etotal")[4:]    # the second run's
+    assert len(energies) == 11
+    assert max(energies) - min(energies) <= 1e-12 * max(energies)

@@ -11,14 +11,12 @@ with h = eta / sqrt(n) is n = (I c / eta)^2), and that the run's bias is the lat
 
 import json
 import math
-import re
 
 import numpy as np
 import pytest
 
 import planar_compression
 from conftest import run_example
-from riemann_sph_tools import runner
 
 
 def run_planar(tmp_path, case, lattice, hold, extra=""):
@@ -69,24 +67,6 @@ def test_planar_noh_keeps_the_compression_in_the_positions(tmp_path):
 
 # spacing sparsest (core/kernel_sampling.h): the kernel follows the sparsest spacing where the
 # neighbours' second moment says the support misses a direction
-
-def test_kernel_leaving_its_neighbours_is_held_to_its_list(tmp_path):
-    """Toro 3 on a free fcc lattice with the 3D defaults: behind the rarefaction into vacuum
-    a particle of the free end's front layer leaves its neighbours (after the layer breaks
-    symmetry), and its summed density falls faster than the list's rebuild rule foresees.  The
-    run stopped at step 131 (the particle outgrew its listed radius and the skin's slack within
-    a step); its kernel is now held to the listed reach for that step (the log counts the times)
-    and grows on after the next step's rebuild.  Total energy (kinetic and internal) stays
-    exact to round-off through it."""
-    done = run_example("planar-shock/in.planar", tmp_path, "case", "toro3", "lattice", "fcc",
-                       "hold", "no", "steps", 150)
-    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
-    held = re.findall(r"Pair sph/riemann: (\d+) times a particle's kernel was held", done.stdout)
-    assert held and int(held[-1]) >= 1, done.stdout[-3000:]
-    energies = runner.thermo_column(done.stdout, "v_etotal")
-    assert len(energies) == 3    # steps 0, 100, 150
-    assert max(energies) - min(energies) <= 1e-12 * max(energies)
-
 
 def test_spacing_sparsest_reads_the_shocked_density(tmp_path):
     """With spacing sparsest the held square lattice's Noh plateau reads the exact density 4
