@@ -231,6 +231,8 @@ void PairSPHRiemann::eval()
   [[maybe_unused]] const int ntypes = atom->ntypes;
   const KernelShape shape = kernel_shape;    // loop-invariant: the branch in kernel.h predicts
   [[maybe_unused]] const bool volume_work = RECONSTRUCT && work_volume;
+  // gas scenes of method muscl: the expansion fallback (core/reconstruction.h)
+  [[maybe_unused]] const bool gas_fallback = RECONSTRUCT && density_summation();
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -451,6 +453,22 @@ void PairSPHRiemann::eval()
               rho_l = d.left;
               rho_r = d.right;
             }
+          }
+        }
+        // a gas pair separating across a pressure ratio no resolved wave has: first-order
+        // states, whose velocity jump keeps the low-pressure side's energy positive
+        // (core/reconstruction.h expansion_fallback)
+        if (RECONSTRUCT && gas_fallback && !wall_pair) {
+          const double b =
+              expansion_fallback(pi.pressure, pj.pressure, pj.velocity_r - pi.velocity_r,
+                                 sound_speed[i], sound_speed[j]);
+          if (b > 0.0) {
+            p_l = towards_first_order(p_l, pi.pressure, b);
+            p_r = towards_first_order(p_r, pj.pressure, b);
+            u_l = towards_first_order(u_l, pi.velocity_r, b);
+            u_r = towards_first_order(u_r, pj.velocity_r, b);
+            rho_l = towards_first_order(rho_l, pi.rho, b);
+            rho_r = towards_first_order(rho_r, pj.rho, b);
           }
         }
         ContactState star;

@@ -42,6 +42,31 @@
    contact work drains the particle's energy below zero).  In smooth flow
    and at shocks, where the TVD limiter already takes the slope to zero, the
    bound is inactive.
+
+   A gas pair that separates across a pressure ratio far beyond any
+   resolved wave falls back to first-order states (expansion_fallback).
+   Number-density SPH lets a particle's volume grow with its neighbours',
+   whatever its pressure: a particle of low entropy among hotter ones in an
+   expanding gas (a free expansion into vacuum) takes P* dV for its volume
+   work, and the reconstructed states put P* near the pair's mean while the
+   contact's velocity jump, which in first order brakes the separation and
+   heats the particle, is gone (the flow is smooth).  Its energy then falls
+   faster than adiabatically, its pressure with it, the ratio grows, and the
+   particle's energy passes zero (measured, 2026-12-25: hot blocks of gas
+   expanding into vacuum, 3D simple cubic and fcc and 2D square and
+   hexagonal, all stop with a negative energy within 100-200 steps, the
+   lowest particle's entropy falling from 0.9 to 0.02 of the median, while
+   limiter none keeps it at 0.4).  The fallback ramps in with ln(P_high /
+   P_low) from 1 to 3 (ratios 2.7 to 20) and with the separation speed
+   over 1 % of the pair's sound speeds: in resolved waves neighbours differ
+   by far less (Sod at N = 400: below 1.1 in the fan), and a compressing
+   pair (a shock) never takes it.  The start-up jumps of Sod (10x), LAMMPS's
+   shock tube (4x) and the paper's blast (1e5x) do: their L1(rho) moves by
+   +0.4 %, +0.1 % and +0.6 %; Fig. 3, Noh and Toro's 123 problem by under
+   0.1 %.  A start at ratio 7.4 left the 2D blocks' lowest entropy falling
+   to 0.23 of its value after the start-up (the drain acts below the
+   band, until the particle's neighbours are that much hotter); from 2.7 it
+   stays above 0.74, and in 3D every particle's entropy rises.
 ------------------------------------------------------------------------- */
 
 #ifndef RIEMANN_SPH_CORE_RECONSTRUCTION_H
@@ -139,6 +164,34 @@ struct PairStates {
   const double difference = qj - qi;
   return {qi + positivity_bounded(limited_half_slope(limiter, delta_i, difference), qi, floor_i),
           qj - positivity_bounded(limited_half_slope(limiter, delta_j, difference), qj, floor_j)};
+}
+
+// the weight of first-order states in a gas pair's contact (the header): 0 where the pair
+// closes or its pressures are within 2.7x, 1 where it separates by more than 1 % of the sum of
+// the sound speeds and the pressures differ by more than 20x; continuous in both
+struct ExpansionFallback {
+  double log_ratio_start = 1.0;         // ln(P_high / P_low) where the fallback starts
+  double log_ratio_width = 2.0;         // and the width over which it reaches full weight
+  double separation_fraction = 0.01;    // separation speed of full weight / (C_i + C_j)
+};
+
+inline double expansion_fallback(double p_i, double p_j, double separation, double sound_i,
+                                 double sound_j, const ExpansionFallback &k = ExpansionFallback())
+{
+  if (!(separation > 0.0) || !(p_i > 0.0) || !(p_j > 0.0)) return 0.0;
+  const double ratio = p_i > p_j ? p_i / p_j : p_j / p_i;
+  const double start = std::exp(k.log_ratio_start);    // folded to a constant
+  if (!(ratio > start)) return 0.0;
+  const double sounds = sound_i + sound_j;
+  const double gate = sounds > 0.0 ? std::min(1.0, separation / (k.separation_fraction * sounds))
+                                   : 1.0;
+  return gate * std::min(1.0, std::log(ratio / start) / k.log_ratio_width);
+}
+
+// q moved back towards the particle's own value by the weight of first-order states
+[[gnu::always_inline]] inline double towards_first_order(double state, double own, double weight)
+{
+  return state + weight * (own - state);
 }
 
 }    // namespace RiemannSPH

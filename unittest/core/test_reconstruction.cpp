@@ -176,3 +176,30 @@ TEST(Reconstruction, PositivityBoundAtTheFloorIsFirstOrder)
   EXPECT_EQ(s.left, 0.0);
   EXPECT_DOUBLE_EQ(s.right, 1.0);
 }
+
+TEST(Reconstruction, ExpansionFallbackOnlyWhereAPairSeparatesAcrossAnUnresolvedRatio)
+{
+  const ExpansionFallback k;
+  const double c = 1.0, fast = 10.0 * k.separation_fraction * 2.0 * c;
+  // a closing pair (a shock) and a pair at rest never fall back, whatever the ratio
+  EXPECT_EQ(expansion_fallback(1.0, 1.0e5, -fast, c, c), 0.0);
+  EXPECT_EQ(expansion_fallback(1.0, 1.0e5, 0.0, c, c), 0.0);
+  // a separating pair within 2.7x (every resolved wave): none; past 20x: whole
+  EXPECT_EQ(expansion_fallback(1.0, 2.7, fast, c, c), 0.0);
+  EXPECT_EQ(expansion_fallback(21.0, 1.0, fast, c, c), 1.0);
+  // half-way in ln(ratio) between e and e^3, and half-way into the separation ramp
+  EXPECT_NEAR(expansion_fallback(1.0, std::exp(2.0), fast, c, c), 0.5, 1e-14);
+  EXPECT_NEAR(expansion_fallback(1.0, 100.0, 0.5 * k.separation_fraction * 2.0 * c, c, c), 0.5,
+              1e-14);
+  // no pressure (vacuum, a cold gas): no ratio to take, first order comes from elsewhere
+  EXPECT_EQ(expansion_fallback(0.0, 1.0, fast, c, c), 0.0);
+  // continuous at both bounds
+  for (double lr : {1.0, 3.0}) {
+    const double r = std::exp(lr);
+    EXPECT_NEAR(expansion_fallback(1.0, r * (1.0 + 1e-12), fast, c, c),
+                expansion_fallback(1.0, r * (1.0 - 1e-12), fast, c, c), 1e-9);
+  }
+  // the states move to the particles' own values by the weight
+  EXPECT_DOUBLE_EQ(towards_first_order(3.0, 1.0, 0.25), 2.5);
+  EXPECT_DOUBLE_EQ(towards_first_order(3.0, 1.0, 0.0), 3.0);
+}
