@@ -62,8 +62,8 @@
    by far less (Sod at N = 400: below 1.1 in the fan), and a compressing
    pair (a shock) never takes it.  The start-up jumps of Sod (10x), LAMMPS's
    shock tube (4x) and the paper's blast (1e5x) do: their L1(rho) moves by
-   +0.4 %, +0.1 % and +0.6 %; Fig. 3, Noh and Toro's 123 problem by under
-   0.1 %.  A start at ratio 7.4 left the 2D blocks' lowest entropy falling
+   +0.4 %, +0.1 % and +0.6 %, the Sedov blasts' (a hot centre) by -2 % to
+   +1.5 %; Fig. 3, Noh and Toro's 123 problem by under 0.1 %.  A start at ratio 7.4 left the 2D blocks' lowest entropy falling
    to 0.23 of its value after the start-up (the drain acts below the
    band, until the particle's neighbours are that much hotter); from 2.7 it
    stays above 0.74, and in 3D every particle's entropy rises.

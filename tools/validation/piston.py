@@ -43,12 +43,14 @@ def section(tmp):
             lines.append(f"| {piston} | {method} | {r['rho_plateau'] / r['rho1']:.5f} | "
                          f"{r['P_plateau'] / r['P1']:.5f} | {r['u_plateau']:.5f} | "
                          f"{r['shock_offset_spacings']:+.2f} | {steps} | {wall:.2f} |")
+    stopped = any("stopped" in line for line in lines[-4:])
     lines += ["", "Method muscl holds the exact plateau to 0.2 % with either piston "
               "(test_piston.py asserts 1 %). The paper's scheme does not get there: where it "
               "runs (at its default Courant factor, 0.85 of the 1D limit gamma/2: section 5), "
               "its continuity equation (14) leaves the post-shock density "
-              "low and the shock ahead (section 1's deficit); where it stops, the particles "
-              "next to the piston or the wall have outgrown the neighbour cutoff.", ""]
+              "low and the shock ahead (section 1's deficit)" +
+              ("; where it stops, the particles next to the piston or the wall have outgrown "
+               "the neighbour cutoff." if stopped else "."), ""]
     lines += hydrostatic(tmp)
     lines += dam_break.section(tmp)
     lines += solid_wall.section(tmp)

@@ -12,6 +12,7 @@ import time
 import numpy as np
 
 import exact_riemann
+import free_expansion
 from riemann_sph_tools import dumps, runner as lammps
 from validation.common import variant_label
 
@@ -137,6 +138,50 @@ def sphere(tmp):
     return rows
 
 
+def blocks(tmp):
+    """The hot blocks of tools/free_expansion.py with the defaults and with limiter none (the
+    first-order scheme)."""
+    rows = []
+    for lattice in ("sc", "fcc", "sq", "hex"):
+        for extra in ("", "limiter none"):
+            r = free_expansion.run(lattice, tmp / ("block_%s_%s" % (lattice, extra.replace(" ", "_"))),
+                                   extra)
+            r.update(lattice=lattice, variant=extra or "default",
+                     steps=free_expansion.BLOCKS[lattice][-1])
+            rows.append(r)
+    return rows
+
+
+def block_lines(rows):
+    lines = ["### Hot blocks of air expanding into vacuum (`tools/free_expansion.py`)", "",
+             "A lattice block at rest (rho 1.2, e 2e5 J/kg, gamma 1.4; 3D: 7^3 simple cubic, "
+             "4^3 fcc cells; 2D: 13^2 square, 12 x 12 hexagonal cells), free surfaces all round, "
+             "run until its cloud has grown some thousand times (density below 1e-8 of the "
+             "start). No shock after the start-up: each particle's entropy function "
+             "A = e / rho^(gamma - 1) should keep its value of step 20, and the internal energy "
+             "turns into kinetic (over 99 % in the exact isentropic flow). 'lowest A': the "
+             "lowest over the particles of A at the end over A at step 20; 'kinetic': the "
+             "kinetic share of the total energy at the end; 'drift': of the total energy.", "",
+             "| block | scheme | steps | densest / rho0 | lowest A | kinetic | drift |",
+             "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        if r["stopped"]:
+            lines.append("| %s | %s | %d | stopped at step %d: %s | | | |" % (
+                r["lattice"], r["variant"], r["steps"], r["last_step"], r["stopped"][:120]))
+        else:
+            lines.append("| %s | %s | %d | %.2g | %.3g | %.3f | %.1e |" % (
+                r["lattice"], r["variant"], r["steps"], r["densest"], r["lowest_entropy_ratio"],
+                r["kinetic_share"], r["energy_drift"]))
+    lines += ["", "The expansion fallback of the reconstruction (`core/reconstruction.h`, "
+              "theory section 15) gives a gas pair that separates across a pressure ratio "
+              "of 2.7x and more first-order states; before it (2026-12-25) each default run "
+              "stopped with a negative energy within 100-200 steps: a particle of low entropy "
+              "among hotter ones took the contact pressure near the pair mean for its volume "
+              "work and its entropy fell to 0.02 of the median. The first-order scheme keeps the "
+              "entropies but dissipates more of the expansion's kinetic energy.", ""]
+    return lines
+
+
 def fmt(v, spec="%.4g"):
     return "-" if v is None else spec % v
 
@@ -145,6 +190,7 @@ def section(tmp):
     toro_rows, rho_star = toro(tmp)
     s2d = shock2d(tmp)
     spheres = sphere(tmp)
+    block_rows = blocks(tmp)
     lines = ["## 15. Near vacuum and the size-based neighbour list", ""]
     ok = {r["spacing"]: r for r in s2d if "pairs" in r}
     ratio = ok[0.25]["pairs"] / ok[1.0]["pairs"] if 0.25 in ok and 1.0 in ok else None
@@ -268,6 +314,7 @@ def section(tmp):
                   "centre's density %.3f against %.3f of the default." % (ve["velocity_l1"], spheres[0]["velocity_l1"],
                                        ve["density_l1_inner"], spheres[0]["density_l1_inner"],
                                        ve["centre_density"], spheres[0]["centre_density"]), ""]
+    lines += block_lines(block_rows)
     lines += ["### LAMMPS's shock2d, method muscl: pairs per atom with the end particles grown",
               "", "`examples/lammps-shock-tube/in.shock2d -var spacing s -var yhalf 4s` (8 "
               "rows), with the input's growth G = 1.25: the free ends expand into vacuum and the "
