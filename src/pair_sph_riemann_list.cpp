@@ -61,16 +61,6 @@ void PairSPHRiemann::finish_list_state()
 }
 
 /* ----------------------------------------------------------------------
-   the radius each owned particle is listed with (core/neighbour_reach.h),
-   before a neighbour list build: its half-support and the allowance, or
-   at the setup of a simulation's start twice its half-support (within the
-   reach of the cutoff), since the setup's density sums may still grow the
-   particles (at free surfaces and corners); the fix then asks for a
-   rebuild at the first step.  A run that continues a simulation keeps its
-   densities at setup (compute_passes): its own supports suffice.
-------------------------------------------------------------------------- */
-
-/* ----------------------------------------------------------------------
    within a step (not at a setup): each kernel, owned or ghost, held to the
    reach the list holds for it (core/neighbour_reach.h held_diameter), so
    that no pair is missed where a particle's density fell faster than the
@@ -104,6 +94,16 @@ void PairSPHRiemann::finish()
                    held_all);
   held_kernels = 0;
 }
+
+/* ----------------------------------------------------------------------
+   the radius each owned particle is listed with (core/neighbour_reach.h),
+   before a neighbour list build: its half-support and the allowance, or
+   at the setup of a simulation's start twice its half-support (within the
+   reach of the cutoff), since the setup's density sums may still grow the
+   particles (at free surfaces and corners); the fix then asks for a
+   rebuild at the first step.  A run that continues a simulation keeps its
+   densities at setup (compute_passes): its own supports suffice.
+------------------------------------------------------------------------- */
 
 bool PairSPHRiemann::setup_at_start() const
 {
