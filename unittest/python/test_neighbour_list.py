@@ -240,3 +240,43 @@ run 10
     energies = runner.thermo_column(text, "v_etotal")[4:]    # the second run's
     assert len(energies) == 11
     assert max(energies) - min(energies) <= 1e-12 * max(energies)
+
+
+def test_held_kernels_agree_on_one_and_two_ranks(tmp_path):
+    """The hold of the test above on 1 and 2 ranks: the ghosts' kernels are held as their
+    owners' (the same listed radius from the build's borders and the same displacement since),
+    so the runs agree to round-off (1e-10 relative, test_parallel_restart.py) and the run did
+    split the particles."""
+    from conftest import one_and_two_ranks
+    text = """
+units si
+atom_style sph/riemann
+boundary s s s
+atom_modify map array
+lattice sc 0.01
+region box block 0 6 0 6 0 6
+create_box 1 box
+create_atoms 1 box
+set type 1 sph/rho 1.2
+set type 1 sph/e 2e5
+set type 1 mass 1.2e-6
+pair_style sph/riemann
+pair_coeff * * parshikov-medin.materials gas-gamma1.4
+fix integrate all sph/riemann
+fix initial all store/state 0 x y z
+compute s all property/atom rho esph
+run 3
+region corner block INF 0.005 INF 0.005 INF 0.005 units box
+group one region corner
+displace_atoms one move -0.03 -0.03 -0.03 units box
+run 10
+write_dump all custom {out} x y z vx c_s[1] c_s[2] proc f_initial[1] f_initial[2] f_initial[3] modify sort id format float %.17g
+"""
+    columns = ("x", "y", "z", "vx", "c_s[1]", "c_s[2]", "proc")
+    one, two = one_and_two_ranks(
+        text, tmp_path, columns + ("f_initial[1]", "f_initial[2]", "f_initial[3]"),
+        order=lambda c: np.lexsort(tuple(np.round(c[k], 8) for k in
+                                         ("f_initial[3]", "f_initial[2]", "f_initial[1]"))))
+    scale = np.abs(one[:6]).max(axis=1, keepdims=True)
+    assert np.all(np.abs(one[:6] - two[:6]) <= 1e-10 * scale + 1e-300)
+    assert set(two[6]) == {0, 1}
