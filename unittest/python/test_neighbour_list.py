@@ -201,15 +201,9 @@ run 60
     assert max(energies) - min(energies) < 1e-10 * max(energies)
 
 
-def test_particle_moved_out_of_its_neighbourhood_is_held_to_its_list(tmp_path):
-    """A corner particle of a block of air moved 3 spacings out of it between two runs
-    (displace_atoms): the second run keeps the densities of the first (no setup sums), so at its
-    first step the particle's summed density falls with its own kernel, past the list that
-    was built for it (the run stopped there before: 'more than the ... the neighbour cutoff has
-    room for').  Its kernel is held to the reach of its list within that step and grows on
-    after the rebuilds it asks for; the log counts the holds, and kinetic plus internal
-    energy stays exact through them."""
-    text = run_lmp("""
+# a block of 7^3 air particles at rest with free surfaces, and its corner particle moved 3
+# spacings out of it (picked by position: create_atoms numbers the particles by rank)
+AIR_BLOCK = """
 units si
 atom_style sph/riemann
 boundary s s s
@@ -224,6 +218,23 @@ set type 1 mass 1.2e-6
 pair_style sph/riemann
 pair_coeff * * parshikov-medin.materials gas-gamma1.4
 fix integrate all sph/riemann
+"""
+CORNER_MOVED_OUT = """
+region corner block INF 0.005 INF 0.005 INF 0.005 units box
+group one region corner
+displace_atoms one move -0.03 -0.03 -0.03 units box
+"""
+
+
+def test_particle_moved_out_of_its_neighbourhood_is_held_to_its_list(tmp_path):
+    """A corner particle of a block of air moved 3 spacings out of it between two runs
+    (displace_atoms): the second run keeps the densities of the first (no setup sums), so at its
+    first step the particle's summed density falls with its own kernel, past the list that
+    was built for it (the run stopped there before: 'more than the ... the neighbour cutoff has
+    room for').  Its kernel is held to the reach of its list within that step and grows on
+    after the rebuilds it asks for; the log counts the holds, and kinetic plus internal
+    energy stays exact through them."""
+    text = run_lmp(AIR_BLOCK + """
 compute s all property/atom esph
 compute e all reduce sum c_s
 variable etotal equal ke+1.2e-6*c_e
@@ -231,8 +242,7 @@ thermo_style custom step time ke v_etotal
 thermo_modify format float %.15g
 thermo 1
 run 3
-group one id 1
-displace_atoms one move -0.03 -0.03 -0.03 units box
+""" + CORNER_MOVED_OUT + """
 run 10
 """, tmp_path)
     held = re.findall(r"Pair sph/riemann: (\d+) times a particle's kernel was held", text)
@@ -248,27 +258,11 @@ def test_held_kernels_agree_on_one_and_two_ranks(tmp_path):
     so the runs agree to round-off (1e-10 relative, test_parallel_restart.py) and the run did
     split the particles."""
     from conftest import one_and_two_ranks
-    text = """
-units si
-atom_style sph/riemann
-boundary s s s
-atom_modify map array
-lattice sc 0.01
-region box block 0 6 0 6 0 6
-create_box 1 box
-create_atoms 1 box
-set type 1 sph/rho 1.2
-set type 1 sph/e 2e5
-set type 1 mass 1.2e-6
-pair_style sph/riemann
-pair_coeff * * parshikov-medin.materials gas-gamma1.4
-fix integrate all sph/riemann
+    text = AIR_BLOCK + """
 fix initial all store/state 0 x y z
 compute s all property/atom rho esph
 run 3
-region corner block INF 0.005 INF 0.005 INF 0.005 units box
-group one region corner
-displace_atoms one move -0.03 -0.03 -0.03 units box
+""" + CORNER_MOVED_OUT + """
 run 10
 write_dump all custom {out} x y z vx c_s[1] c_s[2] proc f_initial[1] f_initial[2] f_initial[3] modify sort id format float %.17g
 """
