@@ -85,13 +85,13 @@ static constexpr double BETA_LIMIT_MARGIN = 0.85;
 // down to 0.05; 3D keeps 0.5 with the Wendland C2 kernel at 1.4 that is now its default (its
 // lowest limit 0.652: 0.77 of it)
 static constexpr double BETA_KDK_GAS[4] = {0.3, 0.3, 0.45, 0.5};
-// kdk for method muscl in scenes of solids (every material with a shear modulus): half the
-// lowest limit of the analysis at rest over the square and hexagonal or simple cubic and fcc
-// lattices (0.973 in 2D, 1.085 in 3D, the same for every solid of potentials/), rounded down:
-// a stressed solid needs the room (the rotating disc of examples/disc, under hoop tension with
-// the artificial stress, tears at its rim at 0.8 and keeps L_z at 0.6); with the 1D kernel
-// not analysed: 0.3
-static constexpr double BETA_KDK_SOLID[4] = {0.3, 0.3, 0.5, 0.5};
+// kdk for method muscl in scenes of solids (every material with a shear modulus), with each
+// solid particle's sound speed times sqrt(lambda_max(L_i)) in (B.17) (core/correction_stiffness.h:
+// a free face, edge or corner is stiffer than the bulk): 0.85 of the lowest limit measured on
+// free bodies at rest (doc/theory.md section 17: 0.85-0.9 at the faces of a 3D bar, 0.9-0.95 at
+// the rim of a 2D disc; the periodic lattices' 0.973 and 1.085), rounded down to 0.05; with the
+// 1D kernel not analysed: 0.3, without the factor
+static constexpr double BETA_KDK_SOLID[4] = {0.3, 0.3, 0.75, 0.7};
 // every other scene: the measured limits of doc/validation.md section 5
 static constexpr double BETA_DEFAULT = 0.3;
 
@@ -107,10 +107,11 @@ static const RiemannSPHKeywords::Bounds COURANT_FACTOR =
 ------------------------------------------------------------------------- */
 
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), scheme(KDK), scheme_given(0), kdk_storage(0), beta(0.0), beta_heat(0.0),
-    beta_heat_given(0), from_temperature(0), energy_set_from_temperature(0), adapt(1),
-    energy_paper(0), dtmax(0.0), tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr),
-    avec(nullptr), negative_energy_warned(0), stress_set(0)
+    Fix(lmp, narg, arg), scheme(KDK), scheme_given(0), kdk_storage(0), beta(0.0),
+    correction_in_step(0), beta_heat(0.0), beta_heat_given(0), from_temperature(0),
+    energy_set_from_temperature(0), adapt(1), energy_paper(0), dtmax(0.0), tstop(0.0),
+    have_prediction(0), stored(nullptr), pair(nullptr), avec(nullptr), negative_energy_warned(0),
+    stress_set(0)
 {
   avec = AtomVecSPHRiemann::instance(lmp);
   if (!avec) error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
@@ -250,13 +251,16 @@ void FixSPHRiemann::init()
 
   check_kernel_dimension();
 
+  // a free face, edge or corner of a solid is stiffer than its bulk (core/correction_stiffness.h)
+  const int kdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
+  correction_in_step = pair->solid_muscl() && pair->mechanics() && kdim >= 2;
+
   // default Courant factor: for the euler scheme with the 1D kernel the paper's 0.8, or
   // below the von Neumann limit gamma / 2 of an ideal gas at rest where that is lower
   // (core/courant_limit.h: 0.8 is unstable for gamma < 1.6); for kdk that of the analysis of
   // the linearised scheme for gases (tools/courant_limit.py), with 2D/3D kernels otherwise the
   // measured limit (doc/fix_sph_riemann.md, doc/validation.md section 5)
   if (!beta_given) {
-    const int kdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
     bool all_ideal_gases = true, all_solids = true;
     for (int itype = 1; itype <= atom->ntypes; itype++) {
       all_ideal_gases = all_ideal_gases && type_ideal_gas[itype];

@@ -58,8 +58,11 @@ class FixSPHRiemann : public Fix {
   int kdk_storage;     // 'stored' allocated, with its callbacks and restart data
   void allocate_kdk_storage();
   void free_kdk_storage();
-  double beta;         // Courant factor of (B.17)
-  int beta_given;      // beta set by keyword (else the default of the scheme)
+  double beta;       // Courant factor of (B.17)
+  int beta_given;    // beta set by keyword (else the default of the scheme)
+  // method muscl's solids with the 2D or 3D kernel: (B.17) takes each solid particle's sound
+  // speed times sqrt(lambda_max(L_i)) (core/correction_stiffness.h)
+  int correction_in_step;
   double beta_heat;    // Courant factor of the thermal step (41)
   int beta_heat_given;
   int from_temperature;               // set E = Cv T at the first setup

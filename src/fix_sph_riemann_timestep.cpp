@@ -21,6 +21,7 @@
 #include "sph_riemann_particle_states.h"
 #include "update.h"
 
+#include "core/correction_stiffness.h"
 #include "core/heat_exchange.h"
 
 #include <algorithm>
@@ -82,7 +83,11 @@ double FixSPHRiemann::local_stable_timestep()
     if (!(mask[i] & groupbit)) continue;
     const double d = diameter[i];
     if (mechanics) {
-      const double c = sound_speed[i];
+      const bool stiffened =
+          correction_in_step && pair->material_of_type(atom->type[i]).has_strength();
+      const double c = stiffened
+          ? sound_speed[i] * RiemannSPH::correction_speed_factor(pair->correction(i))
+          : sound_speed[i];
       const double eps = atom->drho[i] / atom->rho[i];
       const double speed = std::sqrt(c * c + 16.0 * d * d * eps * eps);
       if (!std::isfinite(speed))

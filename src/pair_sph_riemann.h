@@ -100,6 +100,9 @@ class PairSPHRiemann : public Pair {
   // particle i from the last force call
   static constexpr int STRESS_RATE_COLUMNS = 9;
   const double *stress_rate(int i) const { return stress_rates[i]; }
+  // method muscl's solids: the correction matrix L_i of owned particle i (6 entries) from the
+  // last force call's gradient pass
+  const double *correction(int i) const { return gradients[i]; }
   double memory_usage() override;
   void finish() override;
   int transport() const { return transport_contact; }

@@ -22,7 +22,8 @@ add_executable(test_core
   core/test_artificial_stress.cpp
   core/test_wall_pressure.cpp
   core/test_volume_weights.cpp
-  core/test_kernel_sampling.cpp)
+  core/test_kernel_sampling.cpp
+  core/test_correction_stiffness.cpp)
 target_link_libraries(test_core PRIVATE riemann_sph_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_core)
 

@@ -232,7 +232,8 @@ def bar_section(points, figure, stamp_md, mode):
     out.append(
         "- sph/riemann: `examples/elastic-bar/in.bar -var N N -var ny %d -var out DIR`, "
         "material aluminium-elastic, the default method muscl for solids, time step (B.17) with "
-        "fix sph/riemann's default beta (0.5 for solids with the 3D kernel, scheme kdk), "
+        "fix sph/riemann's default beta (0.7 for solids with the 3D kernel, each particle's sound "
+        "speed times sqrt(lambda_max(L)): 0.495 D/C at the bar's end faces; scheme kdk), "
         "`neighbor 0.3dx`, newton on (half list), the pair cutoff leaves room for "
         "the particles to grow (growth 1.25)." % BAR_NY)
     out.append(

@@ -10,6 +10,7 @@ import tempfile
 import numpy as np
 
 import courant_limit
+import free_body_stability
 import lattice_stability
 import stability_analysis
 from riemann_sph_tools import dumps, runner as lammps
@@ -259,7 +260,7 @@ def analysis_section():
         "%dD %s" % (dim, ", ".join("%s %s %.3f" % (m, s, lowest[(dim, m, s)])
                                    for m, s in ANALYSIS_SCHEMES)) for dim in (1, 2, 3)) + ".", ""]
     solid_lines, solid_defaults = solid_analysis_lines()
-    lines += solid_lines
+    lines += solid_lines + free_body_lines()
     lines += ["Measured with the defaults (method muscl, van Leer limiter, kdk) on either side "
               "of the analysed limit of the first-order variant at gamma 1.4 (the limiter is "
               "nonlinear and outside the analysis): velocities seeded at 1e-8 C on a periodic "
@@ -292,9 +293,9 @@ def analysis_section():
               "mode passes 1e-5 C within a hundred steps. The defaults for method muscl in "
               "scenes of ideal gases are 0.85 of the lowest limit of their kernel dimension "
               "rounded down to 0.05%s (1D %.2f, 2D %.2f, 3D %.2f), and in scenes of solids "
-              "(every material with a shear modulus) about half their limit at rest (2D %.2f, "
-              "3D %.2f: a stressed solid needs the room, theory section 17; the solid cases of "
-              "section 13 run at these). Every other scene keeps 0.3: below every kdk limit "
+              "(every material with a shear modulus) 0.85 of the lowest limit of the free bodies above, "
+              "rounded down to 0.05, with each particle's sound speed times sqrt(lambda_max(L)) "
+              "(2D %.2f, 3D %.2f; the solid cases of sections 11-14 run at these). Every other scene keeps 0.3: below every kdk limit "
               "of the paper's scheme in 2D and 3D (the tightest %.3f) and its euler limits but "
               "one, the hexagonal lattice at gamma 1.1 (%.3f): there a mode has no damping, "
               "and forward Euler amplifies an undamped oscillation of frequency omega by about "
@@ -317,6 +318,35 @@ def analysis_section():
 SOLIDS = (("parshikov-medin.materials", "aluminium-elastic"), ("parshikov-medin.materials",
           "steel-cube"), ("parshikov-medin.materials", "rubber-monaghan2000"),
           ("elastic-benchmarks.materials", "beam-gray2001"))
+
+
+FREE_BODY_BETAS = ("default", "0.85", "0.9", "0.95", "1.0")
+
+
+def free_body_lines():
+    """Free bodies of aluminium at rest (tools/free_body_stability.py) at the default step and
+    above it: where the faces and corners, not the periodic lattices, set the limit."""
+    lines = ["Free bodies at rest (`tools/free_body_stability.py`, theory section 17): "
+             "aluminium-elastic, spacing 2.55 mm, velocities seeded at 1 mm/s, 2000 steps of "
+             "method muscl's defaults at beta; (B.17) takes each solid particle's sound speed "
+             "times sqrt(lambda_max(L_i)), the root of its correction's largest eigenvalue (2 at "
+             "a face, 4.3 at a square lattice's corner, 5.7 at a simple cubic one's), so a "
+             "body's step is set by its stiffest particle: dt below in D/C^l. KE/KE0 is the "
+             "kinetic energy at the end over the initial one (the body has no other energy: "
+             "above 1 a mode grows).", "",
+             "| body | beta | dt (D/C^l) | KE/KE0 | largest speed (m/s) |", "|---|---|---|---|---|"]
+    names = {"bar": "3D bar, free end faces (N = 50, periodic across)",
+             "cube": "3D cube, simple cubic 10^3", "fcc": "3D cube, fcc 5^3 cells",
+             "block": "2D square block 20^2, plane strain",
+             "disc": "2D disc of radius 20 spacings, plane stress"}
+    for body in free_body_stability.BODIES:
+        for beta in FREE_BODY_BETAS:
+            r = free_body_stability.run(body, beta)
+            cells = ("stopped: %s" % r["error"], "-") if r["stopped"] else (
+                "%.2e" % r["ke_ratio"], "%.1e" % r["vmax"])
+            lines.append("| %s | %s | %s | %s | %s |" % (
+                names[body], beta, "%.3f" % r["dt"] if r["dt"] else "-", *cells))
+    return lines + [""]
 
 
 def solid_analysis_lines():

@@ -61,11 +61,13 @@ def test_lattice_at_rest_grows_where_the_analysis_says(factor, grows):
 @pytest.mark.parametrize("dim,hexagonal,n", [(2, False, 8), (2, True, 8), (3, False, 4)])
 def test_default_courant_factor_of_solids_is_below_the_analysed_limit(dim, hexagonal, n):
     """Solids at rest (method muscl, kdk, the deviatoric stress rate in the analysis): the
-    limit is set by the contact dissipation, near 1 in 2D and 3D; the default keeps about
-    half of it (a stressed solid needs the room: doc/theory.md section 17)."""
+    limit of a periodic lattice is set by the contact dissipation, near 1 in 2D and 3D; the
+    default is 0.85 of the lower limits of free bodies, whose faces and corners are stiffer
+    (test_body_at_rest.py, doc/theory.md section 17), so it lies at most 0.85 of the lattice's
+    limit too."""
     material = ("parshikov-medin.materials", "aluminium-elastic")
     r = courant_limit.analyse(dim, n, hexagonal, "muscl", "kdk",
                               "limiter none artificial_stress 0", material=material)
     assert r["limit"] > 0.9
     beta = courant_limit.default_beta(dim, hexagonal, method="muscl", material=material)
-    assert beta <= 0.6 * r["limit"], (beta, r["limit"])
+    assert beta <= 0.85 * r["limit"], (beta, r["limit"])

@@ -57,7 +57,7 @@ def test_impact_conserves_momentum_and_energy_within_the_yield_surface(angle):
         pscale = np.abs(p0).sum()
         lmp.command("run 20")
         p_early, _ = momentum_energy(lmp)
-        lmp.command("run 230")
+        lmp.command("run 300")
         p1, e1 = momentum_energy(lmp)
         t = lmp.get_thermo("time")
         types = per_atom(lmp, "type")

@@ -7,7 +7,10 @@ at random by 2 % of the spacing.  In the continuum the state is stable: the pert
 kinetic energy can only be radiated and exchanged, not grow.  Under tension the SPH pair
 force attracts neighbours more the closer they are (Swegle et al. 1995), so the perturbation
 grows until particles pair up: with `artificial_stress 0` its kinetic energy rises over 100x
-within 6000 steps.  With the default artificial stress it falls.  (Under 1 % compression,
+within 0.05 s (about 100 sound crossings of the block).  With the default artificial stress it
+falls over the 0.077 s of the test; a slower mode, measured growing at 21-24 1/s whatever the
+step (beta 0.5 to 0.75), lifts it past its start after about 0.1 s.  The runs are in time, not
+steps, so that they do not depend on the default step.  (Under 1 % compression,
 where the artificial stress does not act, the block is not at rest either: a uniform stress
 exerts a force on a disordered lattice, whose kinetic energy then rises as t^2 for a while
 and oscillates, bounded; doc/pair_sph_riemann.md, Restrictions.)
@@ -39,13 +42,17 @@ thermo_style custom step ke
 """
 
 
-def kinetic_energies(rho_ratio, extra, chunks=10, steps=1000):
+def kinetic_energies(rho_ratio, extra, chunks=10, duration=0.0774):
     lmp = new_lammps()
     try:
         lmp.commands_string(block(rho_ratio, extra))
+        lmp.command("variable t equal time")
         out = []
-        for _ in range(chunks):
-            lmp.command(f"run {steps}")
+        for k in range(1, chunks + 1):
+            t = k * duration / chunks
+            lmp.command(f"fix integrate all sph/riemann tstop {t}")
+            lmp.command(f"fix stop all halt 1 v_t >= {t * (1 - 1e-12)} error continue")
+            lmp.command("run 100000")
             out.append(lmp.get_thermo("ke"))
         return out
     finally:
