@@ -52,6 +52,16 @@ def rubber(tmp):
     return rows
 
 
+def printed_g_text(rub):
+    """What the rings with the paper's printed G do (the last rubber row)."""
+    material, _, _, r, err, _, _ = rub[-1]
+    if r is None:
+        return "the run stops (%s)" % err[:70]
+    return ("they keep %.3f of their kinetic energy and part at a restitution of %.3f%s" % (
+        r["kinetic_energy_final_fraction"], r["restitution"],
+        "" if r["rings_intact"] else ", no longer whole"))
+
+
 def impact(tmp):
     """The cube at 80 degrees from both starts along the plate (examples/impact: 'edge', the
     default there, and 'centre') and at 0 degrees, both methods."""
@@ -101,6 +111,24 @@ def cantilever(tmp):
             if (dim, n_rows, method, smoothing) == (2, 12, "muscl", None):
                 (out / "cantilever.png").replace(FIGURES / "cantilever.png")
     return rows
+
+
+def smaller_3d_text(cant):
+    """What the 3D cantilever rows at a smoothing below the default show."""
+    parts = []
+    for dim, n_rows, spec, r, _, _ in cant:
+        if dim != 3 or "smoothing" not in spec:
+            continue
+        eta = spec.split("smoothing")[1].strip()
+        if "error" in r:
+            parts.append("at smoothing %s the run stops (%s)" % (eta, r["error"][:60]))
+        elif "period_ratio" in r:
+            parts.append("at smoothing %s it swings at %.3f of Euler-Bernoulli, losing %.1f %% "
+                         "per period" % (eta, r["period_ratio"],
+                                         100 * r.get("amplitude_loss_per_period", float("nan"))))
+        else:
+            parts.append("at smoothing %s it does not swing" % eta)
+    return "; ".join(parts) if parts else "none run"
 
 
 def bar_fronts(tmp):
@@ -192,7 +220,7 @@ def section(tmp):
               "(Monaghan, JCP 159 (2000) 290, as run by Spheral's RubberCylinders test) has "
               "G = 0.22 rho0 C0^2 = 190.7 MPa with the impact at 0.059 C0 = 50 m/s. With the "
               "printed value the shear waves (13.5 m/s) are 7x slower than the impact and the "
-              "rings are in effect a liquid: they splash (last row).", "",
+              "rings are in effect a liquid: %s (last row)." % printed_g_text(rub), "",
               "| material | rows | method | restitution | final KE / initial | rings whole | "
               "steps | wall s |", "|---|---|---|---|---|---|---|---|"]
     for material, n_rows, method, r, err, wall, steps in rub:
@@ -268,9 +296,9 @@ def section(tmp):
               f"-var nz {CANTILEVER_LAYERS}`): at the 3D default smoothing 1.5 it swings as in 2D "
               f"(period {r3.get('period_ratio', float('nan')):.3f} of Euler-Bernoulli at 6 rows); "
               "with the smaller supports that would make the elastic bar of performance section 8 "
-              "cheaper and its fronts sharper (smoothing 1.2 or 1.3) the run stops with atoms "
-              "lost within the first period (the rows above): in 3D too the solids' default "
-              "needs the wider kernel.", "",
+              "cheaper and its fronts sharper: %s (the rows above). Before the time step took "
+              "the stiffness of free faces and corners (theory section 17) both lost their "
+              "corner and edge particles within the first period." % smaller_3d_text(cant), "",
               "![cantilever](figures/cantilever.png)", ""]
 
     lines += ["**Elastic fronts** (examples/solid-bar at 1 m/s, 400 particles, 1D kernel) and "

@@ -119,7 +119,8 @@ def section(tmp=None):
              "random field to below 1 m/s. The last column is the total particle volume sum m/rho "
              "over the box volume, minus 1, at the end of the long run: the continuity equation (14) "
              "does not conserve it exactly; a stable run settles at a fixed offset, a slowly unstable "
-             "one drifts away and eventually stops with a particle outgrowing the cutoff. In 1D kdk fails the Sod case "
+             "one drifts away (its particles outgrow their neighbour list within steps and are held to it, "
+             "pair sph/riemann's kernel hold, or stop the run at a setup). In 1D kdk fails the Sod case "
              "at 0.6; the 1D euler limit is derived below.", "",
              "Regenerate: `tools/validate`.", "",
              "| scheme | beta | lattice at rest: max U [m/s] | random field: max U [m/s] | volume offset |",
