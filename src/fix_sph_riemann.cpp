@@ -26,8 +26,9 @@
    to round-off.  The two differ by O(dt^2) per step, the order of the
    scheme's own truncation error.
 
-   Time step (B.17): dt = min_i beta D_i / sqrt(C_i^2 + (4 D_i eps_i)^2),
-   and with heat conduction also (41): dt = min_i beta_heat rho_i Cv_i h_i^2 / lambda_i
+   Time step (B.17): dt = min_i beta D_i / sqrt(C_i^2 + (4 D_i eps_i)^2), with a
+   solid particle's C_i of method muscl times sqrt(lambda_max(L_i)) (free faces and
+   corners, core/correction_stiffness.h), and with heat conduction also (41): dt = min_i beta_heat rho_i Cv_i h_i^2 / lambda_i
    (fix_sph_riemann_timestep.cpp; the checks of the input in fix_sph_riemann_checks.cpp, the
    per-atom state of kdk in fix_sph_riemann_storage.cpp).
 ------------------------------------------------------------------------- */

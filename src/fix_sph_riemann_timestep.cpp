@@ -1,8 +1,9 @@
 /* ----------------------------------------------------------------------
    Riemann SPH plugin for LAMMPS.
 
-   fix sph/riemann: the adaptive time step, eq. (B.17) (with the heat
-   limit of core/heat_exchange.h), over the atoms of the group: each rank's
+   fix sph/riemann: the adaptive time step, eq. (B.17) (with the stiffness
+   of method muscl's solids at free faces and corners, core/correction_stiffness.h,
+   and the heat limit of core/heat_exchange.h), over the atoms of the group: each rank's
    limit, one reduction per step at the end of the step (with the size-based
    list's rebuild request and the largest diameter foreseen), and the step
    it sets (at most dtmax, landing on tstop).
