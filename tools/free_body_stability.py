@@ -14,13 +14,12 @@ Bodies (spacing 2.55 mm, Fig. 12's): bar, the elastic bar of examples/elastic-ba
 """
 
 import argparse
-import json
 import math
 import os
 import sys
 import tempfile
 
-from riemann_sph_tools import runner as lammps
+from riemann_sph_tools import reports, runner as lammps
 
 DX = 2.55e-3
 RHO = 2700.0
@@ -120,9 +119,7 @@ def main(argv=None):
             print(f"{body:6s} beta={beta:8s} dt={r['dt'] or 0:.3f} D/C steps={r['steps']} "
                   + (f"stopped: {r['error']}" if r["stopped"] else
                      f"KE/KE0={r['ke_ratio']:.2e} vmax={r['vmax']:.1e} m/s"), flush=True)
-    if args.json:
-        with open(args.json, "w") as f:
-            json.dump(results, f, indent=1)
+    reports.write_json(results, args.json, indent=1)
     return 0
 
 

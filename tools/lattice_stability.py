@@ -14,13 +14,12 @@ growth per step.  A negative rate: decay (no growing mode seen within STEPS).
 """
 
 import argparse
-import json
 import math
 import os
 import sys
 import tempfile
 
-from riemann_sph_tools import runner as lammps
+from riemann_sph_tools import reports, runner as lammps
 
 DX = 0.01
 
@@ -138,9 +137,7 @@ def main(argv=None):
             print(f"{args.dim}D {name} n={args.n} {shape:8s} eta={eta:.3f} rate={rate:+.2e} C/D "
                   f"({per_step:+.2e}/step) steps={res['steps']} vmin={res['vmin']:.1e} "
                   f"vend={res['vmax_end']:.1e} loop={loop}s", flush=True)
-    if args.json:
-        with open(args.json, "w") as f:
-            json.dump(results, f, indent=1)
+    reports.write_json(results, args.json, indent=1)
     return 0
 
 
