@@ -7,13 +7,13 @@ at random by 2 % of the spacing.  In the continuum the state is stable: the pert
 kinetic energy can only be radiated and exchanged, not grow.  Under tension the SPH pair
 force attracts neighbours more the closer they are (Swegle et al. 1995), so the perturbation
 grows until particles pair up: with `artificial_stress 0` its kinetic energy rises over 100x
-within 0.05 s (about 100 sound crossings of the block).  With the default artificial stress it
-falls over the 0.077 s of the test; a slower mode, measured growing at 21-24 1/s whatever the
-step (beta 0.5 to 0.75), lifts it past its start after about 0.1 s.  The runs are in time, not
-steps, so that they do not depend on the default step.  (Under 1 % compression,
-where the artificial stress does not act, the block is not at rest either: a uniform stress
-exerts a force on a disordered lattice, whose kinetic energy then rises as t^2 for a while
-and oscillates, bounded; doc/pair_sph_riemann.md, Restrictions.)
+within 0.05 s (about 200 crossings of the 16 mm block at C^l = 65 m/s).  With the default
+artificial stress it falls over the 0.077 s of the test; a slower mode, measured growing at
+21-24 1/s whatever the step (beta 0.5 to 0.75), lifts it past its start after about 0.1 s.
+The runs are in time, not steps, so that they do not depend on the default step.  (Under 1 %
+compression, where the artificial stress does not act, the block is not at rest either: a
+uniform stress exerts a force on a disordered lattice, whose kinetic energy then rises as t^2
+for a while and oscillates, bounded; doc/pair_sph_riemann.md, Restrictions.)
 """
 
 from conftest import new_lammps
