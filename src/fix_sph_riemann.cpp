@@ -28,7 +28,8 @@
 
    Time step (B.17): dt = min_i beta D_i / sqrt(C_i^2 + (4 D_i eps_i)^2), with a
    solid particle's C_i of method muscl times sqrt(lambda_max(L_i)) (free faces and
-   corners, core/correction_stiffness.h), and with heat conduction also (41): dt = min_i beta_heat rho_i Cv_i h_i^2 / lambda_i
+   corners, core/correction_stiffness.h), and with heat conduction also (41):
+   dt = min_i beta_heat rho_i Cv_i h_i^2 / lambda_i
    (fix_sph_riemann_timestep.cpp; the checks of the input in fix_sph_riemann_checks.cpp, the
    per-atom state of kdk in fix_sph_riemann_storage.cpp).
 ------------------------------------------------------------------------- */
@@ -108,11 +109,10 @@ static const RiemannSPHKeywords::Bounds COURANT_FACTOR =
 ------------------------------------------------------------------------- */
 
 FixSPHRiemann::FixSPHRiemann(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), scheme(KDK), scheme_given(0), kdk_storage(0), beta(0.0),
-    correction_in_step(0), beta_heat(0.0), beta_heat_given(0), from_temperature(0),
-    energy_set_from_temperature(0), adapt(1), energy_paper(0), dtmax(0.0), tstop(0.0),
-    have_prediction(0), stored(nullptr), pair(nullptr), avec(nullptr), negative_energy_warned(0),
-    stress_set(0)
+    Fix(lmp, narg, arg), scheme(KDK), scheme_given(0), kdk_storage(0), beta(0.0), beta_heat(0.0),
+    beta_heat_given(0), from_temperature(0), energy_set_from_temperature(0), adapt(1),
+    energy_paper(0), dtmax(0.0), tstop(0.0), have_prediction(0), stored(nullptr), pair(nullptr),
+    avec(nullptr), negative_energy_warned(0), stress_set(0)
 {
   avec = AtomVecSPHRiemann::instance(lmp);
   if (!avec) error->all(FLERR, "Fix sph/riemann requires atom_style sph/riemann");
@@ -254,7 +254,10 @@ void FixSPHRiemann::init()
 
   // a free face, edge or corner of a solid is stiffer than its bulk (core/correction_stiffness.h)
   const int kdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
-  correction_in_step = pair->solid_muscl() && pair->mechanics() && kdim >= 2;
+  const bool corrected = pair->solid_muscl() && pair->mechanics() && kdim >= 2;
+  type_corrected_solid.assign(atom->ntypes + 1, 0);
+  for (int itype = 1; itype <= atom->ntypes; itype++)
+    type_corrected_solid[itype] = corrected && pair->material_of_type(itype).has_strength();
 
   // default Courant factor: for the euler scheme with the 1D kernel the paper's 0.8, or
   // below the von Neumann limit gamma / 2 of an ideal gas at rest where that is lower
@@ -294,16 +297,15 @@ void FixSPHRiemann::init()
   // doc/validation.md (section 7) for the Fig. 5 tests
   if (pair->heat_model() != RiemannSPH::HeatModel::NONE) {
     const bool cleary = pair->heat_model() == RiemannSPH::HeatModel::CLEARY;
-    const int hdim = pair->kernel_dimension() ? pair->kernel_dimension() : domain->dimension;
-    const double limit = BETA_HEAT_LIMIT[hdim];
+    const double limit = BETA_HEAT_LIMIT[kdim];
     if (!beta_heat_given)
-      beta_heat = cleary ? BETA_HEAT_CLEARY_DEFAULT : BETA_HEAT_CONTACT_DEFAULT[hdim];
+      beta_heat = cleary ? BETA_HEAT_CLEARY_DEFAULT : BETA_HEAT_CONTACT_DEFAULT[kdim];
     if (beta_heat > limit && comm->me == 0)
       error->warning(
           FLERR,
           "Fix sph/riemann: beta_heat {} is above the measured stability limit {} of heat "
           "{} with the {}d kernel; expect the temperatures to oscillate and blow up",
-          beta_heat, limit, cleary ? "cleary" : "contact", hdim);
+          beta_heat, limit, cleary ? "cleary" : "contact", kdim);
     for (int itype = 1; itype <= atom->ntypes; itype++)
       if (!pair->material_of_type(itype).has_thermal())
         error->all(FLERR, "Fix sph/riemann: atom type {} has no thermal properties", itype);

@@ -58,11 +58,8 @@ class FixSPHRiemann : public Fix {
   int kdk_storage;     // 'stored' allocated, with its callbacks and restart data
   void allocate_kdk_storage();
   void free_kdk_storage();
-  double beta;       // Courant factor of (B.17)
-  int beta_given;    // beta set by keyword (else the default of the scheme)
-  // method muscl's solids with the 2D or 3D kernel: (B.17) takes each solid particle's sound
-  // speed times sqrt(lambda_max(L_i)) (core/correction_stiffness.h)
-  int correction_in_step;
+  double beta;         // Courant factor of (B.17)
+  int beta_given;      // beta set by keyword (else the default of the scheme)
   double beta_heat;    // Courant factor of the thermal step (41)
   int beta_heat_given;
   int from_temperature;               // set E = Cv T at the first setup
@@ -93,7 +90,10 @@ class FixSPHRiemann : public Fix {
   void check_particle_spacing();
   void check_kernel_dimension();
   std::vector<char> type_ideal_gas;    // per atom type: the material is an ideal gas
-  int negative_energy_warned;          // solver mean: a negative gas energy was reported
+  // per atom type: a solid of method muscl with the 2D or 3D kernel, whose particles' sound
+  // speeds (B.17) takes times sqrt(lambda_max(L_i)) (core/correction_stiffness.h)
+  std::vector<char> type_corrected_solid;
+  int negative_energy_warned;    // solver mean: a negative gas energy was reported
   void update_temperature(int i);
   void update_stress(int i, double dt);
   void set_initial_stress();

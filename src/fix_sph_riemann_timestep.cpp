@@ -2,11 +2,12 @@
    Riemann SPH plugin for LAMMPS.
 
    fix sph/riemann: the adaptive time step, eq. (B.17) (with the stiffness
-   of method muscl's solids at free faces and corners, core/correction_stiffness.h,
-   and the heat limit of core/heat_exchange.h), over the atoms of the group: each rank's
-   limit, one reduction per step at the end of the step (with the size-based
-   list's rebuild request and the largest diameter foreseen), and the step
-   it sets (at most dtmax, landing on tstop).
+   of method muscl's solids at free faces and corners,
+   core/correction_stiffness.h, and the heat limit of core/heat_exchange.h),
+   over the atoms of the group: each rank's limit, one reduction per step
+   at the end of the step (with the size-based list's rebuild request and
+   the largest diameter foreseen), and the step it sets (at most dtmax,
+   landing on tstop).
 ------------------------------------------------------------------------- */
 
 #include "fix_sph_riemann.h"
@@ -84,9 +85,7 @@ double FixSPHRiemann::local_stable_timestep()
     if (!(mask[i] & groupbit)) continue;
     const double d = diameter[i];
     if (mechanics) {
-      const bool stiffened =
-          correction_in_step && pair->material_of_type(atom->type[i]).has_strength();
-      const double c = stiffened
+      const double c = type_corrected_solid[atom->type[i]]
           ? sound_speed[i] * RiemannSPH::correction_speed_factor(pair->correction(i))
           : sound_speed[i];
       const double eps = atom->drho[i] / atom->rho[i];

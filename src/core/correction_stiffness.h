@@ -37,8 +37,8 @@ inline double largest_symmetric_eigenvalue(const double *s)
   const double a = s[0] - q, b = s[1] - q, c = s[2] - q;
   const double p = std::sqrt((a * a + b * b + c * c + 2.0 * off) / 6.0);
   // det((S - q I) / p) / 2, the cosine of three times the angle of the largest root
-  const double det = a * (b * c - s[5] * s[5]) - s[3] * (s[3] * c - s[5] * s[4]) +
-      s[4] * (s[3] * s[5] - b * s[4]);
+  const double det =
+      a * (b * c - s[5] * s[5]) - s[3] * (s[3] * c - s[5] * s[4]) + s[4] * (s[3] * s[5] - b * s[4]);
   const double r = std::clamp(det / (2.0 * p * p * p), -1.0, 1.0);
   return q + 2.0 * p * std::cos(std::acos(r) / 3.0);
 }
