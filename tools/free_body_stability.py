@@ -98,8 +98,7 @@ def run(body, beta, steps=2000, seed=1e-3):
     if rows:
         result.update(ke_ratio=rows[-1][2] / rows[0][2], vmax=rows[-1][3])
     if stopped:
-        result["error"] = next((line for line in (out + done.stderr).splitlines()
-                                if "ERROR" in line), "stopped")[:120]
+        result["error"] = (lammps.error_line(out + "\n" + done.stderr) or "stopped")[:120]
     return result
 
 
