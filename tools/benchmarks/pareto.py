@@ -5,6 +5,7 @@ Pareto plot, the error ratio at equal wall time (target (c)) and the observed or
 The measure is riemann_sph_tools.shock_tube's."""
 
 import dataclasses
+import statistics
 
 import convergence
 
@@ -221,6 +222,42 @@ def plot_pareto(points, prov, path):
     plt.close(fig)
 
 
+def ghosts_per_atom(run):
+    return run.ghosts / (run.atoms / run.nprocs) if run.ghosts is not None else float("nan")
+
+
+def reach_cost_text(points):
+    """Where the reach that the free ends' particles grow costs the default its throughput:
+    its slowest spacing in particle-steps/s against its others, with what the reach did."""
+    default = sorted((p for p in points if p.method == "muscl"), key=lambda p: p.spacing)
+    if len(default) < 2:
+        return ""
+    slow = min(default, key=lambda p: p.run.particle_steps_per_s)
+    others = [p.run.particle_steps_per_s for p in default if p is not slow]
+    typical = statistics.median(others)
+    if slow.run.particle_steps_per_s >= 0.8 * typical:
+        return ("The default's particle-steps/s stays within 20 %% of its median %s at every "
+                "spacing." % fmt_rate(typical))
+    text = ("The default runs at %s particle-steps/s at s = %s against a median of %s at its "
+            "other spacings: the particles at the free ends grow as they expand into vacuum, "
+            "the reach of ghosts and bins follows the largest (list cutoff %.3g at the start, "
+            "skin included; pair cutoff %s at the end), the run holds %.1f ghosts per atom and "
+            "spends %.0f %% of its loop time in list builds (LAMMPS bins and scans every "
+            "particle's neighbours within the one cutoff)"
+            % (fmt_rate(slow.run.particle_steps_per_s), fmt_num(slow.spacing), fmt_rate(typical),
+               slow.run.cutoff,
+               "%.3g" % slow.run.reach_cutoff if slow.run.reach_cutoff else "-",
+               ghosts_per_atom(slow.run), slow.run.pct("Neigh")))
+    twins = [p for p in points if p.spacing == slow.spacing and p.method != "muscl"
+             and METHOD[p.method].riemann and p.run.reach_cutoff]
+    if twins:
+        text += "; at the same spacing " + ", ".join(
+            "%s ends at a pair cutoff of %.3g with %.1f ghosts per atom and %.0f %% in list builds"
+            % (METHOD[p.method].label, p.run.reach_cutoff, ghosts_per_atom(p.run),
+               p.run.pct("Neigh")) for p in twins)
+    return text + "."
+
+
 def pareto_analysis(points):
     """The target: sph/idealgas's L1 / sph/riemann's L1 >= TARGET_ERROR_RATIO at equal loop
     time. A variant meets it when the ratio reaches the target at every one of its spacings
@@ -344,13 +381,22 @@ def pareto_section(points, figure, stamp_md, lammps_source, mode):
             r = p.run
             rows.append([method.label, fmt_num(s), r.atoms, r.steps,
                          fmt_num(p.growth) if p.growth is not None else "-",
-                         "%.3g" % r.cutoff, "%.1f" % r.pairs_per_atom,
+                         "%.3g" % r.cutoff,
+                         "%.3g" % r.reach_cutoff if r.reach_cutoff is not None else "-",
+                         "%.2f" % ghosts_per_atom(r), "%.1f" % r.pct("Neigh"),
+                         "%.1f" % r.pairs_per_atom,
                          " / ".join("%.4g" % x for x in r.loop_times), "%.4g" % r.loop_time,
                          fmt_rate(r.particle_steps_per_s), "%.4f" % p.l1, "%.4f" % p.l1_dat]
                         + load_cells(r))
     out.append(md_table(["method", "s", "particles", "steps", "growth", "list cutoff",
-                         "pairs/atom", "loop times (s)", "min loop time (s)", "particle-steps/s",
-                         "L1 rho", "L1 rho vs exact_solution.dat"] + LOAD_HEADER, rows))
+                         "final pair cutoff", "ghosts/atom", "% Neigh", "pairs/atom",
+                         "loop times (s)", "min loop time (s)", "particle-steps/s", "L1 rho",
+                         "L1 rho vs exact_solution.dat"] + LOAD_HEADER, rows))
+    out.append("")
+    out.append("'final pair cutoff' is the pair cutoff after the last resize of the reach within "
+               "the run (the pair style's log line; '-': none), 'ghosts/atom' LAMMPS's `Nghost` "
+               "over the atoms at the end, '% Neigh' the share of the loop time in neighbour "
+               "list builds. " + reach_cost_text(points))
     out.append("")
     out.append("![error against cost](figures/%s)" % figure.name)
     out.append("")

@@ -148,6 +148,8 @@ class Run:
     neigh_builds: int
     memory_mb: tuple     # per-rank (min, avg, max) Mbytes
     cutoff: float        # master list distance cutoff
+    reach_cutoff: float  # sph/riemann's pair cutoff at the end (its last resize), else None
+    ghosts: float        # "Nghost:" average per rank at the end, else None
     timestep: float      # the timestep at the start of the run
     final_time: float    # "final time X" if the input prints it, else None
     cpu_use: float       # LAMMPS's "X% CPU use": below 100 when the ranks had to wait
@@ -187,6 +189,10 @@ def _last(pattern, text, what, default=LammpsError):
             raise LammpsError("no '%s' in the LAMMPS output" % what)
         return default
     return matches[-1]
+
+
+def _float_or_none(value):
+    return float(value) if value is not None else None
 
 
 def parse_sections(text):
@@ -236,6 +242,10 @@ def parse_output(text, command, cwd, wall_s, log_text=""):
         memory_mb=tuple(float(m) for m in memory),
         cutoff=float(_last(r"master list distance cutoff = (\S+)", text,
                            "master list distance cutoff")),
+        reach_cutoff=_float_or_none(_last(r"^Pair sph/riemann: neighbour cutoff \S+(?: for the "
+                                          r"setup's densities)? from \S+ to (\S+) at step", text,
+                                          "neighbour cutoff", default=None)),
+        ghosts=_float_or_none(_last(r"^Nghost:\s+(\S+) ave", text, "Nghost", default=None)),
         timestep=float(_last(r"^\s*Time step\s*:\s*(\S+)", text, "Time step")),
         final_time=float(final_time) if final_time is not None else None,
         cpu_use=float(_last(r"^(\S+)% CPU use with", text, "% CPU use")),
