@@ -300,6 +300,7 @@ class PairSPHRiemann : public Pair {
   void start_list_state();
   void hold_listed_reach(int nall);
   double moved_since_build(int i) const;
+  void widen_box_across(double dmax, double reach);
   double growth_in_one_step(int i, double dt) const;
   void finish_list_state();
   template <int DIM> void compute_diameters(int nall);

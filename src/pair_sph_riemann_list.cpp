@@ -163,6 +163,60 @@ PairSPHRiemann::ListOutlook PairSPHRiemann::list_outlook(double dt) const
 }
 
 /* ----------------------------------------------------------------------
+   a kernel of lower dimension than the simulation (kernel 1d: a line, 2d in
+   3d: a plane; fix sph/riemann checks that the particles lie so): LAMMPS
+   bins each axis in bins of about half the cutoff, but no wider than the
+   box, and its stencil reaches the cutoff in bins, so across a line in a box
+   much narrower than the cutoff every particle's build visits about
+   (cutoff / width)^2 empty bins (Toro's double rarefaction at N = 800, the
+   box twice the first cutoff wide and the cutoff enlarged 46x within the
+   run: 67 % of the loop in list builds).  Before the bins are redone for a
+   larger reach, an axis across the line or plane with fixed boundaries (f)
+   that is narrower than twice the reach is widened to it about the
+   particles (as change_box would), so that it holds a few bins of the
+   usual size; periodic axes (the images are the physics) and shrink-wrapped
+   ones (LAMMPS wraps them about the particles again) keep their box
+------------------------------------------------------------------------- */
+
+void PairSPHRiemann::widen_box_across(double dmax, double reach)
+{
+  if (domain->triclinic) return;
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  const double *const *x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < 3; k++) {
+      lo[k] = std::min(lo[k], x[i][k]);
+      hi[k] = std::max(hi[k], x[i][k]);
+    }
+  double lo_all[3], hi_all[3];
+  MPI_Allreduce(lo, lo_all, 3, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(hi, hi_all, 3, MPI_DOUBLE, MPI_MAX, world);
+  std::string widened;
+  for (int k = 0; k < domain->dimension; k++) {
+    // an axis across the line or plane: the particles' extent along it within half the
+    // largest diameter (fix sph/riemann's check)
+    if (!(hi_all[k] - lo_all[k] <= 0.5 * dmax)) continue;
+    if (domain->boundary[k][0] != 1 || domain->boundary[k][1] != 1) continue;
+    if (domain->prd[k] >= 2.0 * reach) continue;
+    const double centre = 0.5 * (lo_all[k] + hi_all[k]);
+    domain->boxlo[k] = std::min(domain->boxlo[k], centre - reach);
+    domain->boxhi[k] = std::max(domain->boxhi[k], centre + reach);
+    widened += fmt::format("{}{} {:.6g} to {:.6g}", widened.empty() ? "" : ", ", "xyz"[k],
+                           domain -> boxlo[k], domain -> boxhi[k]);
+  }
+  if (widened.empty()) return;
+  domain->set_initial_box();
+  domain->set_global_box();
+  domain->set_local_box();
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "Pair sph/riemann: box widened across the {} of the particles at step {} ({}), "
+                   "so that LAMMPS's neighbour bins across it are not narrower than a fraction "
+                   "of the cutoff {:.6g}\n",
+                   kernel_dim == 1 ? "line" : "plane", update->ntimestep, widened, reach);
+}
+
+/* ----------------------------------------------------------------------
    the one cutoff of the bins and the ghost shell (core/neighbour_reach.h):
    the largest diameter it has room for, the diameter the first step sizes
    it from, and its resizing within a run
@@ -209,6 +263,7 @@ void PairSPHRiemann::resize_reach(double dmax)
                "growth",
                diameter_limit(), update->ntimestep, neighbor->old_nrequest);
   const double old_cut = cut_global;
+  if (kernel_dim < domain->dimension) widen_box_across(dmax, wanted + neighbor->skin);
   // LAMMPS stops at a bin larger than 100 times the box along any axis, z in 2d too
   // (NBinStandard::setup_bins): say why first
   if (neighbor->style == Neighbor::BIN && !neighbor->binsizeflag)

@@ -198,7 +198,7 @@ run 10
 FREE_EXPANSION = """
 units si
 atom_style sph/riemann
-boundary s f f
+boundary s m m
 region box block 0 0.05 -0.0005 0.0005 -0.0005 0.0005 units box
 create_box 1 box
 lattice sc 0.001 origin 0.5 0.5 0.5
@@ -216,9 +216,11 @@ def test_cutoff_past_what_lammps_can_bin_is_reported():
     """Free expansion into vacuum: the edge particles grow without bound and the neighbour
     cutoff is enlarged with them (core/neighbour_reach.h) until LAMMPS could no longer bin it
     (a bin over 100 times the box's length across a box one spacing wide): the pair says so
-    and names the axis, instead of LAMMPS's 'box size << cutoff'."""
+    and names the axis, instead of LAMMPS's 'box size << cutoff'. The boundaries across the
+    line are shrink-wrapped with a minimum (m), which the pair style does not widen (fixed
+    ones it widens to the reach: test_neighbour_list.py)."""
     expect_error(FREE_EXPANSION + "run 2000\n", "need a neighbour cutoff of",
-                 "more than 200 times the box's length along y (0.001)", "widen the box along y")
+                 "more than 200 times the box's length along y (0.001", "widen the box along y")
 
 
 def test_cutoff_is_not_enlarged_under_other_neighbour_lists():

@@ -80,19 +80,22 @@ def test_pairs_per_particle_follow_its_support_not_the_reach(dim, smoothing, tmp
     assert fixed > 2.5 * expected
 
 
-def sod_input(n, skin_line, out):
+def sod_input(n, skin_line, out, across=0.5):
     """Sod (1978) on a periodic line of n particles in [0, 1] (two diaphragms, as examples/sod):
-    the rarefaction grows the particles by 2.35x, the contact's summed density by 1.4x."""
+    the rarefaction grows the particles by 2.35x, the contact's summed density by 1.4x. The box
+    reaches ACROSS spacings to either side of the line (fixed boundaries)."""
     dx = 1.0 / n
+    w = across * dx
     return f"""
 units si
 atom_style sph/riemann
 boundary p f f
 atom_modify map array
-region box block -0.5 1.5 {-0.5 * dx} {0.5 * dx} {-0.5 * dx} {0.5 * dx} units box
+region box block -0.5 1.5 {-w} {w} {-w} {w} units box
 create_box 1 box
 lattice sc {dx} origin 0.5 0.5 0.5
-create_atoms 1 box
+region line block -0.5 1.5 {-0.6 * dx} {-0.4 * dx} {-0.6 * dx} {-0.4 * dx} units box
+create_atoms 1 region line
 region high block -0.5 0.5 INF INF INF INF units box
 region low block 0.5 1.5 INF INF INF INF units box
 set region high sph/rho 1.0
@@ -131,6 +134,34 @@ def test_growing_particles_lose_no_pair(tmp_path):
     scale = np.abs(everything).max(axis=1, keepdims=True)
     assert np.abs(own - everything).max(axis=1).max() <= 1e-9 * scale.max()
     assert (np.abs(own - everything) <= 1e-9 * scale).all()
+
+
+def test_box_across_a_line_is_widened_to_the_reach(tmp_path):
+    """A line of particles (kernel 1d) in a box half a spacing wide to either side: LAMMPS would
+    bin it in bins that narrow, each particle's build visiting about (cutoff / width)^2 of them.
+    Before the reach is sized the pair style widens the fixed boundaries across the line to
+    the reach (the log says so), and the run gives the state of one whose box was wide from the
+    start, to round-off (the lists' order may differ, not their pairs)."""
+    n = 200
+    states = []
+    for name, across in (("narrow", 0.5), ("wide", 50.0)):
+        out = tmp_path / f"{name}.dump"
+        text = run_lmp(sod_input(n, "", out, across=across), tmp_path, name=f"in.{name}")
+        assert "ERROR" not in text
+        widened = re.findall(r"box widened across the line of the particles at step \d+ "
+                             r"\(y (\S+) to (\S+), z (\S+) to (\S+)\)", text)
+        if name == "narrow":
+            assert widened, text[-3000:]
+            cutoff = float(re.findall(r"cutoff (\S+)\n", text.split("box widened")[-1])[0])
+            lo, hi = float(widened[-1][0]), float(widened[-1][1])
+            assert hi - lo >= 2.0 * cutoff * (1.0 - 1e-9)
+        else:
+            assert not widened    # 100 spacings across: wider than twice any reach here
+        _, _, cols = dumps.read_last_snapshot(out)
+        states.append(np.stack([np.asarray(cols[k]) for k in ("xu", "vx", "c_s[1]", "c_s[2]")]))
+    narrow, wide = states
+    scale = np.abs(wide).max(axis=1, keepdims=True)
+    assert (np.abs(narrow - wide) <= 1e-9 * scale).all()
 
 
 def test_cutoff_enlarged_within_a_run_gives_the_runs_in_parts(tmp_path):
