@@ -272,6 +272,13 @@ def section(tmp):
             lines.append("| %s | %d | %.4g | %.3g | %.4f | %.3g | %.3f | %s |" % (
                 r["method"], r["n"], r["l1_rho"], r["l1_u"], r["plateau_rho"],
                 r["plateau_deviation"], r["dip_rho"], fmt(r["loop"], "%.3g")))
+    paper_noh = [r for r in noh_rows if r["method"] == "paper" and "error" not in r]
+    if paper_noh:
+        lines += ["", "The paper's scheme forms no shocked plateau of 4 (its continuity (14) with "
+                  "U*, theory section 5): " + ", ".join(
+                      "at N = %d the plateau reads %.3g and the lowest density at the centre %.3g"
+                      % (r["n"], r["plateau_rho"], r["dip_rho"]) for r in paper_noh)
+                  + "."]
     lines += ["", "![Noh N=100 muscl](figures/noh_N100_muscl.png)",
               "![Noh N=400 muscl](figures/noh_N400_muscl.png)",
               "![Noh N=100 paper](figures/noh_N100_paper.png)", ""]
