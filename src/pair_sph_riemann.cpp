@@ -311,6 +311,9 @@ void PairSPHRiemann::init_style()
                                                               : growth;
   cut_global = 2.0 * half_support(smoothing, room * dmax);    // two such particles' supports
   choose_skin(dmax);
+  // a line or plane of particles: a fixed box across it no narrower than twice the reach
+  // (pair_sph_riemann_list.cpp), before the run's setup bins it
+  if (kernel_dim < domain->dimension) widen_box_across(dmax, cut_global + neighbor->skin);
 }
 
 /* ----------------------------------------------------------------------
