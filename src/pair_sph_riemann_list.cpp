@@ -170,8 +170,8 @@ PairSPHRiemann::ListOutlook PairSPHRiemann::list_outlook(double dt) const
    much narrower than the cutoff every particle's build visits about
    (cutoff / width)^2 empty bins (Toro's double rarefaction at N = 800, the
    box twice the first cutoff wide and the cutoff enlarged 46x within the
-   run: 67 % of the loop in list builds).  Before the bins are redone for a
-   larger reach, an axis across the line or plane with fixed boundaries (f)
+   run: 67 % of the loop in list builds).  When the reach is sized (init_style,
+   resize_reach), an axis across the line or plane with fixed boundaries (f)
    that is narrower than twice the reach is widened to it about the
    particles (as change_box would), so that it holds a few bins of the
    usual size; periodic axes (the images are the physics) and shrink-wrapped
