@@ -62,11 +62,27 @@ def section(tmp):
         lines += ["", "Wall-time ratio of the AV baseline (smoothing 1.5) to the contact method "
                   f"(exact solver, factor 2), same run of this tool: "
                   f"{av['loop_time'] / contact['loop_time']:.2f} (the paper reports about 7 for its "
-                  "codes). Both take a similar number of steps here; the AV baseline does a second "
-                  "pass over the pairs for the strain rate of (53) and has more neighbours with "
-                  "smoothing 1.5."]
-    lines += ["", "Findings: the acoustic solver fails this case, as the paper says (the contact "
-              "particles over-expand until the run stops with a clear error). The exact solver "
+                  "codes). Both take a similar number of steps here (%d and %d); the AV baseline "
+                  "does a second pass over the pairs for the strain rate of (53) and has more "
+                  "neighbours with smoothing 1.5, %s" % (
+                      av["steps"], contact["steps"],
+                      "and costs the more" if av["loop_time"] > contact["loop_time"] else
+                      "while the contact method solves the exact Riemann problem (an iteration) "
+                      "for every pair, and costs the more") + "."]
+    acoustic = by[("acoustic", "2.0", "1.0")]
+    if acoustic["ok"]:
+        acoustic_text = ("its L1 errors are %.2g (rho), %.2g (u), %.2g (p), %.0fx, %.0fx and "
+                         "%.0fx those of the exact solver: the contact particles of its "
+                         "linearised contact solution over-expand" % (
+                             acoustic["rho"], acoustic["u"], acoustic["p"],
+                             acoustic["rho"] / contact["rho"], acoustic["u"] / contact["u"],
+                             acoustic["p"] / contact["p"]) if contact["ok"] else
+                         "its L1 density error is %.2g" % acoustic["rho"])
+    else:
+        acoustic_text = "the contact particles over-expand until the run stops (%s)" % (
+            acoustic["error"][:80])
+    lines += ["", "Findings: the acoustic solver fails this case, as the paper says: "
+              + acoustic_text + ". The exact solver "
               "runs it; as in the paper, with factor 2 the density of the shocked shell is "
               "underestimated (~4 instead of 6), and the shell is correspondingly wider. The paper's "
               "remedy, factor 1.75, does not improve our result: it raises the density and pressure "

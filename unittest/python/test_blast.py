@@ -18,8 +18,8 @@
   5 spacings ahead (5/200 * (6 - 1)/5.44 = 0.023), and the contact and the
   rarefaction tail smeared over ~3 spacings at half their jumps (2 * 3 * 0.5/200
   = 0.015): 0.054 at most, ~0.03 when the shock is 3 spacings ahead.
-- solver acoustic fails this case, as the paper says: the run stops with the
-  particle that outgrew the cutoff instead of carrying NaNs.
+- solver acoustic fails this case, as the paper says: the contact particles
+  over-expand and the errors are far above the exact solver's, with finite states.
 - the artificial-viscosity baseline (solver mean, (53)) runs it with
   smoothing 1.5 (with h = D standard SPH cannot damp particle-scale noise).
 - a strong double rarefaction (U = -/+ 1.9 C, close to vacuum) runs with the
@@ -74,11 +74,24 @@ def test_exact_solver_runs_the_blast_wave(tmp_path):
     assert 0.5 * wave["rho_star_r"] < peak < 1.1 * wave["rho_star_r"]
 
 
-def test_acoustic_solver_fails_the_blast_wave_cleanly(tmp_path):
+def test_acoustic_solver_fails_the_blast_wave(tmp_path):
+    """The paper's observation: its linearised (acoustic) contact solution does not capture a
+    pressure ratio of 3e5: the contact particles over-expand, to densities below a tenth of
+    the lowest exact one. Until 2026-12-25 the run
+    stopped there, when the cutoff of those particles passed 200 times the box's width across
+    the line. The pair style now widens that fixed box to the reach, and the run ends with
+    finite states and errors of twice the exact solver's bound (0.05) and more."""
     done = run_blast(tmp_path, "solver", "acoustic")
-    assert done.returncode == 1
-    error = [line for line in done.stdout.splitlines() if line.startswith("ERROR")][0]
-    assert "diameter" in error and "neighbour cutoff" in error
+    assert done.returncode == 0, done.stdout[-3000:]
+    stem = "blast_N200_acoustic_f2.0"
+    errors = json.loads((tmp_path / (stem + ".json")).read_text())
+    assert errors["rho"] > 0.1 and errors["u"] > 0.1, errors
+    _, _, cols = sod_report.read_last_snapshot(tmp_path / (stem + ".dump"))
+    rho, e = cols["c_state[1]"], cols["c_state[2]"]
+    assert np.all(np.isfinite(rho)) and np.all(rho > 0) and np.all(np.isfinite(e))
+    # over-expanded particles: density below a tenth of the lowest exact density (the
+    # rarefied left gas at the contact, rho*_l = 0.56 kg/m^3)
+    assert rho.min() < 0.1 * exact_riemann.wave_pattern(LEFT, RIGHT)["rho_star_l"]
 
 
 def test_artificial_viscosity_baseline_runs_the_blast_wave(tmp_path):
