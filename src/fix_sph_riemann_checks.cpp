@@ -132,17 +132,10 @@ void FixSPHRiemann::check_kernel_dimension()
   const int kdim = pair->kernel_dimension();
   const int dim = domain->dimension;
   if (kdim >= dim || atom->natoms < 2) return;
-  double lo[3] = {BIG, BIG, BIG}, hi[3] = {-BIG, -BIG, -BIG}, dmax = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    for (int k = 0; k < 3; k++) {
-      lo[k] = std::min(lo[k], atom->x[i][k]);
-      hi[k] = std::max(hi[k], atom->x[i][k]);
-    }
-    dmax = std::max(dmax, pair->particle_diameter(i));
-  }
+  double dmax = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) dmax = std::max(dmax, pair->particle_diameter(i));
   double lo_all[3], hi_all[3], dmax_all;
-  MPI_Allreduce(lo, lo_all, 3, MPI_DOUBLE, MPI_MIN, world);
-  MPI_Allreduce(hi, hi_all, 3, MPI_DOUBLE, MPI_MAX, world);
+  pair->particle_extents(lo_all, hi_all);
   MPI_Allreduce(&dmax, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
   // at most kdim of the extents may exceed half a diameter (the line or plane
   // along coordinate axes)

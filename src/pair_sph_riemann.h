@@ -68,6 +68,8 @@ class PairSPHRiemann : public Pair {
     return materials[type_material[itype]];
   }
   double particle_diameter(int i) const;
+  // the owned particles' smallest and largest coordinates over all ranks
+  void particle_extents(double *lo_all, double *hi_all) const;
   // the diameter the kernel takes for particle i (owned or ghost): D of (B.1) times the
   // factor of spacing sparsest (core/kernel_sampling.h; 1 otherwise)
   double kernel_diameter(int i) const { return kernel_factor_of(i) * particle_diameter(i); }

@@ -178,9 +178,8 @@ PairSPHRiemann::ListOutlook PairSPHRiemann::list_outlook(double dt) const
    ones (LAMMPS wraps them about the particles again) keep their box
 ------------------------------------------------------------------------- */
 
-void PairSPHRiemann::widen_box_across(double dmax, double reach)
+void PairSPHRiemann::particle_extents(double *lo_all, double *hi_all) const
 {
-  if (domain->triclinic) return;
   double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   const double *const *x = atom->x;
   for (int i = 0; i < atom->nlocal; i++)
@@ -188,9 +187,15 @@ void PairSPHRiemann::widen_box_across(double dmax, double reach)
       lo[k] = std::min(lo[k], x[i][k]);
       hi[k] = std::max(hi[k], x[i][k]);
     }
-  double lo_all[3], hi_all[3];
   MPI_Allreduce(lo, lo_all, 3, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(hi, hi_all, 3, MPI_DOUBLE, MPI_MAX, world);
+}
+
+void PairSPHRiemann::widen_box_across(double dmax, double reach)
+{
+  if (domain->triclinic) return;
+  double lo_all[3], hi_all[3];
+  particle_extents(lo_all, hi_all);
   std::string widened;
   for (int k = 0; k < domain->dimension; k++) {
     // an axis across the line or plane: the particles' extent along it within half the

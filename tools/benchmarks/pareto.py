@@ -222,10 +222,6 @@ def plot_pareto(points, prov, path):
     plt.close(fig)
 
 
-def ghosts_per_atom(run):
-    return run.ghosts / (run.atoms / run.nprocs) if run.ghosts is not None else float("nan")
-
-
 def reach_cost_text(points):
     """Where the reach that the free ends' particles grow costs the default its throughput:
     its slowest spacing in particle-steps/s against its others, with what the reach did."""
@@ -247,13 +243,13 @@ def reach_cost_text(points):
             % (fmt_rate(slow.run.particle_steps_per_s), fmt_num(slow.spacing), fmt_rate(typical),
                slow.run.cutoff,
                "%.3g" % slow.run.reach_cutoff if slow.run.reach_cutoff else "-",
-               ghosts_per_atom(slow.run), slow.run.pct("Neigh")))
+               slow.run.ghosts_per_atom, slow.run.pct("Neigh")))
     twins = [p for p in points if p.spacing == slow.spacing and p.method != "muscl"
              and METHOD[p.method].riemann and p.run.reach_cutoff]
     if twins:
         text += "; at the same spacing " + ", ".join(
             "%s ends at a pair cutoff of %.3g with %.1f ghosts per atom and %.0f %% in list builds"
-            % (METHOD[p.method].label, p.run.reach_cutoff, ghosts_per_atom(p.run),
+            % (METHOD[p.method].label, p.run.reach_cutoff, p.run.ghosts_per_atom,
                p.run.pct("Neigh")) for p in twins)
     return text + "."
 
@@ -383,7 +379,7 @@ def pareto_section(points, figure, stamp_md, lammps_source, mode):
                          fmt_num(p.growth) if p.growth is not None else "-",
                          "%.3g" % r.cutoff,
                          "%.3g" % r.reach_cutoff if r.reach_cutoff is not None else "-",
-                         "%.2f" % ghosts_per_atom(r), "%.1f" % r.pct("Neigh"),
+                         "%.2f" % r.ghosts_per_atom, "%.1f" % r.pct("Neigh"),
                          "%.1f" % r.pairs_per_atom,
                          " / ".join("%.4g" % x for x in r.loop_times), "%.4g" % r.loop_time,
                          fmt_rate(r.particle_steps_per_s), "%.4f" % p.l1, "%.4f" % p.l1_dat]

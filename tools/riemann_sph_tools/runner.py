@@ -178,6 +178,11 @@ class Run:
         return self.sections["Pair"]["avg"] * self.nprocs / pairs * 1e9
 
     @property
+    def ghosts_per_atom(self):
+        """LAMMPS's Nghost (per rank) over the atoms per rank; NaN where it was not printed."""
+        return self.ghosts / (self.atoms / self.nprocs) if self.ghosts is not None else float("nan")
+
+    @property
     def bytes_per_particle(self):
         return self.memory_mb[1] * MBYTE / (self.atoms / self.nprocs)
 
